@@ -1,0 +1,65 @@
+# SPDX-License-Identifier: MIT
+# Thin wrapper around CMake + Ninja, PX4 style:
+#   make rfa_sitl_default     build the SITL board (build/rfa_sitl_default)
+#   make run                  set up, build, fly the headline SITL scenario headless
+#   make test                 set up, build, run every test (plus sanitizer trees)
+#   make bench                benchmarks
+#   make <vendor>_<model>_<label>   any board in boards/
+#   make clean | distclean
+
+SHELL := /bin/bash
+SRC := $(dir $(abspath $(lastword $(MAKEFILE_LIST))))
+BOARDS := $(patsubst boards/%.cmake,%,$(wildcard boards/*/*/*.cmake))
+BOARD_TARGETS := $(subst /,_,$(BOARDS))
+SITL := build/rfa_sitl_default
+JOBS ?= $(shell nproc)
+
+.PHONY: all deps run test test_unit test_asan test_tsan bench clean distclean $(BOARD_TARGETS)
+all: rfa_sitl_default
+
+deps:
+	@Tools/setup/install_deps.sh
+
+# $(1): build dir, $(2): board, $(3): extra cmake args
+define configure_and_build
+	@if [ ! -f $(1)/build.ninja ]; then \
+		cmake -S . -B $(1) -G Ninja -DRFA_BOARD=$(2) $(3) > $(1).configure.log 2>&1 || \
+			{ cat $(1).configure.log; rm -f $(1)/CMakeCache.txt; exit 1; }; \
+	fi
+	@ninja -C $(1) $(4)
+endef
+
+$(BOARD_TARGETS): deps
+	@mkdir -p build
+	$(call configure_and_build,build/$@,$(subst _,/,$@),,)
+
+run: rfa_sitl_default
+	@Tools/sitl/run.sh $(SITL)
+
+test: deps
+	@mkdir -p build
+	$(call configure_and_build,$(SITL),rfa/sitl/default,,)
+	@cd $(SITL) && ctest --output-on-failure -j $(JOBS) --timeout 600
+	@$(MAKE) --no-print-directory test_asan test_tsan
+
+# Unit tests again under AddressSanitizer + UndefinedBehaviorSanitizer.
+test_asan: deps
+	@mkdir -p build
+	$(call configure_and_build,build/rfa_sitl_asan,rfa/sitl/default,-DRFA_SANITIZER=address,)
+	@cd build/rfa_sitl_asan && ctest --output-on-failure -j $(JOBS) -L unit --timeout 600
+
+# Bus and scheduler stress tests under ThreadSanitizer.
+test_tsan: deps
+	@mkdir -p build
+	$(call configure_and_build,build/rfa_sitl_tsan,rfa/sitl/default,-DRFA_SANITIZER=thread,test_uorb_stress test_work_queue_threaded)
+	@cd build/rfa_sitl_tsan && TSAN_OPTIONS="halt_on_error=1 second_deadlock_stack=1" \
+		ctest --output-on-failure -L stress --timeout 600
+
+bench: rfa_sitl_default
+	@Tools/bench/run_benchmarks.sh $(SITL)
+
+clean:
+	@for d in build/*/; do [ -f $$d/build.ninja ] && ninja -C $$d clean >/dev/null; done; true
+
+distclean:
+	rm -rf build

@@ -1,0 +1,15 @@
+# SPDX-License-Identifier: MIT
+# Cross toolchain for the Jetson Orin NX (Debian: g++-aarch64-linux-gnu).
+set(CMAKE_SYSTEM_NAME Linux)
+set(CMAKE_SYSTEM_PROCESSOR aarch64)
+find_program(CMAKE_C_COMPILER aarch64-linux-gnu-gcc)
+find_program(CMAKE_CXX_COMPILER aarch64-linux-gnu-g++)
+if(NOT CMAKE_CXX_COMPILER)
+	message(FATAL_ERROR "aarch64-linux-gnu-g++ not found: Tools/setup/install_deps.sh --cross")
+endif()
+set(CMAKE_C_FLAGS_INIT "-mcpu=cortex-a78ae")
+set(CMAKE_CXX_FLAGS_INIT "-mcpu=cortex-a78ae")
+set(CMAKE_FIND_ROOT_PATH /usr/aarch64-linux-gnu)
+set(CMAKE_FIND_ROOT_PATH_MODE_PROGRAM NEVER)
+set(CMAKE_FIND_ROOT_PATH_MODE_LIBRARY ONLY)
+set(CMAKE_FIND_ROOT_PATH_MODE_INCLUDE BOTH)

@@ -1,0 +1,8 @@
+# SPDX-License-Identifier: MIT
+# POSIX SITL: every module in one process with the simulator, in lockstep. `make rfa_sitl_default`.
+set(RFA_PLATFORM posix)
+set(RFA_TOOLCHAIN "")            # host compiler
+set(RFA_LOCKSTEP ON)             # the simulator owns time
+set(RFA_MODULES
+	vehicle_model
+)

@@ -1,0 +1,21 @@
+# SPDX-License-Identifier: MIT
+rfa_add_msgs(FILES
+	ActuatorMotors.msg
+	EscStatus.msg
+	LogMessage.msg
+	NmpcStatus.msg
+	OrbTest.msg
+	OrbTestLarge.msg
+	OrbTestQueue.msg
+	ParameterUpdate.msg
+	RotorFailureStatus.msg
+	SensorImu.msg
+	SensorLidarPoints.msg
+	Trajectory.msg
+	VehicleAngularAcceleration.msg
+	VehicleCommand.msg
+	VehicleCommandAck.msg
+	VehicleImu.msg
+	VehicleOdometry.msg
+	VehicleStatus.msg
+)

@@ -1,0 +1,8 @@
+# Telemetry of the four ESCs (bidirectional DShot eRPM decoded to mechanical rpm).
+uint64 timestamp                # time since boot [us]
+uint64[4] timestamp_sample      # instant each rotor's telemetry frame was received [us]
+float32[4] rpm                  # measured rotor speed [rpm]; 0 when the ESC reports "stopped"
+uint32[4] frame_error_count     # telemetry frames rejected (CRC, framing) since boot
+uint8 online_mask               # bit i set: ESC i answered within its timeout
+uint8 esc_count
+uint8 ORB_QUEUE_LENGTH = 4

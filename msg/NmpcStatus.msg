@@ -1,0 +1,12 @@
+# One NMPC control tick.
+uint64 timestamp          # time since boot [us]
+float32 solve_time_us     # wall time of the solve on the host [us]
+float32 cost
+float32 residual
+uint16 qp_iterations
+uint8 mode                # MODE_*
+uint8 failed_rotor        # 255: none
+bool solve_ok
+uint8 MODE_NOMINAL = 0
+uint8 MODE_THREE_ROTORS = 1
+uint8 MODE_HOLD_LAST = 2

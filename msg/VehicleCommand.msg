@@ -1,0 +1,19 @@
+# A command to a module: arm, takeoff, land, goto, failure injection, ...
+uint64 timestamp        # time since boot [us]
+float64 param5          # e.g. x [m] of a goto
+float64 param6          # e.g. y [m]
+float32 param1
+float32 param2
+float32 param3
+float32 param4
+float32 param7          # e.g. z [m]
+uint32 command          # one of VEHICLE_CMD_*
+uint16 source_component
+uint8 VEHICLE_CMD_COMPONENT_ARM_DISARM = 1
+uint8 VEHICLE_CMD_NAV_TAKEOFF = 2
+uint8 VEHICLE_CMD_NAV_LAND = 3
+uint8 VEHICLE_CMD_NAV_HOLD = 4
+uint8 VEHICLE_CMD_NAV_GOTO = 5
+uint8 VEHICLE_CMD_NAV_LEMNISCATE = 6
+uint8 VEHICLE_CMD_INJECT_FAILURE = 7
+uint8 ORB_QUEUE_LENGTH = 8

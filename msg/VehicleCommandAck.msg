@@ -1,0 +1,9 @@
+# Result of a vehicle_command.
+uint64 timestamp        # time since boot [us]
+uint32 command          # the VEHICLE_CMD_* being answered
+uint8 result            # one of RESULT_*
+uint8 RESULT_ACCEPTED = 0
+uint8 RESULT_DENIED = 1
+uint8 RESULT_FAILED = 2
+uint8 RESULT_UNSUPPORTED = 3
+uint8 ORB_QUEUE_LENGTH = 8

@@ -1,0 +1,151 @@
+// SPDX-License-Identifier: MIT
+#include "ModuleRegistry.hpp"
+
+#include <algorithm>
+#include <cstdio>
+
+namespace rfa
+{
+
+bool ModuleRegistry::add(const ModuleDescriptor &descriptor)
+{
+	auto entry = std::make_unique<Entry>(Entry{descriptor, nullptr, 0});
+	Entry *raw = entry.get();
+
+	if (!_commands.add(descriptor.command, descriptor.description,
+	[this, raw](const CommandArgs & args, Console & console) { return dispatch(*raw, args, console); })) {
+		return false;
+	}
+
+	_entries.push_back(std::move(entry));
+	return true;
+}
+
+bool ModuleRegistry::running(std::string_view command) const
+{
+	return instance(command) != nullptr;
+}
+
+ModuleBase *ModuleRegistry::instance(std::string_view command) const
+{
+	for (const auto &entry : _entries) {
+		if (command == entry->descriptor.command) {
+			return entry->instance.get();
+		}
+	}
+
+	return nullptr;
+}
+
+void ModuleRegistry::stop_all()
+{
+	std::vector<Entry *> started;
+
+	for (auto &entry : _entries) {
+		if (entry->instance) {
+			started.push_back(entry.get());
+		}
+	}
+
+	std::sort(started.begin(), started.end(), [](const Entry * a, const Entry * b) { return a->start_order > b->start_order; });
+
+	for (Entry *entry : started) {
+		entry->instance->stop();
+		entry->instance.reset();
+	}
+}
+
+void ModuleRegistry::print_usage(const ModuleDescriptor &descriptor, Console &console)
+{
+	console.print("%s: %s\n\nUsage: %s <command> [arguments...]\n", descriptor.command, descriptor.description,
+		      descriptor.command);
+	const UsageLine standard[] = {
+		{"start", "", "start the module"},
+		{"stop", "", "stop the module"},
+		{"status", "", "print the module's state"},
+		{"help", "", "print this text"},
+	};
+
+	auto print_line = [&](const UsageLine & line) {
+		char left[64];
+		std::snprintf(left, sizeof(left), "%s %s", line.command, line.arguments);
+		console.print("  %-28s %s\n", left, line.description);
+	};
+
+	for (const UsageLine &line : standard) {
+		print_line(line);
+	}
+
+	for (const UsageLine &line : descriptor.custom_commands) {
+		print_line(line);
+	}
+}
+
+int ModuleRegistry::dispatch(Entry &entry, const CommandArgs &args, Console &console)
+{
+	const char *name = entry.descriptor.command;
+
+	if (args.size() < 2 || args[1] == "help" || args[1] == "-h" || args[1] == "--help") {
+		print_usage(entry.descriptor, console);
+		return args.size() < 2 ? kCommandUsage : kCommandOk;
+	}
+
+	const std::string &verb = args[1];
+
+	if (verb == "start") {
+		if (entry.instance) {
+			console.error("[%s] already running", name);
+			return kCommandFailed;
+		}
+
+		std::unique_ptr<ModuleBase> instance = entry.descriptor.create();
+		const CommandArgs start_args(args.begin() + 2, args.end());
+		const int status = instance->start(start_args, console);
+
+		if (status != kCommandOk) {
+			instance->stop();
+			console.error("[%s] start failed", name);
+			return status;
+		}
+
+		entry.instance = std::move(instance);
+		entry.start_order = ++_start_counter;
+		return kCommandOk;
+	}
+
+	if (!entry.instance) {
+		if (verb == "status") {
+			console.print("%s: not running\n", name);
+			return kCommandFailed;
+		}
+
+		if (verb == "stop") {
+			console.error("[%s] not running", name);
+			return kCommandFailed;
+		}
+
+		const bool known = std::any_of(entry.descriptor.custom_commands.begin(), entry.descriptor.custom_commands.end(),
+		[&](const UsageLine & line) { return verb == line.command; });
+		if (known) {
+			console.error("[%s] not running", name);
+			return kCommandFailed;
+		}
+
+		console.error("[%s] unknown command '%s' (try '%s help')", name, verb.c_str(), name);
+		return kCommandUsage;
+	}
+
+	if (verb == "stop") {
+		entry.instance->stop();
+		entry.instance.reset();
+		return kCommandOk;
+	}
+
+	if (verb == "status") {
+		return entry.instance->status(console);
+	}
+
+	return entry.instance->custom_command(CommandArgs(args.begin() + 1, args.end()), console);
+}
+
+}  // namespace rfa

@@ -1,0 +1,53 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+#include <memory>
+#include <string_view>
+#include <vector>
+
+#include <shell/CommandRegistry.hpp>
+
+#include "ModuleBase.hpp"
+
+namespace rfa
+{
+
+/// The modules of a board. Each becomes a shell command with start|stop|status|help and its own
+/// sub-commands; at most one instance of each module runs.
+class ModuleRegistry
+{
+public:
+	explicit ModuleRegistry(CommandRegistry &commands) : _commands(commands) {}
+	~ModuleRegistry() { stop_all(); }
+
+	ModuleRegistry(const ModuleRegistry &) = delete;
+	ModuleRegistry &operator=(const ModuleRegistry &) = delete;
+
+	/// Registers the module and its shell command; false if the command name is taken.
+	bool add(const ModuleDescriptor &descriptor);
+
+	bool running(std::string_view command) const;
+
+	/// The running instance of `command`, or nullptr.
+	ModuleBase *instance(std::string_view command) const;
+
+	/// Stops running modules in the reverse order of their start.
+	void stop_all();
+
+	static void print_usage(const ModuleDescriptor &descriptor, Console &console);
+
+private:
+	struct Entry {
+		ModuleDescriptor descriptor;
+		std::unique_ptr<ModuleBase> instance;
+		uint64_t start_order{0};
+	};
+
+	int dispatch(Entry &entry, const CommandArgs &args, Console &console);
+
+	CommandRegistry &_commands;
+	std::vector<std::unique_ptr<Entry>> _entries;
+	uint64_t _start_counter{0};
+};
+
+}  // namespace rfa

@@ -1,0 +1,26 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+#include <functional>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace rfa
+{
+
+struct TokenizeResult {
+	bool ok{true};
+	std::vector<std::string> words{};
+	std::string error{};
+};
+
+/// Splits one command line into words. Whitespace separates words; "double quotes" group and
+/// expand variables; 'single quotes' group literally; a backslash escapes the next character;
+/// a word starting with '#' starts a comment. $NAME and ${NAME} expand through `lookup`; an
+/// unknown variable is an error, so a typo never turns into an empty argument.
+TokenizeResult tokenize(std::string_view line,
+			const std::function<std::optional<std::string>(std::string_view name)> &lookup);
+
+}  // namespace rfa
