@@ -42,11 +42,11 @@ test: deps
 	@cd $(SITL) && ctest --output-on-failure -j $(JOBS) --timeout 600
 	@$(MAKE) --no-print-directory test_asan test_tsan
 
-# Unit tests again under AddressSanitizer + UndefinedBehaviorSanitizer.
+# Every test again under AddressSanitizer + UndefinedBehaviorSanitizer.
 test_asan: deps
 	@mkdir -p build
 	$(call configure_and_build,build/rfa_sitl_asan,rfa/sitl/default,-DRFA_SANITIZER=address,)
-	@cd build/rfa_sitl_asan && ctest --output-on-failure -j $(JOBS) -L unit --timeout 600
+	@cd build/rfa_sitl_asan && ctest --output-on-failure -j $(JOBS) --timeout 600
 
 # Bus and scheduler stress tests under ThreadSanitizer.
 test_tsan: deps

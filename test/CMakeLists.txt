@@ -1,1 +1,5 @@
 # SPDX-License-Identifier: MIT
+add_subdirectory(platform)
+add_subdirectory(shell)
+add_subdirectory(tools)
+add_subdirectory(bench)

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "ParamStore.hpp"
 
+#include <cctype>
 #include <cerrno>
 #include <charconv>
 #include <cmath>
@@ -98,6 +99,10 @@ ParamResult ParamStore::parse(size_t index, std::string_view text, ParamValue &o
 
 		out = ParamValue::of_int(parsed);
 		return {};
+	}
+
+	if (std::isspace(static_cast<unsigned char>(value[0]))) {
+		return ParamResult::failure(std::string(p.name) + " is a float: '" + value + "' is not a finite number");
 	}
 
 	char *end = nullptr;

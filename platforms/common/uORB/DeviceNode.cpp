@@ -36,13 +36,14 @@ void DeviceNode::publish(const void *data)
 		const uint64_t slot = g & _queue_mask;
 		std::atomic<uint64_t> *words = &_words[slot * _words_per_message];
 
+		// Release stores keep the odd sequence ahead of every data word: a reader that sees any
+		// new word also sees the sequence move. (No standalone fences: ThreadSanitizer models these.)
 		_sequence[slot].store(2 * g + 1, std::memory_order_relaxed);
-		std::atomic_thread_fence(std::memory_order_release);
 
 		for (uint32_t w = 0; w < _words_per_message; w++) {
 			uint64_t value;
 			std::memcpy(&value, src + w * sizeof(uint64_t), sizeof(value));
-			words[w].store(value, std::memory_order_relaxed);
+			words[w].store(value, std::memory_order_release);
 		}
 
 		_sequence[slot].store(2 * g + 2, std::memory_order_release);
@@ -87,12 +88,11 @@ DeviceNode::ReadResult DeviceNode::read(uint64_t generation, void *dst) const
 			return ReadResult::not_published;
 		}
 
+		// Acquire loads keep the second sequence read after every data word.
 		for (uint32_t w = 0; w < _words_per_message; w++) {
-			const uint64_t value = words[w].load(std::memory_order_relaxed);
+			const uint64_t value = words[w].load(std::memory_order_acquire);
 			std::memcpy(out + w * sizeof(uint64_t), &value, sizeof(value));
 		}
-
-		std::atomic_thread_fence(std::memory_order_acquire);
 
 		if (_sequence[slot].load(std::memory_order_relaxed) == before) {
 			return ReadResult::ok;

@@ -18,7 +18,8 @@ class SubscriptionCallback;
 /// Message number g (0-based, in publish order) lives in slot g % queue. Each slot is a seqlock:
 /// its sequence is 2g+1 while message g is written and 2g+2 once complete. Readers never block
 /// writers and retry or report "overwritten" instead of returning a torn message. Data words are
-/// relaxed atomics, so the protocol is race-free in the C++ memory model (and under TSan).
+/// atomics (release stores, acquire loads), so the protocol is race-free in the C++ memory model
+/// and checkable by ThreadSanitizer.
 /// Writers of the same node serialise on a mutex that is never held across callbacks.
 class DeviceNode
 {

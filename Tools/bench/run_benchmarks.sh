@@ -1,0 +1,11 @@
+#!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
+# `make bench`: every benchmark of a build tree, one after the other.
+# Usage: Tools/bench/run_benchmarks.sh BUILD_DIR
+set -eu
+build=${1:?usage: run_benchmarks.sh BUILD_DIR}
+for bench in "$build"/bench/bench_*; do
+	[ -x "$bench" ] || continue
+	echo "== $(basename "$bench")"
+	"$bench" --benchmark_min_time=0.2
+done

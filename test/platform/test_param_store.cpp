@@ -1,0 +1,151 @@
+// SPDX-License-Identifier: MIT
+// ParamStore: type and range checks, defaults, reset, save/load; a rejected change changes nothing.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+
+#include <param/ParamStore.hpp>
+
+namespace
+{
+
+// Sorted by name, as the generator emits it.
+constexpr ParamInfo kTable[] = {
+	{"TST_COUNT", ParamType::int32, ParamValue::of_int(3), ParamValue::of_int(0), ParamValue::of_int(10), "", "Test", "count", false},
+	{"TST_GAIN", ParamType::float32, ParamValue::of_float(0.5f), ParamValue::of_float(0.f), ParamValue::of_float(2.f), "", "Test", "gain", false},
+	{"TST_MODE", ParamType::int32, ParamValue::of_int(0), ParamValue::of_int(-1), ParamValue::of_int(1), "", "Test", "mode", true},
+};
+
+class ParamStoreTest : public ::testing::Test
+{
+protected:
+	rfa::ParamStore store{kTable};
+	uint32_t notifications{0};
+	uint32_t changed{0};
+	std::filesystem::path dir = std::filesystem::temp_directory_path() / ("rfa_param_test_" + std::to_string(getpid()));
+
+	void SetUp() override
+	{
+		std::filesystem::create_directories(dir);
+		store.set_change_listener([this](uint32_t count) {
+			notifications++;
+			changed += count;
+		});
+	}
+
+	void TearDown() override { std::filesystem::remove_all(dir); }
+};
+
+TEST_F(ParamStoreTest, DefaultsAndLookup)
+{
+	EXPECT_EQ(store.find("TST_GAIN"), 1);
+	EXPECT_EQ(store.find("NOPE"), -1);
+	EXPECT_EQ(store.get_int(0), 3);
+	EXPECT_FLOAT_EQ(store.get_float(1), 0.5f);
+	EXPECT_EQ(store.custom_count(), 0u);
+}
+
+TEST_F(ParamStoreTest, SetValidValues)
+{
+	EXPECT_TRUE(store.set("TST_GAIN", "1.25").ok);
+	EXPECT_FLOAT_EQ(store.get_float(1), 1.25f);
+	EXPECT_TRUE(store.set("TST_GAIN", "2").ok) << "an integer is a valid float";
+	EXPECT_TRUE(store.set("TST_COUNT", "10").ok) << "max is inclusive";
+	EXPECT_EQ(store.get_int(0), 10);
+	EXPECT_EQ(notifications, 3u);
+	EXPECT_TRUE(store.set("TST_COUNT", "10").ok);
+	EXPECT_EQ(notifications, 3u) << "no change, no notification";
+}
+
+TEST_F(ParamStoreTest, RejectedValuesChangeNothing)
+{
+	const char *bad_gain[] = {"abc", "", "nan", "inf", "-inf", "1e40", "2.5", "-0.1", "1.0x", " 1"};
+
+	for (const char *text : bad_gain) {
+		const rfa::ParamResult result = store.set("TST_GAIN", text);
+		EXPECT_FALSE(result.ok) << text;
+		EXPECT_FALSE(result.message.empty());
+		EXPECT_FLOAT_EQ(store.get_float(1), 0.5f) << text;
+	}
+
+	const char *bad_count[] = {"1.5", "11", "-1", "3e0", "0x3", "99999999999", "three"};
+
+	for (const char *text : bad_count) {
+		EXPECT_FALSE(store.set("TST_COUNT", text).ok) << text;
+		EXPECT_EQ(store.get_int(0), 3) << text;
+	}
+
+	const rfa::ParamResult unknown = store.set("TST_NOPE", "1");
+	EXPECT_FALSE(unknown.ok);
+	EXPECT_NE(unknown.message.find("unknown parameter 'TST_NOPE'"), std::string::npos);
+	EXPECT_EQ(notifications, 0u);
+}
+
+TEST_F(ParamStoreTest, MessagesNameTheProblem)
+{
+	EXPECT_NE(store.set("TST_COUNT", "11").message.find("outside [0, 10]"), std::string::npos);
+	EXPECT_NE(store.set("TST_COUNT", "1.5").message.find("not an integer"), std::string::npos);
+	EXPECT_NE(store.set("TST_GAIN", "abc").message.find("not a finite number"), std::string::npos);
+}
+
+TEST_F(ParamStoreTest, SetDefaultMovesValuesStillAtTheirDefault)
+{
+	ASSERT_TRUE(store.set_default("TST_GAIN", "1.5").ok);
+	EXPECT_FLOAT_EQ(store.get_float(1), 1.5f) << "was at default: follows";
+	EXPECT_TRUE(store.is_default(1));
+
+	ASSERT_TRUE(store.set("TST_COUNT", "7").ok);
+	ASSERT_TRUE(store.set_default("TST_COUNT", "5").ok);
+	EXPECT_EQ(store.get_int(0), 7) << "a user value stays";
+	EXPECT_EQ(store.default_value(0).as_int(), 5);
+	EXPECT_FALSE(store.set_default("TST_COUNT", "50").ok);
+	EXPECT_EQ(store.default_value(0).as_int(), 5);
+}
+
+TEST_F(ParamStoreTest, ResetOneAndAll)
+{
+	store.set("TST_COUNT", "7");
+	store.set("TST_GAIN", "1");
+	ASSERT_TRUE(store.reset("TST_COUNT").ok);
+	EXPECT_EQ(store.get_int(0), 3);
+	EXPECT_FALSE(store.reset("TST_NOPE").ok);
+	ASSERT_TRUE(store.reset("").ok);
+	EXPECT_FLOAT_EQ(store.get_float(1), 0.5f);
+	EXPECT_EQ(store.custom_count(), 0u);
+}
+
+TEST_F(ParamStoreTest, SaveLoadRoundTripIsExact)
+{
+	store.set("TST_GAIN", "0.1");
+	store.set("TST_MODE", "-1");
+	const std::string file = (dir / "params.txt").string();
+	ASSERT_TRUE(store.save(file).ok);
+
+	rfa::ParamStore other{kTable};
+	ASSERT_TRUE(other.load(file).ok);
+	EXPECT_EQ(other.value(1).bits, store.value(1).bits) << "bit-exact float";
+	EXPECT_EQ(other.get_int(2), -1);
+	EXPECT_EQ(other.get_int(0), 3);
+	EXPECT_EQ(other.custom_count(), 2u);
+}
+
+TEST_F(ParamStoreTest, LoadWithABadLineChangesNothing)
+{
+	const std::string file = (dir / "bad.txt").string();
+	std::ofstream(file) << "# comment\nTST_GAIN 1.5\nTST_COUNT 12\n";
+	const rfa::ParamResult result = store.load(file);
+	EXPECT_FALSE(result.ok);
+	EXPECT_NE(result.message.find("bad.txt:3:"), std::string::npos) << result.message;
+	EXPECT_FLOAT_EQ(store.get_float(1), 0.5f) << "line 2 was valid but the file was rejected whole";
+
+	std::ofstream(file) << "TST_GAIN 1.5 extra\n";
+	EXPECT_FALSE(store.load(file).ok);
+	std::ofstream(file) << "TST_UNKNOWN 1\n";
+	EXPECT_FALSE(store.load(file).ok);
+	EXPECT_FALSE(store.load((dir / "missing.txt").string()).ok);
+	EXPECT_EQ(notifications, 0u);
+}
+
+}  // namespace

@@ -1,0 +1,147 @@
+#!/usr/bin/python3
+# SPDX-License-Identifier: MIT
+"""End to end: an `rfa -d` daemon in the background, driven by rfa-<command> clients."""
+import os
+import selectors
+import subprocess
+import sys
+import tempfile
+import unittest
+
+BIN = None
+INSTANCE = '5'
+HANG_LIMIT_S = 120  # only catches a hang; nothing waits for a fixed time
+
+
+def start_daemon(workdir, *extra):
+    """Starts the daemon and returns once it printed its ready line (or exited)."""
+    proc = subprocess.Popen([os.path.join(BIN, 'rfa'), '-d', '-i', INSTANCE, '-w', workdir, *extra],
+                            stdout=subprocess.PIPE, stderr=subprocess.STDOUT, bufsize=0)
+    selector = selectors.DefaultSelector()
+    selector.register(proc.stdout, selectors.EVENT_READ)
+    output = b''
+    while b'ready, commands on' not in output:
+        if not selector.select(timeout=HANG_LIMIT_S):
+            proc.kill()
+            raise AssertionError('daemon printed nothing for a long time:\n' + output.decode())
+        chunk = os.read(proc.stdout.fileno(), 65536)
+        if not chunk:
+            break
+        output += chunk
+    return proc, output.decode()
+
+
+def client(command, *args, instance=INSTANCE, binary=None):
+    exe = binary or os.path.join(BIN, f'rfa-{command}')
+    result = subprocess.run([exe, '--instance', instance, *args], capture_output=True, text=True,
+                            timeout=HANG_LIMIT_S)
+    return result.returncode, result.stdout + result.stderr
+
+
+class DaemonTest(unittest.TestCase):
+    def setUp(self):
+        self.tmp = tempfile.TemporaryDirectory()
+        self.workdir = os.path.join(self.tmp.name, 'work')
+        self.proc, self.boot_output = start_daemon(self.workdir)
+        self.assertIsNone(self.proc.poll(), self.boot_output)
+
+    def tearDown(self):
+        if self.proc.poll() is None:
+            client('shutdown')
+            self.proc.wait(timeout=HANG_LIMIT_S)
+        self.proc.stdout.close()
+        self.tmp.cleanup()
+
+    def test_uorb_status_lists_topics(self):
+        status, out = client('uorb', 'status')
+        self.assertEqual(status, 0, out)
+        self.assertIn('parameter_update', out)
+        self.assertIn('#LOST', out)
+
+    def test_param_show_has_airframe_values(self):
+        status, out = client('param', 'show', 'VEH_*')
+        self.assertEqual(status, 0, out)
+        rows = {line.split()[0]: line.split() for line in out.splitlines() if line.startswith('  VEH_')}
+        self.assertEqual(rows['VEH_MASS'][2], '1.15')
+        self.assertEqual(rows['VEH_KN'][2], '1.41e-08')
+        self.assertEqual(rows['VEH_RPM_MAX'][2], '25000')
+        self.assertEqual(rows['VEH_MOT_POLES'][2], '14')
+        self.assertIn('15/', out)
+
+    def test_bad_value_is_refused_and_changes_nothing(self):
+        status, out = client('param', 'set', 'VEH_MASS', 'abc')
+        self.assertNotEqual(status, 0)
+        self.assertIn('not a finite number', out)
+        for bad in (['VEH_MASS', '1e9'], ['VEH_MOT_POLES', '3.5'], ['NO_SUCH_PARAM', '1'], ['VEH_MASS']):
+            status, out = client('param', 'set', *bad)
+            self.assertNotEqual(status, 0, bad)
+        status, out = client('param', 'get', 'VEH_MASS')
+        self.assertEqual((status, out.strip()), (0, '1.15'))
+
+    def test_unknown_command(self):
+        link = os.path.join(self.tmp.name, 'rfa-nosuchcmd')
+        os.symlink(os.path.join(BIN, 'rfa'), link)
+        status, out = client('nosuchcmd', binary=link)
+        self.assertNotEqual(status, 0)
+        self.assertIn("unknown command 'nosuchcmd'", out)
+
+    def test_set_save_listener_and_restart(self):
+        status, out = client('param', 'set', 'VEH_MASS', '1.2')
+        self.assertEqual(status, 0, out)
+        self.assertIn('1.15 -> 1.2', out)
+        status, out = client('listener', 'parameter_update')
+        self.assertEqual(status, 0, out)
+        self.assertIn('custom_count: 1', out)
+        status, out = client('param', 'save')
+        self.assertEqual(status, 0, out)
+        with open(os.path.join(self.workdir, 'parameters.txt')) as f:
+            self.assertIn('VEH_MASS 1.2\n', f.read())
+        self.assertEqual(client('shutdown')[0], 0)
+        self.assertEqual(self.proc.wait(timeout=HANG_LIMIT_S), 0)
+        self.proc.stdout.close()
+        self.proc, self.boot_output = start_daemon(self.workdir)
+        self.assertEqual(client('param', 'get', 'VEH_MASS'), (0, '1.2\n'), 'saved values survive a restart')
+
+    def test_other_commands(self):
+        status, out = client('ver')
+        self.assertEqual(status, 0, out)
+        self.assertIn('board: rfa_sitl_default', out)
+        self.assertEqual(client('help')[0], 0)
+        self.assertNotEqual(client('listener', 'no_such_topic')[0], 0)
+        self.assertNotEqual(client('uorb', 'bogus')[0], 0)
+        status, out = client('uorb', 'top')
+        self.assertEqual(status, 0, out)
+
+    def test_second_daemon_on_the_same_instance_is_refused(self):
+        proc, out = start_daemon(os.path.join(self.tmp.name, 'other'))
+        self.assertEqual(proc.wait(timeout=HANG_LIMIT_S), 1)
+        proc.stdout.close()
+        self.assertIn('already serves instance 5', out)
+
+
+class WithoutDaemonTest(unittest.TestCase):
+    def test_client_without_daemon(self):
+        status, out = client('uorb', 'status', instance='6')
+        self.assertNotEqual(status, 0)
+        self.assertIn('no rfa daemon is running for instance 6', out)
+
+    def test_broken_startup_script_names_file_and_line(self):
+        with tempfile.TemporaryDirectory() as tmp:
+            script = os.path.join(tmp, 'broken.rfa')
+            with open(script, 'w') as f:
+                f.write('ver\nnosuchcommand\nver\n')
+            proc, out = start_daemon(os.path.join(tmp, 'work'), '-s', script)
+            self.assertEqual(proc.wait(timeout=HANG_LIMIT_S), 1)
+            proc.stdout.close()
+            self.assertIn(f"{script}:2: unknown command 'nosuchcommand'", out)
+
+    def test_bad_options(self):
+        result = subprocess.run([os.path.join(BIN, 'rfa'), '-i', 'x'], capture_output=True, text=True)
+        self.assertEqual(result.returncode, 2)
+        result = subprocess.run([os.path.join(BIN, 'rfa-uorb'), '--instance'], capture_output=True, text=True)
+        self.assertNotEqual(result.returncode, 0)
+
+
+if __name__ == '__main__':
+    BIN = os.path.abspath(sys.argv.pop(1))
+    unittest.main(verbosity=2)

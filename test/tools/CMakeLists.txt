@@ -1,0 +1,3 @@
+# SPDX-License-Identifier: MIT
+add_test(NAME test_generators COMMAND ${RFA_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_generators.py ${PROJECT_SOURCE_DIR})
+set_tests_properties(test_generators PROPERTIES LABELS unit TIMEOUT 120)
