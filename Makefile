@@ -29,7 +29,8 @@ define configure_and_build
 	@ninja -C $(1) $(4)
 endef
 
-$(BOARD_TARGETS): deps
+$(BOARD_TARGETS):
+	@Tools/setup/install_deps.sh $@
 	@mkdir -p build
 	$(call configure_and_build,build/$@,$(subst _,/,$@),,)
 

@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: MIT
-# Installs every Debian 12 package rfa needs. A fast no-op when all are present.
-# Usage: Tools/setup/install_deps.sh [--check]   (--check: exit 1 if something is missing, install nothing)
+# Installs the Debian 12 packages rfa needs: the host build always, plus a board's cross toolchain
+# when a board is named. A fast no-op when everything is present.
+# Usage: Tools/setup/install_deps.sh [--check] [BOARD...]   e.g. nvidia_orinnx_default
+#   --check: list what is missing and exit 1, install nothing.
 set -eu
 
 packages=(
@@ -12,6 +14,17 @@ packages=(
   python3 python3-yaml python3-numpy python3-matplotlib
 )
 
+check=0
+for arg in "$@"; do
+  case "$arg" in
+    --check) check=1 ;;
+    rfa_sitl_default) ;;
+    nvidia_orinnx_default) packages+=(g++-aarch64-linux-gnu rsync) ;;
+    holybro_kakuteh7_default) packages+=(gcc-arm-none-eabi libstdc++-arm-none-eabi-newlib dfu-util) ;;
+    *) echo "install_deps.sh: unknown argument '$arg'" >&2; exit 2 ;;
+  esac
+done
+
 missing=()
 for p in "${packages[@]}"; do
   status=$(dpkg-query -W -f='${Status}' "$p" 2>/dev/null || true)
@@ -19,7 +32,7 @@ for p in "${packages[@]}"; do
 done
 
 [ ${#missing[@]} -eq 0 ] && exit 0
-if [ "${1:-}" = "--check" ]; then
+if [ $check -eq 1 ]; then
   echo "missing packages: ${missing[*]}"
   exit 1
 fi

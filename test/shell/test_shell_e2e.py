@@ -135,6 +135,37 @@ class WithoutDaemonTest(unittest.TestCase):
             proc.stdout.close()
             self.assertIn(f"{script}:2: unknown command 'nosuchcommand'", out)
 
+    def test_prompt_on_a_terminal(self):
+        import pty
+        with tempfile.TemporaryDirectory() as tmp:
+            master, slave = pty.openpty()
+            proc = subprocess.Popen([os.path.join(BIN, 'rfa'), '-i', '7', '-w', tmp],
+                                    stdin=slave, stdout=slave, stderr=slave)
+            os.close(slave)
+            seen = b''
+
+            def read_until(marker):
+                nonlocal seen
+                selector = selectors.DefaultSelector()
+                selector.register(master, selectors.EVENT_READ)
+                while marker not in seen:
+                    if not selector.select(timeout=HANG_LIMIT_S):
+                        proc.kill()
+                        raise AssertionError('no prompt:\n' + seen.decode(errors='replace'))
+                    seen += os.read(master, 65536)
+                found = seen
+                seen = b''
+                return found.decode(errors='replace')
+
+            read_until(b'rfa> ')
+            os.write(master, b'param get VEH_RPM_MAX\n')
+            self.assertIn('25000', read_until(b'rfa> '))
+            os.write(master, b'bogus\n')
+            self.assertIn("unknown command 'bogus'", read_until(b'rfa> '))
+            os.write(master, b'shutdown\n')
+            self.assertEqual(proc.wait(timeout=HANG_LIMIT_S), 0)
+            os.close(master)
+
     def test_bad_options(self):
         result = subprocess.run([os.path.join(BIN, 'rfa'), '-i', 'x'], capture_output=True, text=True)
         self.assertEqual(result.returncode, 2)
