@@ -5,4 +5,5 @@ set(RFA_TOOLCHAIN aarch64-linux-gnu)
 set(RFA_LOCKSTEP OFF)            # real-time threads on the monotonic clock
 set(RFA_MODULES
 	vehicle_model
+	dshot_output
 )

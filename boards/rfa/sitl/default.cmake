@@ -5,4 +5,6 @@ set(RFA_TOOLCHAIN "")            # host compiler
 set(RFA_LOCKSTEP ON)             # the simulator owns time
 set(RFA_MODULES
 	vehicle_model
+	dshot_output
+	simulator
 )
