@@ -2,6 +2,7 @@
 rfa_add_msgs(FILES
 	ActuatorMotors.msg
 	EscStatus.msg
+	EscTelemetry.msg
 	LogMessage.msg
 	NmpcStatus.msg
 	OrbTest.msg
@@ -11,6 +12,7 @@ rfa_add_msgs(FILES
 	RotorFailureStatus.msg
 	SensorImu.msg
 	SensorLidarPoints.msg
+	SimulatorStatus.msg
 	Trajectory.msg
 	VehicleAngularAcceleration.msg
 	VehicleCommand.msg

@@ -8,6 +8,7 @@ float32 param3
 float32 param4
 float32 param7          # e.g. z [m]
 uint32 command          # one of VEHICLE_CMD_*
+uint32 sequence         # sender's running number, echoed by the ack
 uint16 source_component
 uint8 VEHICLE_CMD_COMPONENT_ARM_DISARM = 1
 uint8 VEHICLE_CMD_NAV_TAKEOFF = 2
@@ -15,5 +16,12 @@ uint8 VEHICLE_CMD_NAV_LAND = 3
 uint8 VEHICLE_CMD_NAV_HOLD = 4
 uint8 VEHICLE_CMD_NAV_GOTO = 5
 uint8 VEHICLE_CMD_NAV_LEMNISCATE = 6
-uint8 VEHICLE_CMD_INJECT_FAILURE = 7
+uint8 VEHICLE_CMD_INJECT_FAILURE = 7       # param1 unit, param2 type, param3 rotor, param4 value, param5 sim time (<0: now)
+uint8 FAILURE_UNIT_MOTOR = 1
+uint8 FAILURE_UNIT_PROPELLER = 2
+uint8 FAILURE_TYPE_OK = 0
+uint8 FAILURE_TYPE_OFF = 1
+uint8 FAILURE_TYPE_FREEWHEEL = 2
+uint8 FAILURE_TYPE_JAM = 3
+uint8 FAILURE_TYPE_PARTIAL = 4
 uint8 ORB_QUEUE_LENGTH = 8

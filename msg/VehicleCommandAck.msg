@@ -1,6 +1,7 @@
 # Result of a vehicle_command.
 uint64 timestamp        # time since boot [us]
 uint32 command          # the VEHICLE_CMD_* being answered
+uint32 command_sequence # sequence of that vehicle_command
 uint8 result            # one of RESULT_*
 uint8 RESULT_ACCEPTED = 0
 uint8 RESULT_DENIED = 1

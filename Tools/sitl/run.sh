@@ -8,5 +8,5 @@ src=$(cd "$(dirname "$0")/../.." && pwd)
 workdir="$build/rootfs/run"
 rm -rf "$workdir"
 mkdir -p "$workdir"
-"$build/bin/rfa" -d -i 0 -w "$workdir" -s "$src/Tools/sitl/boot_check.rfa"
+RFA_SIM_SPEED=0 "$build/bin/rfa" -d -i 0 -w "$workdir" -s "$src/Tools/sitl/boot_check.rfa"
 echo "working directory: $workdir"

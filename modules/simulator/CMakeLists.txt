@@ -1,15 +1,25 @@
 # SPDX-License-Identifier: MIT
-# SITL plant: vehicle physics, ESCs, sensors, worlds, failures; owner of lockstep time.
+# SITL plant: vehicle physics, ESCs, sensors, failures; owner of lockstep time. SITL board only.
 rfa_add_params(simulator_params.yaml)
 
+# The plant as a plain library: no bus, no threads (tests and rfa_plant_replay use it directly).
 add_library(sim_plant STATIC
+	plant/FailureInjection.cpp
 	plant/Motor.cpp
 	plant/QuadrotorPlant.cpp
+	plant/SensorModels.cpp
+	plant/Simulation.cpp
 	plant/Wind.cpp
 )
 target_include_directories(sim_plant PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(sim_plant PUBLIC vehicle_model)
+target_link_libraries(sim_plant PUBLIC vehicle_model dshot)
+
+rfa_add_module(NAME simulator COMMAND sim REGISTER rfa_register_simulator
+	SRCS SimulatorModule.cpp failure_command.cpp simulator_main.cpp simulator_params.cpp
+	DEPENDS sim_plant)
+set_property(GLOBAL APPEND PROPERTY RFA_SHELL_COMMANDS failure)
 
 if(BUILD_TESTING AND NOT CMAKE_CROSSCOMPILING)
-	rfa_add_test(NAME test_plant SRCS test/test_plant.cpp LIBS sim_plant)
+	rfa_add_test(NAME test_plant SRCS test/test_plant.cpp test/test_simulation.cpp test/test_failure_injection.cpp
+		LIBS sim_plant)
 endif()

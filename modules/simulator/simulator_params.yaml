@@ -1,4 +1,5 @@
 # SPDX-License-Identifier: MIT
+# The SITL plant: integration, sensor noise, delays, wind, failure injection.
 group: Simulator
 parameters:
   SIM_SEED:
@@ -8,3 +9,194 @@ parameters:
     max: 2147483647
     unit: ''
     description: Seed of every random process of the plant (noise, gusts, LiDAR pattern).
+    reboot_required: true
+  SIM_DT_US:
+    type: int32
+    default: 1000
+    min: 250
+    max: 4000
+    unit: us
+    description: Physics step; RK4 at 1 kHz by default. IMU, ESC and odometry rates are multiples of it.
+    reboot_required: true
+  SIM_NOISE:
+    type: int32
+    default: 1
+    min: 0
+    max: 1
+    unit: ''
+    description: Sensor noise on (1) or off (0) for IMU and odometry.
+  SIM_GYRO_FX:
+    type: int32
+    default: 1
+    min: 0
+    max: 1
+    unit: ''
+    description: Rotor gyroscopic and reaction torques on the body (effects the controller does not model).
+  SIM_IMU_ACC_STD:
+    type: float
+    default: 0.02
+    min: 0.0
+    max: 5.0
+    unit: m/s^2
+    description: Accelerometer white noise per sample.
+  SIM_IMU_GYR_STD:
+    type: float
+    default: 0.002
+    min: 0.0
+    max: 1.0
+    unit: rad/s
+    description: Gyroscope white noise per sample.
+  SIM_ACC_BIAS_RW:
+    type: float
+    default: 0.001
+    min: 0.0
+    max: 1.0
+    unit: m/s^2/sqrt(s)
+    description: Accelerometer bias random walk.
+  SIM_GYR_BIAS_RW:
+    type: float
+    default: 0.0001
+    min: 0.0
+    max: 0.1
+    unit: rad/s/sqrt(s)
+    description: Gyroscope bias random walk.
+  SIM_IMU_LEVER_X:
+    type: float
+    default: 0.01
+    min: -0.5
+    max: 0.5
+    unit: m
+    description: IMU position in the body frame, x (the lever arm shows the spin as centripetal acceleration).
+  SIM_IMU_LEVER_Y:
+    type: float
+    default: 0.0
+    min: -0.5
+    max: 0.5
+    unit: m
+    description: IMU position in the body frame, y.
+  SIM_IMU_LEVER_Z:
+    type: float
+    default: 0.02
+    min: -0.5
+    max: 0.5
+    unit: m
+    description: IMU position in the body frame, z.
+  SIM_VIB_GAIN:
+    type: float
+    default: 3.4e-6
+    min: 0.0
+    max: 1.0e-3
+    unit: m/s^2/(rad/s)^2
+    description: IMU vibration of a damaged propeller per unit of thrust loss and squared rotor speed.
+  SIM_ESC_DELAY_US:
+    type: int32
+    default: 1000
+    min: 0
+    max: 20000
+    unit: us
+    description: Delay from the rotor speed to its telemetry frame at the flight controller.
+  SIM_ODOM_EN:
+    type: int32
+    default: 1
+    min: 0
+    max: 1
+    unit: ''
+    description: Publish vehicle_odometry from noisy, delayed ground truth (stand-in for the LiDAR odometry).
+  SIM_ODOM_P_STD:
+    type: float
+    default: 0.003
+    min: 0.0
+    max: 1.0
+    unit: m
+    description: Ground-truth odometry position noise.
+  SIM_ODOM_V_STD:
+    type: float
+    default: 0.01
+    min: 0.0
+    max: 1.0
+    unit: m/s
+    description: Ground-truth odometry velocity noise.
+  SIM_ODOM_A_STD:
+    type: float
+    default: 0.003
+    min: 0.0
+    max: 0.5
+    unit: rad
+    description: Ground-truth odometry attitude noise.
+  SIM_ODOM_W_STD:
+    type: float
+    default: 0.005
+    min: 0.0
+    max: 1.0
+    unit: rad/s
+    description: Ground-truth odometry body-rate noise.
+  SIM_ODOM_LAT_US:
+    type: int32
+    default: 4000
+    min: 0
+    max: 200000
+    unit: us
+    description: Ground-truth odometry latency.
+  SIM_WIND_X:
+    type: float
+    default: 0.0
+    min: -20.0
+    max: 20.0
+    unit: m/s
+    description: Mean wind, world x.
+  SIM_WIND_Y:
+    type: float
+    default: 0.0
+    min: -20.0
+    max: 20.0
+    unit: m/s
+    description: Mean wind, world y.
+  SIM_WIND_Z:
+    type: float
+    default: 0.0
+    min: -5.0
+    max: 5.0
+    unit: m/s
+    description: Mean wind, world z.
+  SIM_GUST_STD:
+    type: float
+    default: 0.0
+    min: 0.0
+    max: 10.0
+    unit: m/s
+    description: Gust standard deviation per axis (0 off).
+  SIM_GUST_TAU:
+    type: float
+    default: 2.0
+    min: 0.1
+    max: 60.0
+    unit: s
+    description: Gust correlation time.
+  SIM_ROTOR_INER:
+    type: float
+    default: 2.0e-5
+    min: 1.0e-7
+    max: 1.0e-3
+    unit: kg m^2
+    description: Rotor inertia of propeller and bell, for the gyroscopic torque and the freewheel coast-down.
+  SIM_BRAKE_TAU:
+    type: float
+    default: 0.006
+    min: 0.001
+    max: 0.2
+    unit: s
+    description: Time constant of the ESC's active braking after a motor stop.
+  SIM_JAM_TAU:
+    type: float
+    default: 0.001
+    min: 0.0002
+    max: 0.05
+    unit: s
+    description: Time constant of a jammed rotor stopping.
+  SYS_FAILURE_EN:
+    type: int32
+    default: 0
+    min: 0
+    max: 1
+    unit: ''
+    description: "Allow the failure command to inject failures into the simulator (SITL only)."

@@ -48,6 +48,7 @@ add_library(rfa_system_shell STATIC
 	shell/Shell.cpp
 	shell/commands/listener_command.cpp
 	shell/commands/param_command.cpp
+	shell/commands/sleep_command.cpp
 	shell/commands/system_commands.cpp
 	shell/commands/uorb_command.cpp
 )

@@ -43,7 +43,7 @@ target_link_libraries(rfa PRIVATE rfa_posix)
 set_target_properties(rfa PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 
 get_property(module_commands GLOBAL PROPERTY RFA_SHELL_COMMANDS)
-set(RFA_COMMANDS help listener param shutdown uorb ver ${module_commands})
+set(RFA_COMMANDS help listener param shutdown sleep uorb ver ${module_commands})
 foreach(command IN LISTS RFA_COMMANDS)
 	add_custom_command(TARGET rfa POST_BUILD
 		COMMAND ${CMAKE_COMMAND} -E create_symlink rfa ${PROJECT_BINARY_DIR}/bin/rfa-${command})

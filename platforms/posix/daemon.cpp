@@ -182,6 +182,16 @@ int daemon_main(int argc, char *argv[])
 	interpreter.set_variable("INSTANCE", std::to_string(options.instance));
 	interpreter.set_variable("WORKDIR", std::filesystem::current_path().string());
 
+	// RFA_<NAME>=value in the environment becomes script variable NAME (e.g. RFA_SIM_SPEED=0).
+	for (char **entry = environ; *entry != nullptr; entry++) {
+		const std::string text = *entry;
+		const size_t equals = text.find('=');
+
+		if (text.rfind("RFA_", 0) == 0 && equals != std::string::npos && equals > 4) {
+			interpreter.set_variable(text.substr(4, equals - 4), text.substr(equals + 1));
+		}
+	}
+
 	CommandServer server(shell);
 	std::string server_error;
 

@@ -15,8 +15,9 @@ HANG_LIMIT_S = 120  # only catches a hang; nothing waits for a fixed time
 
 def start_daemon(workdir, *extra):
     """Starts the daemon and returns once it printed its ready line (or exited)."""
+    env = dict(os.environ, RFA_SIM_SPEED='0')
     proc = subprocess.Popen([os.path.join(BIN, 'rfa'), '-d', '-i', INSTANCE, '-w', workdir, *extra],
-                            stdout=subprocess.PIPE, stderr=subprocess.STDOUT, bufsize=0)
+                            stdout=subprocess.PIPE, stderr=subprocess.STDOUT, bufsize=0, env=env)
     selector = selectors.DefaultSelector()
     selector.register(proc.stdout, selectors.EVENT_READ)
     output = b''
@@ -111,6 +112,35 @@ class DaemonTest(unittest.TestCase):
         self.assertNotEqual(client('uorb', 'bogus')[0], 0)
         status, out = client('uorb', 'top')
         self.assertEqual(status, 0, out)
+
+    def test_failure_injection(self):
+        status, out = client('failure', 'motor', 'off', '-i', '0')
+        self.assertNotEqual(status, 0)
+        self.assertIn('failure injection is disabled', out)
+        self.assertEqual(client('param', 'set', 'SYS_FAILURE_EN', '1')[0], 0)
+        for bad in (['motor', 'explode', '-i', '0'], ['motor', 'off', '-i', '7'], ['gps', 'off', '-i', '0'],
+                    ['propeller', 'partial', '-i', '1', '-p', '2'], ['motor', 'jam', '-i', '1']):
+            status, out = client('failure', *bad)
+            self.assertNotEqual(status, 0, bad)
+            self.assertIn('ERROR', out, bad)
+        self.assertIn('failures injected: 0', client('sim', 'status')[1], 'nothing injected so far')
+
+        status, out = client('failure', 'propeller', 'off', '-i', '2')
+        self.assertEqual(status, 0, out)
+        status, out = client('failure', 'motor', 'jam', '-i', '1', '-d', '0.3', '-t', '3600')
+        self.assertEqual(status, 0, out)
+        self.assertEqual(client('sleep', '0.2')[0], 0)
+        status, out = client('sim', 'status')
+        self.assertIn('failures injected: 1', out, 'the scheduled jam is still pending')
+        self.assertRegex(out, r'\n +2 .* lost')
+
+    def test_sleep_waits_in_sim_time(self):
+        status, out = client('sleep', '1.5')
+        self.assertEqual(status, 0, out)
+        status, out = client('sim', 'status')
+        sim_time = float(out.split('sim time ')[1].split(' s')[0])
+        self.assertGreaterEqual(sim_time, 1.5)
+        self.assertNotEqual(client('sleep', 'x')[0], 0)
 
     def test_second_daemon_on_the_same_instance_is_refused(self):
         proc, out = start_daemon(os.path.join(self.tmp.name, 'other'))

@@ -6,4 +6,5 @@ set(RFA_LOCKSTEP OFF)            # real-time threads on the monotonic clock
 set(RFA_MODULES
 	vehicle_model
 	dshot_output
+	sensors
 )

@@ -6,5 +6,6 @@ set(RFA_LOCKSTEP ON)             # the simulator owns time
 set(RFA_MODULES
 	vehicle_model
 	dshot_output
+	sensors
 	simulator
 )

@@ -28,6 +28,9 @@ public:
 
 	bool running(std::string_view command) const;
 
+	/// For modules that bring plain commands too (e.g. `failure` with the simulator).
+	CommandRegistry &commands() { return _commands; }
+
 	/// The running instance of `command`, or nullptr.
 	ModuleBase *instance(std::string_view command) const;
 

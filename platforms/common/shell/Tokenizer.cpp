@@ -52,14 +52,24 @@ TokenizeResult tokenize(std::string_view line,
 			}
 		}
 
-		const std::string_view name = line.substr(start, end - start);
+		std::string_view name = line.substr(start, end - start);
+		std::optional<std::string_view> fallback;  // ${NAME:-fallback}
+
+		if (braced && name.find(":-") != std::string_view::npos) {
+			fallback = name.substr(name.find(":-") + 2);
+			name = name.substr(0, name.find(":-"));
+		}
 
 		if (name.empty()) {
 			result.error = "'$' without a variable name";
 			return false;
 		}
 
-		const std::optional<std::string> value = lookup(name);
+		std::optional<std::string> value = lookup(name);
+
+		if (!value && fallback) {
+			value = std::string(*fallback);
+		}
 
 		if (!value) {
 			result.error = "undefined variable '" + std::string(name) + "'";

@@ -18,8 +18,9 @@ struct TokenizeResult {
 
 /// Splits one command line into words. Whitespace separates words; "double quotes" group and
 /// expand variables; 'single quotes' group literally; a backslash escapes the next character;
-/// a word starting with '#' starts a comment. $NAME and ${NAME} expand through `lookup`; an
-/// unknown variable is an error, so a typo never turns into an empty argument.
+/// a word starting with '#' starts a comment. $NAME and ${NAME} expand through `lookup`, and
+/// ${NAME:-fallback} to the fallback when NAME is unset; any other unknown variable is an error,
+/// so a typo never turns into an empty argument.
 TokenizeResult tokenize(std::string_view line,
 			const std::function<std::optional<std::string>(std::string_view name)> &lookup);
 

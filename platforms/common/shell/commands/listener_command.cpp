@@ -1,14 +1,12 @@
 // SPDX-License-Identifier: MIT
 // `listener TOPIC [-i INSTANCE] [-n COUNT]`: prints the latest message, then waits for COUNT-1 more.
 #include <chrono>
-#include <condition_variable>
 #include <cstdlib>
-#include <mutex>
 #include <vector>
 
 #include <shell/Shell.hpp>
 #include <time/hrt.hpp>
-#include <uORB/SubscriptionCallback.hpp>
+#include <uORB/SubscriptionBlocking.hpp>
 #include <uORB/topics/all_topics.hpp>
 
 namespace rfa
@@ -16,34 +14,6 @@ namespace rfa
 
 namespace
 {
-
-/// Wakes the listener when a message arrives. The timeout is the operator's patience, not a
-/// control-path time, so it is measured on the host clock (in lockstep nothing may advance time).
-class WakeOnPublish final : public uORB::SubscriptionCallback
-{
-public:
-	using SubscriptionCallback::SubscriptionCallback;
-
-	void call() override
-	{
-		std::lock_guard<std::mutex> lock(_mutex);
-		_pending = true;
-		_condition.notify_one();
-	}
-
-	bool wait(std::chrono::milliseconds timeout)
-	{
-		std::unique_lock<std::mutex> lock(_mutex);
-		const bool woken = _condition.wait_for(lock, timeout, [this] { return _pending; });
-		_pending = false;
-		return woken;
-	}
-
-private:
-	std::mutex _mutex;
-	std::condition_variable _condition;
-	bool _pending{false};
-};
 
 bool parse_count(const std::string &text, long min, long max, long &out)
 {
@@ -102,7 +72,7 @@ int listener(const CommandArgs &args, Console &console)
 		return usage(console, kCommandUsage);
 	}
 
-	WakeOnPublish subscription(meta, static_cast<uint8_t>(instance));
+	uORB::SubscriptionBlocking subscription(meta, static_cast<uint8_t>(instance));
 	std::vector<uint64_t> buffer(meta->o_size / sizeof(uint64_t));
 
 	if (!subscription.advertised() || !subscription.copy_raw(buffer.data())) {

@@ -9,6 +9,7 @@ namespace rfa
 void register_uorb_command(Shell &shell);
 void register_listener_command(Shell &shell);
 void register_param_command(Shell &shell);
+void register_sleep_command(Shell &shell);
 
 namespace
 {
@@ -32,6 +33,7 @@ void register_system_commands(Shell &shell)
 	register_uorb_command(shell);
 	register_listener_command(shell);
 	register_param_command(shell);
+	register_sleep_command(shell);
 	shell.commands().add("ver", "print version information", ver);
 
 	shell.commands().add("shutdown", "stop all modules and exit the daemon", [&shell](const CommandArgs &, Console & console) {

@@ -1,0 +1,111 @@
+// SPDX-License-Identifier: MIT
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+
+#include <dshot/DShot.hpp>
+#include <processing/EscTelemetryDecoder.hpp>
+#include <processing/ImuProcessor.hpp>
+#include <processing/LowPassFilter2p.hpp>
+
+namespace
+{
+
+using rfa::sensors::EscTelemetryDecoder;
+using rfa::sensors::ImuOutput;
+using rfa::sensors::ImuProcessor;
+using rfa::sensors::ImuReject;
+using rfa::sensors::LowPassFilter2p;
+
+double gain_at(double frequency_hz, double sample_hz, double cutoff_hz)
+{
+	LowPassFilter2p filter;
+	filter.configure(sample_hz, cutoff_hz);
+	filter.reset(Eigen::Vector3d::Zero());
+	double peak = 0.0;
+
+	for (int k = 0; k < 20000; k++) {
+		const double y = filter.apply(Eigen::Vector3d::Constant(std::sin(2 * M_PI * frequency_hz * k / sample_hz))).x();
+
+		if (k > 10000) {
+			peak = std::max(peak, std::abs(y));
+		}
+	}
+
+	return peak;
+}
+
+TEST(LowPassFilter2p, ButterworthResponse)
+{
+	EXPECT_NEAR(gain_at(0.5, 1000, 50), 1.0, 0.01) << "pass band";
+	EXPECT_NEAR(gain_at(50, 1000, 50), std::sqrt(0.5), 0.02) << "-3 dB at the cutoff";
+	EXPECT_LT(gain_at(400, 1000, 50), 0.02) << "stop band";
+	EXPECT_FALSE(LowPassFilter2p::valid(333, 200)) << "above Nyquist";
+}
+
+TEST(ImuProcessor, RefusedSamplesAreCountedAndNeverPropagated)
+{
+	ImuProcessor imu;
+	ImuOutput out{};
+	const Eigen::Vector3d g(0, 0, 9.81);
+	ASSERT_EQ(imu.update(3000, g, Eigen::Vector3d::Zero(), out), ImuReject::none);
+	const double nan = std::numeric_limits<double>::quiet_NaN();
+
+	ImuOutput untouched = out;
+	EXPECT_EQ(imu.update(6000, Eigen::Vector3d(nan, 0, 9.81), Eigen::Vector3d::Zero(), out), ImuReject::not_finite);
+	EXPECT_EQ(imu.update(6000, g, Eigen::Vector3d(0, std::numeric_limits<double>::infinity(), 0), out), ImuReject::not_finite);
+	EXPECT_EQ(imu.update(6000, Eigen::Vector3d(0, 0, 500), Eigen::Vector3d::Zero(), out), ImuReject::out_of_range);
+	EXPECT_EQ(imu.update(6000, g, Eigen::Vector3d(40, 0, 0), out), ImuReject::out_of_range);
+	EXPECT_EQ(imu.update(3000, g, Eigen::Vector3d::Zero(), out), ImuReject::not_newer);
+	EXPECT_EQ(out.accel_m_s2, untouched.accel_m_s2) << "output untouched";
+	EXPECT_EQ(imu.rejected_count(), 5u);
+
+	ASSERT_EQ(imu.update(6000, g, Eigen::Vector3d::Zero(), out), ImuReject::none);
+	EXPECT_NEAR(out.accel_m_s2.z(), 9.81, 1e-9) << "the filter state was not disturbed";
+	EXPECT_TRUE(out.angular_acceleration_rad_s2.allFinite());
+}
+
+TEST(ImuProcessor, AngularAccelerationOfAGyroRamp)
+{
+	ImuProcessor imu;
+	ImuOutput out{};
+	const double slope = 20.0;  // rad/s^2
+
+	for (int k = 0; k < 1000; k++) {
+		const double t = k * 0.003;
+		imu.update(3000 + k * 3000, Eigen::Vector3d(0, 0, 9.81), Eigen::Vector3d(0, 0, slope * t), out);
+	}
+
+	EXPECT_NEAR(out.angular_acceleration_rad_s2.z(), slope, 0.01 * slope);
+	EXPECT_NEAR(out.angular_acceleration_rad_s2.x(), 0.0, 1e-9);
+}
+
+TEST(EscTelemetryDecoder, FourRotorsStoppedValueAndCorruptFrames)
+{
+	EscTelemetryDecoder decoder(14, 20000);
+	const double speeds[4] = {14000, 9000, 0, 21000};
+
+	for (int i = 0; i < 4; i++) {
+		decoder.update(i, dshot::encode_rpm(speeds[i], 7), 1000);
+	}
+
+	for (int i = 0; i < 4; i++) {
+		EXPECT_NEAR(decoder.rpm(i), speeds[i], 0.004 * speeds[i] + 1e-9) << i;
+	}
+
+	EXPECT_EQ(decoder.rpm(2), 0.0) << "stopped reads 0 rpm";
+	EXPECT_EQ(decoder.online_mask(1000), 0x0F);
+
+	decoder.update(0, dshot::encode_rpm(3000, 7) ^ 0x0001, 2000);  // CRC broken
+	EXPECT_EQ(decoder.error_count(0), 1u);
+	EXPECT_NEAR(decoder.rpm(0), 14000, 60) << "a corrupt word changes nothing";
+	EXPECT_EQ(decoder.last_sample_us(0), 1000u);
+
+	EXPECT_EQ(decoder.online_mask(21000), 0x0F);
+	EXPECT_EQ(decoder.online_mask(21001), 0x00) << "timed out";
+	decoder.update(3, dshot::encode_rpm(21000, 7), 21000);
+	EXPECT_EQ(decoder.online_mask(21001), 0x08);
+}
+
+}  // namespace

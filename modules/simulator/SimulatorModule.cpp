@@ -1,0 +1,329 @@
+// SPDX-License-Identifier: MIT
+#include "SimulatorModule.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <cstdlib>
+
+#include <param/param.hpp>
+#include <time/hrt.hpp>
+#include <work_queue/Scheduler.hpp>
+
+#include "simulator_params.hpp"
+
+namespace rfa::sim
+{
+
+namespace
+{
+
+constexpr uint64_t kStatusInterval_us = 100000;      // 10 Hz
+constexpr uint64_t kActuatorTimeout_us = 100000;     // ESCs stop without fresh commands
+
+void to_odometry(const RigidBodyState &state, uint64_t now_us, uint64_t sample_us, vehicle_odometry_s &out)
+{
+	out = {};
+	out.timestamp = now_us;
+	out.timestamp_sample = sample_us;
+
+	for (int i = 0; i < 3; i++) {
+		out.position_m[i] = static_cast<float>(state.position_m[i]);
+		out.velocity_m_s[i] = static_cast<float>(state.velocity_m_s[i]);
+		out.angular_velocity_rad_s[i] = static_cast<float>(state.angular_velocity_rad_s[i]);
+	}
+
+	out.q[0] = static_cast<float>(state.attitude.w());
+	out.q[1] = static_cast<float>(state.attitude.x());
+	out.q[2] = static_cast<float>(state.attitude.y());
+	out.q[3] = static_cast<float>(state.attitude.z());
+	out.valid = true;
+}
+
+FailureRequest request_from_command(const vehicle_command_s &command)
+{
+	FailureRequest request;
+	request.unit = static_cast<FailureRequest::Unit>(std::lround(command.param1));
+	request.type = static_cast<FailureRequest::Type>(std::lround(command.param2));
+	request.rotor = static_cast<int>(std::lround(command.param3));
+	request.duration_s = command.param4;
+	request.thrust_loss = command.param4;
+	request.at_time_s = command.param5;
+	return request;
+}
+
+}  // namespace
+
+SimulatorModule::SimulatorModule() = default;
+
+SimulatorModule::~SimulatorModule()
+{
+	stop();
+}
+
+int SimulatorModule::start(const CommandArgs &args, Console &console)
+{
+	for (size_t i = 0; i < args.size(); i++) {
+		if (args[i] == "--speed" && i + 1 < args.size()) {
+			char *end = nullptr;
+			_speed = std::strtod(args[++i].c_str(), &end);
+
+			if (*end != '\0' || !(_speed >= 0.0) || _speed > 1000.0) {
+				console.error("[sim] --speed needs a factor of real time in [0, 1000] (0: as fast as possible)");
+				return kCommandUsage;
+			}
+
+		} else {
+			console.error("[sim] unknown option '%s'", args[i].c_str());
+			return kCommandUsage;
+		}
+	}
+
+	if (!hrt::lockstep_enabled()) {
+		console.error("[sim] the simulator owns time: start the daemon in lockstep mode (not --realtime)");
+		return kCommandFailed;
+	}
+
+	SimulatorConfig config = simulator_config_from_params();
+	std::string reason;
+
+	if (!config.plant.vehicle.valid(&reason)) {
+		console.error("[sim] vehicle parameters: %s", reason.c_str());
+		return kCommandFailed;
+	}
+
+	_simulation = std::make_unique<Simulation>(config);
+	_simulation->reset(RigidBodyState{}, true);
+
+	for (auto *pub : {&_groundtruth_pub, &_odometry_pub}) {
+		pub->advertise();
+	}
+
+	_imu_pub.advertise();
+	_esc_pub.advertise();
+	_status_pub.advertise();
+	_ack_pub.advertise();
+	_command_sub.subscribe();
+
+	_running.store(true);
+	_thread = std::thread([this] { run(); });
+	console.print("sim: started, dt %u us, seed %llu, speed %s\n", config.dt_us,
+		      static_cast<unsigned long long>(config.seed), _speed > 0 ? std::to_string(_speed).c_str() : "max");
+	return kCommandOk;
+}
+
+void SimulatorModule::stop()
+{
+	_running.store(false);
+
+	if (_thread.joinable()) {
+		_thread.join();
+	}
+}
+
+int SimulatorModule::status(Console &console)
+{
+	simulator_status_s s{};
+
+	if (!_status_sub.copy(s)) {
+		console.print("sim: running, no status yet\n");
+		return kCommandOk;
+	}
+
+	const char *contact[] = {"airborne", "on ground", "CRASHED"};
+	const char *crash[] = {"", " (ground impact too fast)", " (tilted over 70 deg at contact)", " (obstacle contact)"};
+	const char *motor[] = {"ok", "stopped", "freewheeling", "jammed"};
+	console.print("sim time %.3f s, real-time factor %.1f, %s%s\n", s.sim_time_s, static_cast<double>(s.realtime_factor),
+		      contact[s.contact < 3 ? s.contact : 0], crash[s.crash_reason < 4 ? s.crash_reason : 0]);
+	console.print("position [%.3f %.3f %.3f] m, velocity [%.3f %.3f %.3f] m/s, yaw rate %.2f rad/s\n",
+		      static_cast<double>(s.position_m[0]), static_cast<double>(s.position_m[1]), static_cast<double>(s.position_m[2]),
+		      static_cast<double>(s.velocity_m_s[0]), static_cast<double>(s.velocity_m_s[1]),
+		      static_cast<double>(s.velocity_m_s[2]), static_cast<double>(s.yaw_rate_rad_s));
+	console.print("rotor  rpm      motor         propeller\n");
+
+	for (int i = 0; i < 4; i++) {
+		char propeller[32];
+
+		if (s.thrust_loss[i] >= 1.f) {
+			std::snprintf(propeller, sizeof(propeller), "lost");
+
+		} else if (s.thrust_loss[i] > 0.f) {
+			std::snprintf(propeller, sizeof(propeller), "damaged (-%.0f %%)", static_cast<double>(s.thrust_loss[i]) * 100.0);
+
+		} else {
+			std::snprintf(propeller, sizeof(propeller), "ok");
+		}
+
+		console.print("%5d  %7.0f  %-12s  %s\n", i, static_cast<double>(s.rotor_rpm[i]),
+			      motor[s.motor_failure[i] < 4 ? s.motor_failure[i] : 0], propeller);
+	}
+
+	console.print("failures injected: %u\n", s.failures_injected);
+	return kCommandOk;
+}
+
+void SimulatorModule::run()
+{
+	Scheduler &scheduler = Scheduler::global();
+	const auto wall_start = std::chrono::steady_clock::now();
+	const uint64_t sim_start_us = _simulation->time_us();
+	hrt::lockstep_advance_to(_simulation->time_us());
+
+	while (_running.load(std::memory_order_acquire)) {
+		handle_commands();
+		publish_sensors(_simulation->sensors());
+		publish_status(false);
+		scheduler.run_pending();
+
+		_simulation->step(rotor_setpoints());
+		scheduler.advance_to(_simulation->time_us());
+
+		// Pacing and the real-time factor are the one place that looks at the host clock.
+		const double sim_elapsed_s = (_simulation->time_us() - sim_start_us) * 1e-6;
+		const auto wall_elapsed = std::chrono::steady_clock::now() - wall_start;
+		const double wall_elapsed_s = std::chrono::duration<double>(wall_elapsed).count();
+		_realtime_factor = wall_elapsed_s > 0 ? sim_elapsed_s / wall_elapsed_s : 0.0;
+
+		if (_speed > 0.0) {
+			std::this_thread::sleep_until(wall_start + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+							      std::chrono::duration<double>(sim_elapsed_s / _speed)));
+		}
+	}
+}
+
+void SimulatorModule::handle_commands()
+{
+	vehicle_command_s command{};
+
+	while (_command_sub.update(command)) {
+		if (command.command != vehicle_command_s::VEHICLE_CMD_INJECT_FAILURE) {
+			continue;
+		}
+
+		vehicle_command_ack_s ack{};
+		ack.timestamp = _simulation->time_us();
+		ack.command = command.command;
+		ack.command_sequence = command.sequence;
+		const FailureRequest request = request_from_command(command);
+
+		// Read at every command: enabling or disabling injection takes effect at once.
+		if (param_get<params::ParamId::SYS_FAILURE_EN>() == 0) {
+			ack.result = vehicle_command_ack_s::RESULT_DENIED;
+
+		} else if (!request.check().empty()) {
+			ack.result = vehicle_command_ack_s::RESULT_FAILED;
+
+		} else {
+			_simulation->schedule_failure(request);
+			ack.result = vehicle_command_ack_s::RESULT_ACCEPTED;
+		}
+
+		_ack_pub.publish(ack);
+	}
+}
+
+void SimulatorModule::publish_sensors(const SensorOutputs &out)
+{
+	if (out.imu_due) {
+		sensor_imu_s imu{};
+		imu.timestamp = out.time_us;
+		imu.timestamp_sample = out.time_us;
+		imu.device_id = 1;
+
+		for (int i = 0; i < 3; i++) {
+			imu.accel_m_s2[i] = static_cast<float>(out.imu.accel_m_s2[i]);
+			imu.gyro_rad_s[i] = static_cast<float>(out.imu.gyro_rad_s[i]);
+		}
+
+		imu.temperature_degc = 35.f;
+		_imu_pub.publish(imu);
+	}
+
+	if (out.esc_due) {
+		esc_telemetry_s esc{};
+		esc.timestamp = out.time_us;
+
+		for (int i = 0; i < 4; i++) {
+			esc.timestamp_sample[i] = out.esc_measured_us;
+			esc.telemetry_word[i] = out.esc_words[i];
+		}
+
+		esc.received_mask = 0x0F;
+		_esc_pub.publish(esc);
+	}
+
+	if (out.groundtruth_due) {
+		vehicle_odometry_s odometry{};
+		to_odometry(out.groundtruth, out.time_us, out.time_us, odometry);
+		_groundtruth_pub.publish(odometry);
+	}
+
+	if (out.odometry_due) {
+		vehicle_odometry_s odometry{};
+		to_odometry(out.odometry, out.time_us, out.odometry_measured_us, odometry);
+		const OdometryNoiseParams &noise = _simulation->config().odometry;
+
+		for (int i = 0; i < 3; i++) {
+			odometry.position_variance_m2[i] = static_cast<float>(noise.position_std_m * noise.position_std_m);
+			odometry.velocity_variance_m2_s2[i] = static_cast<float>(noise.velocity_std_m_s * noise.velocity_std_m_s);
+			odometry.orientation_variance_rad2[i] = static_cast<float>(noise.attitude_std_rad * noise.attitude_std_rad);
+		}
+
+		_odometry_pub.publish(odometry);
+	}
+}
+
+void SimulatorModule::publish_status(bool force)
+{
+	const QuadrotorPlant &plant = _simulation->plant();
+	const uint8_t contact = static_cast<uint8_t>(plant.contact());
+	const bool changed = contact != _last_contact || _simulation->failures_applied() != _last_failures_applied;
+
+	if (!force && !changed && _simulation->time_us() % kStatusInterval_us != 0) {
+		return;
+	}
+
+	_last_contact = contact;
+	_last_failures_applied = _simulation->failures_applied();
+	simulator_status_s s{};
+	s.timestamp = _simulation->time_us();
+	s.sim_time_s = _simulation->time_s();
+	s.realtime_factor = static_cast<float>(_realtime_factor);
+	const RigidBodyState &state = plant.state();
+
+	for (int i = 0; i < 3; i++) {
+		s.position_m[i] = static_cast<float>(state.position_m[i]);
+		s.velocity_m_s[i] = static_cast<float>(state.velocity_m_s[i]);
+	}
+
+	s.yaw_rate_rad_s = static_cast<float>(state.angular_velocity_rad_s.z());
+	s.impact_speed_m_s = static_cast<float>(plant.impact_speed_m_s());
+
+	for (int i = 0; i < 4; i++) {
+		const Motor &m = plant.motor(i);
+		s.rotor_rpm[i] = static_cast<float>(m.speed_rpm());
+		s.thrust_loss[i] = m.propeller_attached() ? static_cast<float>(m.thrust_loss()) : 1.f;
+		s.motor_failure[i] = static_cast<uint8_t>(m.motor_failure());
+	}
+
+	s.failures_injected = _simulation->failures_applied();
+	s.contact = contact;
+	s.crash_reason = static_cast<uint8_t>(plant.crash_reason());
+	_status_pub.publish(s);
+}
+
+std::array<double, 4> SimulatorModule::rotor_setpoints()
+{
+	std::array<double, 4> setpoints{0.0, 0.0, 0.0, 0.0};
+	actuator_motors_s command{};
+
+	if (_actuator_sub.copy(command) && command.timestamp + kActuatorTimeout_us >= _simulation->time_us()) {
+		for (int i = 0; i < 4; i++) {
+			// A frame the ESC cannot decode (NaN) drives nothing.
+			setpoints[i] = std::isfinite(command.rpm_setpoint[i]) ? command.rpm_setpoint[i] : 0.0;
+		}
+	}
+
+	return setpoints;
+}
+
+}  // namespace rfa::sim

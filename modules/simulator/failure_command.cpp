@@ -1,0 +1,104 @@
+// SPDX-License-Identifier: MIT
+// `failure <unit> <type> -i ROTOR [-d S] [-p F] [-t S]` (PX4 syntax): checked here, sent as
+// vehicle_command INJECT_FAILURE, acknowledged by the simulator.
+#include <chrono>
+
+#include <param/param.hpp>
+#include <shell/CommandRegistry.hpp>
+#include <time/hrt.hpp>
+#include <uORB/Publication.hpp>
+#include <uORB/SubscriptionBlocking.hpp>
+#include <uORB/topics/vehicle_command.hpp>
+#include <uORB/topics/vehicle_command_ack.hpp>
+
+#include <plant/FailureInjection.hpp>
+
+namespace rfa::sim
+{
+
+namespace
+{
+
+int usage(Console &console, int status)
+{
+	console.print("Usage: failure <unit> <type> -i ROTOR [-d SECONDS] [-p FRACTION] [-t SIM_TIME]\n"
+		      "  failure motor off -i 0            ESC stops and brakes rotor 0\n"
+		      "  failure motor freewheel -i 3      drive lost, rotor 3 coasts down\n"
+		      "  failure motor jam -i 0 -d 0.3     rotor 0 blocked for 0.3 s\n"
+		      "  failure propeller off -i 2        propeller 2 gone\n"
+		      "  failure propeller partial -i 1 -p 0.4   40 %% of propeller 1's thrust lost\n"
+		      "  failure motor ok -i 0             repair\n"
+		      "  -t SIM_TIME schedules the failure at that simulation time [s]\n"
+		      "Needs SYS_FAILURE_EN = 1 (SITL only).\n");
+	return status;
+}
+
+int failure_command(const CommandArgs &args, Console &console)
+{
+	if (args.size() < 2 || args[1] == "help" || args[1] == "-h") {
+		return usage(console, args.size() < 2 ? kCommandUsage : kCommandOk);
+	}
+
+	const FailureParse parsed = parse_failure_args(CommandArgs(args.begin() + 1, args.end()));
+
+	if (!parsed.ok) {
+		console.error("[failure] %s", parsed.error.c_str());
+		return kCommandUsage;
+	}
+
+	if (param_get<params::ParamId::SYS_FAILURE_EN>() == 0) {
+		console.error("[failure] failure injection is disabled; enable it with 'param set SYS_FAILURE_EN 1'");
+		return kCommandFailed;
+	}
+
+	static uint32_t sequence = 0;  // shell commands are serialised
+	static uORB::Publication<vehicle_command_s> command_pub{topic::vehicle_command};
+	uORB::SubscriptionBlockingTyped<vehicle_command_ack_s> ack_sub{topic::vehicle_command_ack};
+	command_pub.advertise();
+	ack_sub.register_callback();
+	vehicle_command_ack_s ack{};
+
+	while (ack_sub.update(ack)) {}  // older answers are not ours
+
+	const FailureRequest &r = parsed.request;
+	vehicle_command_s command{};
+	command.timestamp = hrt_absolute_time();
+	command.command = vehicle_command_s::VEHICLE_CMD_INJECT_FAILURE;
+	command.sequence = ++sequence;
+	command.param1 = static_cast<float>(r.unit);
+	command.param2 = static_cast<float>(r.type);
+	command.param3 = static_cast<float>(r.rotor);
+	command.param4 = static_cast<float>(r.type == FailureRequest::Type::jam ? r.duration_s : r.thrust_loss);
+	command.param5 = r.at_time_s;
+	command_pub.publish(command);
+
+	for (int attempt = 0; attempt < 20; attempt++) {
+		while (ack_sub.update(ack)) {
+			if (ack.command_sequence != command.sequence) {
+				continue;
+			}
+
+			if (ack.result == vehicle_command_ack_s::RESULT_ACCEPTED) {
+				console.print("failure: %s\n", r.describe().c_str());
+				return kCommandOk;
+			}
+
+			console.error("[failure] the simulator refused %s", r.describe().c_str());
+			return kCommandFailed;
+		}
+
+		ack_sub.wait(std::chrono::milliseconds(100));
+	}
+
+	console.error("[failure] no simulator answered within 2 s (is 'sim' running?)");
+	return kCommandFailed;
+}
+
+}  // namespace
+
+void register_failure_command(CommandRegistry &commands)
+{
+	commands.add("failure", "inject a rotor failure into the simulator (SITL)", failure_command);
+}
+
+}  // namespace rfa::sim

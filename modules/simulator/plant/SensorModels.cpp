@@ -1,0 +1,72 @@
+// SPDX-License-Identifier: MIT
+#include "SensorModels.hpp"
+
+#include <cmath>
+
+namespace rfa::sim
+{
+
+Eigen::Vector3d ImuModel::noise(double std)
+{
+	return {std * _random.normal(), std * _random.normal(), std * _random.normal()};
+}
+
+ImuSample ImuModel::sample(const QuadrotorPlant &plant, double dt_s)
+{
+	const RigidBodyState &s = plant.state();
+	const Eigen::Matrix3d R = s.attitude.toRotationMatrix();
+	const Eigen::Vector3d &w = s.angular_velocity_rad_s;
+	const Eigen::Vector3d &alpha = plant.angular_acceleration_rad_s2();
+	const Eigen::Vector3d &r = _params.lever_arm_m;
+
+	// Specific force at the CoG, then at the lever arm: the spin shows as centripetal acceleration.
+	const Eigen::Vector3d gravity{0.0, 0.0, -plant.params().gravity_m_s2};
+	Eigen::Vector3d accel = R.transpose() * (plant.acceleration_m_s2() - gravity);
+
+	if (plant.contact() == ContactState::on_ground) {
+		accel = R.transpose() * -gravity;  // the ground carries the weight
+	}
+
+	accel += alpha.cross(r) + w.cross(w.cross(r));
+
+	for (int i = 0; i < 4; i++) {
+		const Motor &motor = plant.motor(i);
+		_rotor_phase_rad[i] = std::fmod(_rotor_phase_rad[i] + motor.speed_rad_s() * dt_s, 2.0 * M_PI);
+
+		if (motor.thrust_loss() > 0.0 && motor.propeller_attached()) {
+			const double amplitude = _params.vibration_gain * motor.thrust_loss() * motor.speed_rad_s() * motor.speed_rad_s();
+			accel.x() += amplitude * std::cos(_rotor_phase_rad[i]);
+			accel.y() += amplitude * std::sin(_rotor_phase_rad[i]);
+		}
+	}
+
+	Eigen::Vector3d gyro = w;
+
+	if (_params.noise) {
+		_accel_bias += noise(_params.accel_bias_walk_m_s2_sqrt_s * std::sqrt(dt_s));
+		_gyro_bias += noise(_params.gyro_bias_walk_rad_s_sqrt_s * std::sqrt(dt_s));
+		accel += _accel_bias + noise(_params.accel_noise_m_s2);
+		gyro += _gyro_bias + noise(_params.gyro_noise_rad_s);
+	}
+
+	return {accel, gyro};
+}
+
+RigidBodyState OdometryNoise::apply(const RigidBodyState &truth)
+{
+	if (!_params.noise) {
+		return truth;
+	}
+
+	auto vec = [this](double std) { return Eigen::Vector3d(std * _random.normal(), std * _random.normal(), std * _random.normal()); };
+	RigidBodyState out = truth;
+	out.position_m += vec(_params.position_std_m);
+	out.velocity_m_s += vec(_params.velocity_std_m_s);
+	const Eigen::Vector3d rotation = vec(_params.attitude_std_rad);
+	out.attitude = (truth.attitude * Eigen::Quaterniond(Eigen::AngleAxisd(rotation.norm(),
+			rotation.norm() > 0 ? Eigen::Vector3d(rotation.normalized()) : Eigen::Vector3d::UnitZ()))).normalized();
+	out.angular_velocity_rad_s += vec(_params.rate_std_rad_s);
+	return out;
+}
+
+}  // namespace rfa::sim

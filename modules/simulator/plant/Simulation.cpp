@@ -1,0 +1,101 @@
+// SPDX-License-Identifier: MIT
+#include "Simulation.hpp"
+
+#include <dshot/DShot.hpp>
+
+namespace rfa::sim
+{
+
+namespace
+{
+
+/// Independent streams per random process, all from one seed.
+uint64_t stream_seed(uint64_t seed, uint64_t stream)
+{
+	return seed * 0x9E3779B97F4A7C15ull + stream * 0xD1B54A32D192ED03ull + 1;
+}
+
+}  // namespace
+
+Simulation::Simulation(const SimulatorConfig &config) :
+	_config(config),
+	_plant(config.plant),
+	_imu(config.imu, stream_seed(config.seed, 1)),
+	_odometry_noise(config.odometry, stream_seed(config.seed, 2))
+{
+	_plant.set_wind(config.wind, stream_seed(config.seed, 3));
+	_pending.reserve(16);
+}
+
+void Simulation::reset(const RigidBodyState &state, bool on_ground)
+{
+	_plant.reset(state, on_ground);
+}
+
+const SensorOutputs &Simulation::sensors()
+{
+	SensorOutputs &out = _outputs;
+	out.time_us = _time_us;
+	const RigidBodyState &truth = _plant.state();
+
+	out.imu_due = _time_us == 0 || _time_us - _last_imu_us >= _config.imu_interval_us;
+
+	if (out.imu_due) {
+		const double dt_s = _time_us == 0 ? _config.imu_interval_us * 1e-6 : (_time_us - _last_imu_us) * 1e-6;
+		out.imu = _imu.sample(_plant, dt_s);
+		_last_imu_us = _time_us;
+	}
+
+	// The ESC measures every step; the frame reaches the flight controller esc_delay_us later.
+	std::array<uint16_t, 4> words{};
+	const uint32_t pole_pairs = static_cast<uint32_t>(_config.plant.vehicle.motor_pole_count / 2);
+
+	for (int i = 0; i < 4; i++) {
+		words[i] = dshot::encode_rpm(_plant.motor(i).speed_rpm(), pole_pairs);
+	}
+
+	_esc_line.push(_time_us, words);
+	out.esc_due = _time_us >= _config.esc_delay_us
+		      && _esc_line.newest_before(_time_us - _config.esc_delay_us, out.esc_words, out.esc_measured_us);
+
+	out.groundtruth_due = due(_time_us, _config.groundtruth_interval_us);
+
+	if (out.groundtruth_due) {
+		out.groundtruth = truth;
+		_odometry_line.push(_time_us, _odometry_noise.apply(truth));
+	}
+
+	out.odometry_due = _config.publish_odometry && out.groundtruth_due && _time_us >= _config.odometry_latency_us
+			   && _odometry_line.newest_before(_time_us - _config.odometry_latency_us, out.odometry,
+					   out.odometry_measured_us);
+	return out;
+}
+
+void Simulation::step(const std::array<double, 4> &rpm_setpoints)
+{
+	const uint64_t next_us = _time_us + _config.dt_us;
+
+	for (size_t i = 0; i < _pending.size();) {
+		const FailureRequest &request = _pending[i];
+
+		if (request.at_time_s < 0.0 || request.at_time_s * 1e6 <= static_cast<double>(_time_us)) {
+			apply_failure(request, _plant);
+			_failures_applied++;
+			_last_failure_time_s = time_s();
+			_pending.erase(_pending.begin() + static_cast<long>(i));
+
+		} else {
+			i++;
+		}
+	}
+
+	_plant.step(_config.dt_us * 1e-6, rpm_setpoints);
+	_time_us = next_us;
+}
+
+void Simulation::schedule_failure(const FailureRequest &request)
+{
+	_pending.push_back(request);
+}
+
+}  // namespace rfa::sim

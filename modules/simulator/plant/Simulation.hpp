@@ -1,0 +1,96 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include "FailureInjection.hpp"
+#include "QuadrotorPlant.hpp"
+#include "SensorModels.hpp"
+#include "Wind.hpp"
+
+namespace rfa::sim
+{
+
+/// Everything the plant and its sensors are configured with.
+struct SimulatorConfig {
+	PlantParams plant{};
+	ImuParams imu{};
+	OdometryNoiseParams odometry{};
+	WindParams wind{};
+	uint64_t seed{1};
+	uint32_t dt_us{1000};
+	uint32_t imu_interval_us{3000};          ///< 333 Hz
+	uint32_t groundtruth_interval_us{4000};  ///< 250 Hz, also the odometry stand-in
+	uint32_t esc_delay_us{1000};
+	uint32_t odometry_latency_us{4000};
+	bool publish_odometry{true};
+};
+
+/// What the sensors deliver at the current instant; each group only when it is due.
+struct SensorOutputs {
+	uint64_t time_us{0};
+
+	bool imu_due{false};
+	ImuSample imu{};
+
+	bool esc_due{false};
+	std::array<uint16_t, 4> esc_words{};  ///< bidirectional-DShot telemetry words
+	uint64_t esc_measured_us{0};
+
+	bool groundtruth_due{false};
+	RigidBodyState groundtruth{};
+
+	bool odometry_due{false};
+	RigidBodyState odometry{};
+	uint64_t odometry_measured_us{0};
+};
+
+/// The plant, its sensors and scheduled failures, stepped in fixed time steps: no bus, no
+/// threads, so tests and the replay tool run it directly. Random streams are derived from one
+/// seed: the same seed and inputs give identical outputs.
+///
+/// Each step: sensors() for the current time t, then step() with the rotor setpoints to t + dt
+/// (failures scheduled at or before t act from t on).
+class Simulation
+{
+public:
+	explicit Simulation(const SimulatorConfig &config);
+
+	void reset(const RigidBodyState &state, bool on_ground);
+
+	const SensorOutputs &sensors();
+	void step(const std::array<double, 4> &rpm_setpoints);
+
+	/// A checked request; applied at the step reaching `at_time_s` (or the next step if negative).
+	void schedule_failure(const FailureRequest &request);
+	size_t pending_failure_count() const { return _pending.size(); }
+	uint32_t failures_applied() const { return _failures_applied; }
+	/// Sim time of the most recent failure applied, negative if none yet.
+	double last_failure_time_s() const { return _last_failure_time_s; }
+
+	uint64_t time_us() const { return _time_us; }
+	double time_s() const { return static_cast<double>(_time_us) * 1e-6; }
+	const SimulatorConfig &config() const { return _config; }
+	QuadrotorPlant &plant() { return _plant; }
+	const QuadrotorPlant &plant() const { return _plant; }
+
+private:
+	static bool due(uint64_t time_us, uint32_t interval_us) { return interval_us > 0 && time_us % interval_us == 0; }
+
+	SimulatorConfig _config;
+	QuadrotorPlant _plant;
+	ImuModel _imu;
+	OdometryNoise _odometry_noise;
+	DelayLine<std::array<uint16_t, 4>, 64> _esc_line;
+	DelayLine<RigidBodyState, 128> _odometry_line;
+	std::vector<FailureRequest> _pending;
+	uint32_t _failures_applied{0};
+	double _last_failure_time_s{-1.0};
+	uint64_t _time_us{0};
+	uint64_t _last_imu_us{0};
+	SensorOutputs _outputs;
+};
+
+}  // namespace rfa::sim

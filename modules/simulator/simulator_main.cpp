@@ -1,0 +1,24 @@
+// SPDX-License-Identifier: MIT
+#include <module/ModuleRegistry.hpp>
+
+#include "SimulatorModule.hpp"
+
+namespace rfa::sim
+{
+void register_failure_command(CommandRegistry &commands);
+}
+
+namespace rfa
+{
+
+void rfa_register_simulator(ModuleRegistry &registry)
+{
+	static constexpr UsageLine kUsage[] = {
+		{"start", "[--speed F]", "F simulated seconds per host second; 0 (default): as fast as possible"},
+	};
+	registry.add(ModuleDescriptor{"sim", "SITL plant and owner of lockstep time", kUsage,
+		[]() -> std::unique_ptr<ModuleBase> { return std::make_unique<sim::SimulatorModule>(); }});
+	sim::register_failure_command(registry.commands());
+}
+
+}  // namespace rfa

@@ -1,0 +1,47 @@
+// SPDX-License-Identifier: MIT
+#include <param/param.hpp>
+
+#include "simulator_params.hpp"
+
+namespace rfa::sim
+{
+
+SimulatorConfig simulator_config_from_params()
+{
+	using params::ParamId;
+	SimulatorConfig c;
+	const bool noise = param_get<ParamId::SIM_NOISE>() != 0;
+	c.plant.vehicle = vehicle_model_from_params();
+	c.plant.gyroscopic_effects = param_get<ParamId::SIM_GYRO_FX>() != 0;
+	c.plant.motor.rotor_inertia_kg_m2 = param_get<ParamId::SIM_ROTOR_INER>();
+	c.plant.motor.brake_tau_s = param_get<ParamId::SIM_BRAKE_TAU>();
+	c.plant.motor.jam_tau_s = param_get<ParamId::SIM_JAM_TAU>();
+
+	c.imu.noise = noise;
+	c.imu.accel_noise_m_s2 = param_get<ParamId::SIM_IMU_ACC_STD>();
+	c.imu.gyro_noise_rad_s = param_get<ParamId::SIM_IMU_GYR_STD>();
+	c.imu.accel_bias_walk_m_s2_sqrt_s = param_get<ParamId::SIM_ACC_BIAS_RW>();
+	c.imu.gyro_bias_walk_rad_s_sqrt_s = param_get<ParamId::SIM_GYR_BIAS_RW>();
+	c.imu.lever_arm_m = {param_get<ParamId::SIM_IMU_LEVER_X>(), param_get<ParamId::SIM_IMU_LEVER_Y>(),
+			     param_get<ParamId::SIM_IMU_LEVER_Z>()};
+	c.imu.vibration_gain = param_get<ParamId::SIM_VIB_GAIN>();
+
+	c.odometry.noise = noise;
+	c.odometry.position_std_m = param_get<ParamId::SIM_ODOM_P_STD>();
+	c.odometry.velocity_std_m_s = param_get<ParamId::SIM_ODOM_V_STD>();
+	c.odometry.attitude_std_rad = param_get<ParamId::SIM_ODOM_A_STD>();
+	c.odometry.rate_std_rad_s = param_get<ParamId::SIM_ODOM_W_STD>();
+
+	c.wind.mean_m_s = {param_get<ParamId::SIM_WIND_X>(), param_get<ParamId::SIM_WIND_Y>(), param_get<ParamId::SIM_WIND_Z>()};
+	c.wind.gust_std_m_s = param_get<ParamId::SIM_GUST_STD>();
+	c.wind.gust_tau_s = param_get<ParamId::SIM_GUST_TAU>();
+
+	c.seed = static_cast<uint64_t>(param_get<ParamId::SIM_SEED>());
+	c.dt_us = static_cast<uint32_t>(param_get<ParamId::SIM_DT_US>());
+	c.esc_delay_us = static_cast<uint32_t>(param_get<ParamId::SIM_ESC_DELAY_US>());
+	c.odometry_latency_us = static_cast<uint32_t>(param_get<ParamId::SIM_ODOM_LAT_US>());
+	c.publish_odometry = param_get<ParamId::SIM_ODOM_EN>() != 0;
+	return c;
+}
+
+}  // namespace rfa::sim

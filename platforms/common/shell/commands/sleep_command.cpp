@@ -1,0 +1,86 @@
+// SPDX-License-Identifier: MIT
+// `sleep SECONDS`: waits until hrt time (sim time in lockstep) has advanced by SECONDS.
+#include <chrono>
+#include <condition_variable>
+#include <cstdlib>
+#include <mutex>
+
+#include <shell/Shell.hpp>
+#include <time/hrt.hpp>
+#include <work_queue/ScheduledWorkItem.hpp>
+
+namespace rfa
+{
+
+namespace
+{
+
+/// A one-shot timer on lp_default that wakes the shell thread: in lockstep it fires when the
+/// simulation reaches the deadline, however fast or slow that is in host time.
+class Alarm final : public ScheduledWorkItem
+{
+public:
+	Alarm() : ScheduledWorkItem("shell_sleep", wq_configurations::lp_default) {}
+	~Alarm() override { deinit(); }
+
+	/// False if time stood still for a whole `patience` on the host clock.
+	bool wait(hrt_abstime delay_us, std::chrono::seconds patience)
+	{
+		ScheduleDelayed(static_cast<uint32_t>(delay_us));
+		std::unique_lock<std::mutex> lock(_mutex);
+
+		for (;;) {
+			const hrt_abstime before = hrt_absolute_time();
+
+			if (_condition.wait_for(lock, patience, [this] { return _fired; })) {
+				return true;
+			}
+
+			if (hrt_absolute_time() == before) {
+				ScheduleClear();
+				return false;
+			}
+		}
+	}
+
+private:
+	void Run() override
+	{
+		std::lock_guard<std::mutex> lock(_mutex);
+		_fired = true;
+		_condition.notify_one();
+	}
+
+	std::mutex _mutex;
+	std::condition_variable _condition;
+	bool _fired{false};
+};
+
+int sleep_command(const CommandArgs &args, Console &console)
+{
+	char *end = nullptr;
+	const double seconds = args.size() == 2 ? std::strtod(args[1].c_str(), &end) : -1.0;
+
+	if (args.size() != 2 || *end != '\0' || !(seconds >= 0.0) || seconds > 3600.0) {
+		console.print("Usage: sleep SECONDS\n  waits SECONDS of system time (simulation time in SITL), 0..3600\n");
+		return kCommandUsage;
+	}
+
+	Alarm alarm;
+
+	if (!alarm.wait(static_cast<hrt_abstime>(seconds * 1e6), std::chrono::seconds(5))) {
+		console.error("[sleep] time does not advance (in SITL: is 'sim' running?)");
+		return kCommandFailed;
+	}
+
+	return kCommandOk;
+}
+
+}  // namespace
+
+void register_sleep_command(Shell &shell)
+{
+	shell.commands().add("sleep", "wait in system time (simulation time in SITL)", sleep_command);
+}
+
+}  // namespace rfa
