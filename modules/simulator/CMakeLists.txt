@@ -5,11 +5,14 @@ rfa_add_params(simulator_params.yaml)
 # The plant as a plain library: no bus, no threads (tests and rfa_plant_replay use it directly).
 add_library(sim_plant STATIC
 	plant/FailureInjection.cpp
+	plant/Lidar.cpp
 	plant/Motor.cpp
 	plant/QuadrotorPlant.cpp
 	plant/SensorModels.cpp
 	plant/Simulation.cpp
 	plant/Wind.cpp
+	world/World.cpp
+	world/WorldFile.cpp
 )
 target_include_directories(sim_plant PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(sim_plant PUBLIC vehicle_model dshot)
@@ -21,5 +24,6 @@ set_property(GLOBAL APPEND PROPERTY RFA_SHELL_COMMANDS failure)
 
 if(BUILD_TESTING AND NOT CMAKE_CROSSCOMPILING)
 	rfa_add_test(NAME test_plant SRCS test/test_plant.cpp test/test_simulation.cpp test/test_failure_injection.cpp
-		LIBS sim_plant)
+		test/test_world.cpp test/test_lidar.cpp LIBS sim_plant)
+	target_compile_definitions(test_plant PRIVATE RFA_ROMFS_DIR="${PROJECT_SOURCE_DIR}/ROMFS")
 endif()

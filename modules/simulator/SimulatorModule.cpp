@@ -9,6 +9,8 @@
 #include <time/hrt.hpp>
 #include <work_queue/Scheduler.hpp>
 
+#include <world/WorldFile.hpp>
+
 #include "simulator_params.hpp"
 
 namespace rfa::sim
@@ -62,7 +64,14 @@ SimulatorModule::~SimulatorModule()
 
 int SimulatorModule::start(const CommandArgs &args, Console &console)
 {
+	std::string world_path;
+
 	for (size_t i = 0; i < args.size(); i++) {
+		if (args[i] == "-w" && i + 1 < args.size()) {
+			world_path = args[++i];
+			continue;
+		}
+
 		if (args[i] == "--speed" && i + 1 < args.size()) {
 			char *end = nullptr;
 			_speed = std::strtod(args[++i].c_str(), &end);
@@ -91,8 +100,21 @@ int SimulatorModule::start(const CommandArgs &args, Console &console)
 		return kCommandFailed;
 	}
 
+	World world;
+
+	if (!world_path.empty()) {
+		const WorldLoad load = load_world_file(world_path, world);
+
+		if (!load.ok) {
+			console.error("[sim] %s", load.error.c_str());
+			return kCommandFailed;
+		}
+	}
+
 	_simulation = std::make_unique<Simulation>(config);
+	_simulation->set_world(std::move(world));
 	_simulation->reset(RigidBodyState{}, true);
+	_lidar_pub.advertise();
 
 	for (auto *pub : {&_groundtruth_pub, &_odometry_pub}) {
 		pub->advertise();
@@ -106,8 +128,10 @@ int SimulatorModule::start(const CommandArgs &args, Console &console)
 
 	_running.store(true);
 	_thread = std::thread([this] { run(); });
-	console.print("sim: started, dt %u us, seed %llu, speed %s\n", config.dt_us,
-		      static_cast<unsigned long long>(config.seed), _speed > 0 ? std::to_string(_speed).c_str() : "max");
+	console.print("sim: started, world %s (%zu obstacles), dt %u us, seed %llu, speed %s, lidar %s\n",
+		      world_path.empty() ? "empty" : world_path.c_str(), _simulation->world().obstacle_count(), config.dt_us,
+		      static_cast<unsigned long long>(config.seed), _speed > 0 ? std::to_string(_speed).c_str() : "max",
+		      config.lidar_enabled ? "on" : "off");
 	return kCommandOk;
 }
 
@@ -269,6 +293,45 @@ void SimulatorModule::publish_sensors(const SensorOutputs &out)
 		}
 
 		_odometry_pub.publish(odometry);
+	}
+
+	publish_lidar(out.lidar);
+}
+
+void SimulatorModule::publish_lidar(std::span<const LidarReturn> returns)
+{
+	constexpr size_t kCapacity = sizeof(_lidar_packet.x_m) / sizeof(_lidar_packet.x_m[0]);
+	sensor_lidar_points_s &packet = _lidar_packet;
+
+	auto flush = [&] {
+		if (packet.point_count > 0) {
+			packet.timestamp = _simulation->time_us();
+			_lidar_pub.publish(packet);
+			packet.point_count = 0;
+		}
+	};
+
+	for (const LidarReturn &point : returns) {
+		if (packet.point_count > 0 && point.frame_index != packet.frame_index) {
+			flush();  // packets never span two frames
+		}
+
+		if (packet.point_count == 0) {
+			packet.timestamp_sample = point.time_ns / 1000;
+			packet.frame_index = point.frame_index;
+		}
+
+		const size_t i = packet.point_count;
+		packet.x_m[i] = point.point_m.x();
+		packet.y_m[i] = point.point_m.y();
+		packet.z_m[i] = point.point_m.z();
+		packet.time_offset_ns[i] = static_cast<uint32_t>(point.time_ns - packet.timestamp_sample * 1000);
+		packet.reflectivity[i] = point.reflectivity;
+		packet.point_count++;
+
+		if (packet.point_count == kCapacity) {
+			flush();
+		}
 	}
 }
 

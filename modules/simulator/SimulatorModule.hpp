@@ -10,6 +10,7 @@
 #include <uORB/topics/actuator_motors.hpp>
 #include <uORB/topics/esc_telemetry.hpp>
 #include <uORB/topics/sensor_imu.hpp>
+#include <uORB/topics/sensor_lidar_points.hpp>
 #include <uORB/topics/simulator_status.hpp>
 #include <uORB/topics/vehicle_command.hpp>
 #include <uORB/topics/vehicle_command_ack.hpp>
@@ -41,6 +42,7 @@ private:
 	void handle_commands();
 	void publish_sensors(const SensorOutputs &outputs);
 	void publish_status(bool force);
+	void publish_lidar(std::span<const LidarReturn> returns);
 	std::array<double, 4> rotor_setpoints();
 
 	std::unique_ptr<Simulation> _simulation;
@@ -58,6 +60,8 @@ private:
 	uORB::Publication<vehicle_odometry_s> _groundtruth_pub{topic::vehicle_odometry_groundtruth};
 	uORB::Publication<vehicle_odometry_s> _odometry_pub{topic::vehicle_odometry};
 	uORB::Publication<simulator_status_s> _status_pub{topic::simulator_status};
+	uORB::Publication<sensor_lidar_points_s> _lidar_pub{topic::sensor_lidar_points};
+	sensor_lidar_points_s _lidar_packet{};
 	uORB::Publication<vehicle_command_ack_s> _ack_pub{topic::vehicle_command_ack};
 	uORB::Subscription<simulator_status_s> _status_sub{topic::simulator_status};
 };

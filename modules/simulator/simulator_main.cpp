@@ -14,7 +14,7 @@ namespace rfa
 void rfa_register_simulator(ModuleRegistry &registry)
 {
 	static constexpr UsageLine kUsage[] = {
-		{"start", "[--speed F]", "F simulated seconds per host second; 0 (default): as fast as possible"},
+		{"start", "[-w WORLD_FILE] [--speed F]", "obstacles from WORLD_FILE (default: ground only); F simulated s per host s, 0: max"},
 	};
 	registry.add(ModuleDescriptor{"sim", "SITL plant and owner of lockstep time", kUsage,
 		[]() -> std::unique_ptr<ModuleBase> { return std::make_unique<sim::SimulatorModule>(); }});

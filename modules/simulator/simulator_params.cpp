@@ -36,6 +36,10 @@ SimulatorConfig simulator_config_from_params()
 	c.wind.gust_std_m_s = param_get<ParamId::SIM_GUST_STD>();
 	c.wind.gust_tau_s = param_get<ParamId::SIM_GUST_TAU>();
 
+	c.lidar_enabled = param_get<ParamId::SIM_LIDAR_EN>() != 0;
+	c.lidar.noise = noise;
+	c.lidar.range_noise_m = param_get<ParamId::SIM_LIDAR_STD>();
+
 	c.seed = static_cast<uint64_t>(param_get<ParamId::SIM_SEED>());
 	c.dt_us = static_cast<uint32_t>(param_get<ParamId::SIM_DT_US>());
 	c.esc_delay_us = static_cast<uint32_t>(param_get<ParamId::SIM_ESC_DELAY_US>());

@@ -200,3 +200,17 @@ parameters:
     max: 1
     unit: ''
     description: "Allow the failure command to inject failures into the simulator (SITL only)."
+  SIM_LIDAR_EN:
+    type: int32
+    default: 1
+    min: 0
+    max: 1
+    unit: ''
+    description: Simulate the MID-360-like LiDAR (200 000 points/s).
+  SIM_LIDAR_STD:
+    type: float
+    default: 0.02
+    min: 0.0
+    max: 1.0
+    unit: m
+    description: LiDAR range noise.

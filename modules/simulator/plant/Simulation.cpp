@@ -21,10 +21,21 @@ Simulation::Simulation(const SimulatorConfig &config) :
 	_config(config),
 	_plant(config.plant),
 	_imu(config.imu, stream_seed(config.seed, 1)),
-	_odometry_noise(config.odometry, stream_seed(config.seed, 2))
+	_odometry_noise(config.odometry, stream_seed(config.seed, 2)),
+	_lidar(config.lidar, stream_seed(config.seed, 4))
 {
 	_plant.set_wind(config.wind, stream_seed(config.seed, 3));
+	_world.build();
+	_plant.set_obstacle_contact([this](const Eigen::Vector3d & centre, double radius, double time_s) {
+		return _world.touches_obstacle(centre, radius, time_s);
+	});
 	_pending.reserve(16);
+}
+
+void Simulation::set_world(World world)
+{
+	_world = std::move(world);
+	_world.build();
 }
 
 void Simulation::reset(const RigidBodyState &state, bool on_ground)
@@ -68,6 +79,7 @@ const SensorOutputs &Simulation::sensors()
 	out.odometry_due = _config.publish_odometry && out.groundtruth_due && _time_us >= _config.odometry_latency_us
 			   && _odometry_line.newest_before(_time_us - _config.odometry_latency_us, out.odometry,
 					   out.odometry_measured_us);
+	out.lidar = _lidar.returns();
 	return out;
 }
 
@@ -89,7 +101,13 @@ void Simulation::step(const std::array<double, 4> &rpm_setpoints)
 		}
 	}
 
+	const RigidBodyState before = _plant.state();
 	_plant.step(_config.dt_us * 1e-6, rpm_setpoints);
+
+	if (_config.lidar_enabled) {
+		_lidar.scan(_time_us * 1000, next_us * 1000, before, _plant.state(), _world);
+	}
+
 	_time_us = next_us;
 }
 

@@ -5,7 +5,12 @@
 #include <cstdint>
 #include <vector>
 
+#include <span>
+
+#include <world/World.hpp>
+
 #include "FailureInjection.hpp"
+#include "Lidar.hpp"
 #include "QuadrotorPlant.hpp"
 #include "SensorModels.hpp"
 #include "Wind.hpp"
@@ -19,6 +24,8 @@ struct SimulatorConfig {
 	ImuParams imu{};
 	OdometryNoiseParams odometry{};
 	WindParams wind{};
+	LidarParams lidar{};
+	bool lidar_enabled{true};
 	uint64_t seed{1};
 	uint32_t dt_us{1000};
 	uint32_t imu_interval_us{3000};          ///< 333 Hz
@@ -45,6 +52,9 @@ struct SensorOutputs {
 	bool odometry_due{false};
 	RigidBodyState odometry{};
 	uint64_t odometry_measured_us{0};
+
+	/// LiDAR returns measured during the last step, in time order.
+	std::span<const LidarReturn> lidar{};
 };
 
 /// The plant, its sensors and scheduled failures, stepped in fixed time steps: no bus, no
@@ -57,6 +67,13 @@ class Simulation
 {
 public:
 	explicit Simulation(const SimulatorConfig &config);
+
+	Simulation(const Simulation &) = delete;
+	Simulation &operator=(const Simulation &) = delete;
+
+	/// The obstacles the vehicle can hit and the LiDAR sees (default: ground only).
+	void set_world(World world);
+	const World &world() const { return _world; }
 
 	void reset(const RigidBodyState &state, bool on_ground);
 
@@ -83,6 +100,8 @@ private:
 	QuadrotorPlant _plant;
 	ImuModel _imu;
 	OdometryNoise _odometry_noise;
+	LidarModel _lidar;
+	World _world;
 	DelayLine<std::array<uint16_t, 4>, 64> _esc_line;
 	DelayLine<RigidBodyState, 128> _odometry_line;
 	std::vector<FailureRequest> _pending;

@@ -1,0 +1,210 @@
+// SPDX-License-Identifier: MIT
+#include "WorldFile.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <sstream>
+#include <vector>
+
+#include <plant/Random.hpp>
+
+namespace rfa::sim
+{
+
+namespace
+{
+
+bool parse_numbers(std::istringstream &words, std::vector<double> &out)
+{
+	std::string word;
+
+	while (words >> word) {
+		char *end = nullptr;
+		const double value = std::strtod(word.c_str(), &end);
+
+		if (*end != '\0' || !std::isfinite(value)) {
+			return false;
+		}
+
+		out.push_back(value);
+	}
+
+	return true;
+}
+
+uint8_t reflectivity(const std::vector<double> &v, size_t index, uint8_t fallback)
+{
+	return v.size() > index ? static_cast<uint8_t>(std::clamp(v[index], 0.0, 255.0)) : fallback;
+}
+
+}  // namespace
+
+void generate_forest(World &world, const Eigen::Vector2d &min_m, const Eigen::Vector2d &max_m, double density_per_m2,
+		     uint64_t seed, double min_gap_m)
+{
+	Random random(seed);
+	const Eigen::Vector2d size = max_m - min_m;
+	const int target = static_cast<int>(std::lround(density_per_m2 * size.x() * size.y()));
+	std::vector<Cylinder> trunks;
+
+	for (int attempt = 0; attempt < target * 50 && static_cast<int>(trunks.size()) < target; attempt++) {
+		Cylinder trunk{{random.uniform(min_m.x(), max_m.x()), random.uniform(min_m.y(), max_m.y())},
+			       random.uniform(0.08, 0.20), 0.0, random.uniform(4.0, 8.0), static_cast<uint8_t>(random.uniform(60, 120))};
+		bool free = true;
+
+		for (const Cylinder &other : trunks) {
+			if ((trunk.centre_m - other.centre_m).norm() < trunk.radius_m + other.radius_m + min_gap_m) {
+				free = false;
+				break;
+			}
+		}
+
+		if (free) {
+			trunks.push_back(trunk);
+		}
+	}
+
+	for (const Cylinder &trunk : trunks) {
+		world.add(trunk);
+
+		if (random.uniform() < 0.5) {
+			const double radius = random.uniform(0.8, 1.6);
+			const double centre_z = std::max(trunk.z_max_m, 2.5 + radius + 0.1);
+			world.add(Sphere{{trunk.centre_m.x(), trunk.centre_m.y(), centre_z}, radius, 40});
+		}
+	}
+}
+
+WorldLoad load_world_text(const std::string &text, const std::string &name, World &world)
+{
+	World loaded;
+	std::istringstream lines(text);
+	std::string line;
+	int line_number = 0;
+
+	auto fail = [&](const std::string & what) {
+		world = World();
+		return WorldLoad{false, name + ":" + std::to_string(line_number) + ": " + what};
+	};
+
+	while (std::getline(lines, line)) {
+		line_number++;
+		const size_t comment = line.find('#');
+
+		if (comment != std::string::npos) {
+			line.resize(comment);
+		}
+
+		std::istringstream words(line);
+		std::string directive;
+
+		if (!(words >> directive)) {
+			continue;
+		}
+
+		if (directive == "ground") {
+			std::string state;
+			words >> state;
+
+			if (state != "on" && state != "off") {
+				return fail("ground takes 'on' or 'off'");
+			}
+
+			loaded.set_ground(state == "on");
+			continue;
+		}
+
+		std::vector<double> v;
+
+		if (!parse_numbers(words, v)) {
+			return fail("'" + directive + "' takes numbers only");
+		}
+
+		auto count_between = [&](size_t low, size_t high) { return v.size() >= low && v.size() <= high; };
+		constexpr double kDegree = M_PI / 180.0;
+
+		if (directive == "box") {
+			if (!count_between(6, 8) || v[3] <= 0 || v[4] <= 0 || v[5] <= 0) {
+				return fail("box CX CY CZ SX SY SZ [YAW_DEG [REFL]] with positive sizes");
+			}
+
+			loaded.add(Box{{v[0], v[1], v[2]}, {v[3], v[4], v[5]}, v.size() > 6 ? v[6] * kDegree : 0.0, reflectivity(v, 7, 120)});
+
+		} else if (directive == "wall") {
+			if (!count_between(5, 7) || v[4] <= 0 || (v.size() > 5 && v[5] <= 0)) {
+				return fail("wall X0 Y0 X1 Y1 HEIGHT [THICKNESS [REFL]] with positive height and thickness");
+			}
+
+			const Eigen::Vector2d a(v[0], v[1]);
+			const Eigen::Vector2d b(v[2], v[3]);
+			const double length = (b - a).norm();
+
+			if (length <= 0.0) {
+				return fail("a wall needs two different end points");
+			}
+
+			const double thickness = v.size() > 5 ? v[5] : 0.1;
+			const Eigen::Vector2d mid = (a + b) / 2;
+			loaded.add(Box{{mid.x(), mid.y(), v[4] / 2}, {length, thickness, v[4]}, std::atan2(b.y() - a.y(), b.x() - a.x()),
+				       reflectivity(v, 6, 150)});
+
+		} else if (directive == "cylinder") {
+			if (!count_between(5, 6) || v[2] <= 0 || v[4] <= v[3]) {
+				return fail("cylinder CX CY RADIUS Z_MIN Z_MAX [REFL] with positive radius and Z_MAX > Z_MIN");
+			}
+
+			loaded.add(Cylinder{{v[0], v[1]}, v[2], v[3], v[4], reflectivity(v, 5, 90)});
+
+		} else if (directive == "sphere") {
+			if (!count_between(4, 5) || v[3] <= 0) {
+				return fail("sphere CX CY CZ RADIUS [REFL] with positive radius");
+			}
+
+			loaded.add(Sphere{{v[0], v[1], v[2]}, v[3], reflectivity(v, 4, 60)});
+
+		} else if (directive == "moving_box") {
+			if (v.size() < 10 || (v.size() - 4) % 3 != 0 || v[0] <= 0 || v[1] <= 0 || v[2] <= 0 || v[3] <= 0) {
+				return fail("moving_box SX SY SZ SPEED X0 Y0 Z0 X1 Y1 Z1 [...] with positive sizes and speed");
+			}
+
+			MovingBox box{{v[0], v[1], v[2]}, v[3], {}, 150};
+
+			for (size_t i = 4; i < v.size(); i += 3) {
+				box.waypoints_m.emplace_back(v[i], v[i + 1], v[i + 2]);
+			}
+
+			loaded.add(box);
+
+		} else if (directive == "forest") {
+			if (!count_between(6, 7) || v[2] <= v[0] || v[3] <= v[1] || v[4] <= 0 || v[4] > 2 || v[5] < 0) {
+				return fail("forest X_MIN Y_MIN X_MAX Y_MAX DENSITY SEED [MIN_GAP] with a non-empty area and density in (0, 2]");
+			}
+
+			generate_forest(loaded, {v[0], v[1]}, {v[2], v[3]}, v[4], static_cast<uint64_t>(v[5]), v.size() > 6 ? v[6] : 0.6);
+
+		} else {
+			return fail("unknown directive '" + directive + "'");
+		}
+	}
+
+	loaded.build();
+	world = std::move(loaded);
+	return {true, {}};
+}
+
+WorldLoad load_world_file(const std::string &path, World &world)
+{
+	std::ifstream file(path);
+
+	if (!file) {
+		world = World();
+		return {false, "cannot read world file " + path};
+	}
+
+	std::stringstream text;
+	text << file.rdbuf();
+	return load_world_text(text.str(), path, world);
+}
+
+}  // namespace rfa::sim
