@@ -27,3 +27,22 @@ if(BUILD_TESTING AND NOT CMAKE_CROSSCOMPILING)
 		test/test_world.cpp test/test_lidar.cpp LIBS sim_plant)
 	target_compile_definitions(test_plant PRIVATE RFA_ROMFS_DIR="${PROJECT_SOURCE_DIR}/ROMFS")
 endif()
+
+# System identification and model checks: the plant alone from a CSV of rpm setpoints.
+add_executable(rfa_plant_replay tools/plant_replay.cpp simulator_params.cpp)
+target_link_libraries(rfa_plant_replay PRIVATE sim_plant rfa_params)
+set_target_properties(rfa_plant_replay PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+
+if(BUILD_TESTING AND NOT CMAKE_CROSSCOMPILING)
+	add_test(NAME test_plant_replay COMMAND ${RFA_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test/test_plant_replay.py
+		$<TARGET_FILE:rfa_plant_replay> ${PROJECT_SOURCE_DIR}/ROMFS/airframes/4001_rfa250)
+	set_tests_properties(test_plant_replay PROPERTIES LABELS unit TIMEOUT 120)
+endif()
+
+if(BUILD_TESTING AND NOT CMAKE_CROSSCOMPILING)
+	find_package(benchmark REQUIRED)
+	add_executable(bench_simulator bench/bench_simulator.cpp)
+	target_link_libraries(bench_simulator PRIVATE sim_plant benchmark::benchmark)
+	target_compile_definitions(bench_simulator PRIVATE RFA_ROMFS_DIR="${PROJECT_SOURCE_DIR}/ROMFS")
+	set_target_properties(bench_simulator PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bench)
+endif()

@@ -52,6 +52,7 @@ void QuadrotorPlant::reset(const RigidBodyState &state, bool on_ground)
 {
 	_state = state;
 	_state.attitude.normalize();
+	on_ground = on_ground && _params.ground;  // without a ground there is nothing to rest on
 	_contact = on_ground ? ContactState::on_ground : ContactState::airborne;
 	_crash_reason = CrashReason::none;
 	_impact_speed_m_s = 0.0;

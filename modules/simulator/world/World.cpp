@@ -170,22 +170,29 @@ void World::build(double cell_m)
 		const Box &b = _boxes[i];
 		// Footprint radius of the turned box: conservative and simple.
 		const double r = 0.5 * std::hypot(b.size_m.x(), b.size_m.y());
-		bounds.push_back({{Kind::box, i}, {b.centre_m.head<2>().array() - r, b.centre_m.head<2>().array() + r}});
+		const float z_half = static_cast<float>(0.5 * b.size_m.z());
+		const float z = static_cast<float>(b.centre_m.z());
+		bounds.push_back({{Kind::box, i, z - z_half, z + z_half}, {b.centre_m.head<2>().array() - r, b.centre_m.head<2>().array() + r}});
 	}
 
 	for (uint32_t i = 0; i < _cylinders.size(); i++) {
 		const Cylinder &c = _cylinders[i];
-		bounds.push_back({{Kind::cylinder, i}, {c.centre_m.array() - c.radius_m, c.centre_m.array() + c.radius_m}});
+		bounds.push_back({{Kind::cylinder, i, static_cast<float>(c.z_min_m), static_cast<float>(c.z_max_m)},
+			{c.centre_m.array() - c.radius_m, c.centre_m.array() + c.radius_m}});
 	}
 
 	for (uint32_t i = 0; i < _spheres.size(); i++) {
 		const Sphere &s = _spheres[i];
-		bounds.push_back({{Kind::sphere, i}, {s.centre_m.head<2>().array() - s.radius_m, s.centre_m.head<2>().array() + s.radius_m}});
+		bounds.push_back({{Kind::sphere, i, static_cast<float>(s.centre_m.z() - s.radius_m), static_cast<float>(s.centre_m.z() + s.radius_m)},
+			{s.centre_m.head<2>().array() - s.radius_m, s.centre_m.head<2>().array() + s.radius_m}});
 	}
+
+	_z_top_m = 0.0;
 
 	for (const auto &[ref, box] : bounds) {
 		min = min.cwiseMin(box.first);
 		max = max.cwiseMax(box.second);
+		_z_top_m = std::max(_z_top_m, static_cast<double>(ref.z_max_m) + 1e-6);
 	}
 
 	if (bounds.empty()) {
@@ -214,7 +221,7 @@ void World::build(double cell_m)
 		_cell_start[c + 1] = _cell_start[c] + counts[c];
 	}
 
-	_cell_refs.assign(_cell_start.back(), Ref{Kind::box, 0});
+	_cell_refs.assign(_cell_start.back(), Ref{Kind::box, 0, 0.f, 0.f});
 	std::vector<uint32_t> fill(_cell_start.begin(), _cell_start.end() - 1);
 
 	for (const auto &[ref, box] : bounds) {
@@ -301,15 +308,15 @@ bool World::raycast(const Eigen::Vector3d &origin, const Eigen::Vector3d &direct
 	if (_dirty) {
 		// Not built (a world being assembled): test everything.
 		for (uint32_t i = 0; i < _boxes.size(); i++) {
-			test({Kind::box, i});
+			test({Kind::box, i, 0.f, 0.f});
 		}
 
 		for (uint32_t i = 0; i < _cylinders.size(); i++) {
-			test({Kind::cylinder, i});
+			test({Kind::cylinder, i, 0.f, 0.f});
 		}
 
 		for (uint32_t i = 0; i < _spheres.size(); i++) {
-			test({Kind::sphere, i});
+			test({Kind::sphere, i, 0.f, 0.f});
 		}
 
 		return found;
@@ -346,6 +353,11 @@ bool World::raycast(const Eigen::Vector3d &origin, const Eigen::Vector3d &direct
 		t_exit = std::min(t_exit, t1);
 	}
 
+	// Above every obstacle and climbing: nothing left to hit.
+	if (direction.z() > 1e-12) {
+		t_exit = std::min(t_exit, (_z_top_m - origin.z()) / direction.z());
+	}
+
 	if (t_enter > t_exit) {
 		return found;
 	}
@@ -362,14 +374,26 @@ bool World::raycast(const Eigen::Vector3d &origin, const Eigen::Vector3d &direct
 	double t_max_x = std::abs(d.x()) > 1e-12 ? (next_x_edge - o.x()) / d.x() : kInfinity;
 	double t_max_y = std::abs(d.y()) > 1e-12 ? (next_y_edge - o.y()) / d.y() : kInfinity;
 
+	double cell_enter = t_enter;
+
 	for (;;) {
 		const size_t cell = static_cast<size_t>(y) * _nx + x;
+		const double cell_exit = std::min(t_max_x, t_max_y);
+		// The ray's height range inside this cell.
+		const double z_a = origin.z() + direction.z() * cell_enter;
+		const double z_b = origin.z() + direction.z() * std::min(cell_exit, best);
+		const float z_low = static_cast<float>(std::min(z_a, z_b) - 1e-4);
+		const float z_high = static_cast<float>(std::max(z_a, z_b) + 1e-4);
 
 		for (uint32_t r = _cell_start[cell]; r < _cell_start[cell + 1]; r++) {
-			test(_cell_refs[r]);
+			const Ref &ref = _cell_refs[r];
+
+			if (ref.z_max_m >= z_low && ref.z_min_m <= z_high) {
+				test(ref);
+			}
 		}
 
-		const double cell_exit = std::min(t_max_x, t_max_y);
+		cell_enter = cell_exit;
 
 		if (best <= cell_exit || cell_exit > t_exit) {
 			return found;
@@ -423,19 +447,19 @@ bool World::touches_obstacle(const Eigen::Vector3d &p, double radius_m, double t
 
 	if (_dirty) {
 		for (uint32_t i = 0; i < _boxes.size(); i++) {
-			if (touches({Kind::box, i})) {
+			if (touches({Kind::box, i, 0.f, 0.f})) {
 				return true;
 			}
 		}
 
 		for (uint32_t i = 0; i < _cylinders.size(); i++) {
-			if (touches({Kind::cylinder, i})) {
+			if (touches({Kind::cylinder, i, 0.f, 0.f})) {
 				return true;
 			}
 		}
 
 		for (uint32_t i = 0; i < _spheres.size(); i++) {
-			if (touches({Kind::sphere, i})) {
+			if (touches({Kind::sphere, i, 0.f, 0.f})) {
 				return true;
 			}
 		}

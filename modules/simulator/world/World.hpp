@@ -64,8 +64,9 @@ public:
 	void add(const MovingBox &box) { _moving.push_back(box); }
 	void set_ground(bool ground, uint8_t reflectivity = 30) { _ground = ground; _ground_reflectivity = reflectivity; }
 
-	/// Builds the grid; called by the first query after a change (call it before sharing the world across threads).
-	void build(double cell_m = 1.0);
+	/// Builds the grid (2 m cells: measured fastest in the forest, where a cell holds a few trunks).
+	/// Queries on a world changed since the last build test every obstacle instead.
+	void build(double cell_m = 2.0);
 
 	/// Closest hit along origin + t * direction (unit) with t in [0, max_range_m]; false if none.
 	bool raycast(const Eigen::Vector3d &origin, const Eigen::Vector3d &direction, double max_range_m, double time_s,
@@ -85,6 +86,8 @@ private:
 	struct Ref {
 		Kind kind;
 		uint32_t index;
+		float z_min_m;  ///< vertical extent, to skip obstacles the ray passes over or under
+		float z_max_m;
 	};
 
 	bool hit_static(const Ref &ref, const Eigen::Vector3d &origin, const Eigen::Vector3d &direction, double max_t,
@@ -101,6 +104,7 @@ private:
 
 	bool _dirty{true};
 	double _cell_m{1.0};
+	double _z_top_m{0.0};  ///< highest point of any static obstacle
 	Eigen::Vector2d _grid_min{0, 0};
 	int _nx{0}, _ny{0};
 	std::vector<uint32_t> _cell_start;  ///< CSR layout: refs of cell c are _cell_refs[_cell_start[c] .. _cell_start[c+1])
