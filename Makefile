@@ -14,7 +14,7 @@ BOARD_TARGETS := $(subst /,_,$(BOARDS))
 SITL := build/rfa_sitl_default
 JOBS ?= $(shell nproc)
 
-.PHONY: all deps run test test_unit test_asan test_tsan bench clean distclean $(BOARD_TARGETS)
+.PHONY: all deps run test test_asan test_tsan bench clean distclean $(BOARD_TARGETS)
 all: rfa_sitl_default
 
 deps:
@@ -49,12 +49,12 @@ test_asan: deps
 	$(call configure_and_build,build/rfa_sitl_asan,rfa/sitl/default,-DRFA_SANITIZER=address,)
 	@cd build/rfa_sitl_asan && ctest --output-on-failure -j $(JOBS) --timeout 600
 
-# Bus and scheduler stress tests under ThreadSanitizer.
+# Bus and scheduler stress tests and the daemon end to end (simulator thread running) under ThreadSanitizer.
 test_tsan: deps
 	@mkdir -p build
-	$(call configure_and_build,build/rfa_sitl_tsan,rfa/sitl/default,-DRFA_SANITIZER=thread,test_uorb_stress test_work_queue_threaded)
+	$(call configure_and_build,build/rfa_sitl_tsan,rfa/sitl/default,-DRFA_SANITIZER=thread,test_uorb_stress test_work_queue_threaded rfa romfs)
 	@cd build/rfa_sitl_tsan && TSAN_OPTIONS="halt_on_error=1 second_deadlock_stack=1" \
-		ctest --output-on-failure -L stress --timeout 600
+		ctest --output-on-failure -L "stress|shell" --timeout 600
 
 bench: rfa_sitl_default
 	@Tools/bench/run_benchmarks.sh $(SITL)
