@@ -113,7 +113,7 @@ int SimulatorModule::start(const CommandArgs &args, Console &console)
 
 	_simulation = std::make_unique<Simulation>(config);
 	_simulation->set_world(std::move(world));
-	_simulation->reset(RigidBodyState{}, true);
+	_simulation->reset(RigidBodyState{}, true, hrt_absolute_time());
 	_lidar_pub.advertise();
 
 	for (auto *pub : {&_groundtruth_pub, &_odometry_pub}) {

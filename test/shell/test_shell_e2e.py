@@ -142,6 +142,16 @@ class DaemonTest(unittest.TestCase):
         self.assertGreaterEqual(sim_time, 1.5)
         self.assertNotEqual(client('sleep', 'x')[0], 0)
 
+        # A simulator started again continues the system's time.
+        self.assertEqual(client('sim', 'stop')[0], 0)
+        status, out = client('sleep', '0.1')
+        self.assertNotEqual(status, 0, 'nothing moves time without the simulator')
+        self.assertIn('time does not advance', out)
+        self.assertEqual(client('sim', 'start')[0], 0)
+        self.assertEqual(client('sleep', '0.5')[0], 0)
+        later = float(client('sim', 'status')[1].split('sim time ')[1].split(' s')[0])
+        self.assertGreaterEqual(later, sim_time + 0.5)
+
     def test_second_daemon_on_the_same_instance_is_refused(self):
         proc, out = start_daemon(os.path.join(self.tmp.name, 'other'))
         self.assertEqual(proc.wait(timeout=HANG_LIMIT_S), 1)

@@ -55,9 +55,17 @@ void LidarModel::scan(uint64_t t0_ns, uint64_t t1_ns, const RigidBodyState &befo
 		return;
 	}
 
-	// Skip ahead to the first point at or after t0 (the sensor starts with the simulation).
-	while (point_time_ns(_next_point) < t0_ns) {
-		_next_point++;
+	// Skip ahead to the first point at or after t0 (after a gap, or a simulation started late).
+	if (point_time_ns(_next_point) < t0_ns) {
+		_next_point = static_cast<uint64_t>(std::ceil(static_cast<double>(t0_ns) / _period_ns));
+
+		while (_next_point > 0 && point_time_ns(_next_point - 1) >= t0_ns) {
+			_next_point--;
+		}
+
+		while (point_time_ns(_next_point) < t0_ns) {
+			_next_point++;
+		}
 	}
 
 	const double span_ns = static_cast<double>(t1_ns - t0_ns);

@@ -38,9 +38,11 @@ void Simulation::set_world(World world)
 	_world.build();
 }
 
-void Simulation::reset(const RigidBodyState &state, bool on_ground)
+void Simulation::reset(const RigidBodyState &state, bool on_ground, uint64_t start_time_us)
 {
 	_plant.reset(state, on_ground);
+	_time_us = (start_time_us + _config.dt_us - 1) / _config.dt_us * _config.dt_us;
+	_imu_started = false;
 }
 
 const SensorOutputs &Simulation::sensors()
@@ -49,12 +51,14 @@ const SensorOutputs &Simulation::sensors()
 	out.time_us = _time_us;
 	const RigidBodyState &truth = _plant.state();
 
-	out.imu_due = _time_us == 0 || _time_us - _last_imu_us >= _config.imu_interval_us;
+	const bool first_imu = !_imu_started;
+	out.imu_due = first_imu || _time_us - _last_imu_us >= _config.imu_interval_us;
 
 	if (out.imu_due) {
-		const double dt_s = _time_us == 0 ? _config.imu_interval_us * 1e-6 : (_time_us - _last_imu_us) * 1e-6;
+		const double dt_s = first_imu ? _config.imu_interval_us * 1e-6 : (_time_us - _last_imu_us) * 1e-6;
 		out.imu = _imu.sample(_plant, dt_s);
 		_last_imu_us = _time_us;
+		_imu_started = true;
 	}
 
 	// The ESC measures every step; the frame reaches the flight controller esc_delay_us later.

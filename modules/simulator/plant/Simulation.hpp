@@ -75,7 +75,9 @@ public:
 	void set_world(World world);
 	const World &world() const { return _world; }
 
-	void reset(const RigidBodyState &state, bool on_ground);
+	/// Places the vehicle; time restarts at `start_time_us` rounded up to a whole step (a simulator
+	/// started again in a running system continues the system's time instead of going back to 0).
+	void reset(const RigidBodyState &state, bool on_ground, uint64_t start_time_us = 0);
 
 	const SensorOutputs &sensors();
 	void step(const std::array<double, 4> &rpm_setpoints);
@@ -109,6 +111,7 @@ private:
 	double _last_failure_time_s{-1.0};
 	uint64_t _time_us{0};
 	uint64_t _last_imu_us{0};
+	bool _imu_started{false};
 	SensorOutputs _outputs;
 };
 

@@ -100,6 +100,28 @@ TEST(Simulation, SensorRates)
 	EXPECT_EQ(odometry, 249);  // 4 ms latency: the first arrives at 4 ms
 }
 
+TEST(Simulation, StartedLateContinuesTheSystemTime)
+{
+	SimulatorConfig config;
+	Simulation sim(config);
+	sim.reset(RigidBodyState{}, true, 7200000500ull);  // two hours in, off the step grid
+	EXPECT_EQ(sim.time_us(), 7200001000ull);
+	int imu = 0;
+	size_t points = 0;
+
+	for (int k = 0; k < 1000; k++) {
+		const auto &out = sim.sensors();
+		imu += out.imu_due;
+		points += out.lidar.size();
+		sim.step({0, 0, 0, 0});
+	}
+
+	EXPECT_EQ(imu, 334);
+	// On the ground in the empty world only the rays below the horizon return: 0.122 / 0.910 of
+	// the band between -7 and +52 deg, of 200 000 points in one second.
+	EXPECT_NEAR(static_cast<double>(points), 200000.0 * 0.1219 / 0.9098, 1500.0) << "the LiDAR picks up at the current time";
+}
+
 TEST(Simulation, ImuOnTheGroundReadsGravityUp)
 {
 	SimulatorConfig config;
