@@ -174,7 +174,7 @@ parameters:
     description: Gust correlation time.
   SIM_ROTOR_INER:
     type: float
-    default: 2.0e-5
+    default: 6.0e-6
     min: 1.0e-7
     max: 1.0e-3
     unit: kg m^2

@@ -8,4 +8,5 @@ set(RFA_MODULES
 	dshot_output
 	sensors
 	simulator
+	nmpc_controller
 )

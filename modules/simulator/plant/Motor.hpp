@@ -15,8 +15,8 @@ enum class MotorFailure { none, stop, freewheel, jam };
 ///  - stop (ESC fault, damped mode): active braking, w' = -w / brake_tau_s, 0 below stop_rpm
 ///    (6 ms: from hover speed to rest in about 40 ms);
 ///  - freewheel (drive lost): coasting against the propeller's drag torque kappa_t k_n w^2 with the
-///    rotor inertia alone: w(t) = w0 / (1 + c w0 t), c = (60 / 2 pi) kappa_t k_n / I_r, about 1 s
-///    to half speed from hover and 9 s to a tenth;
+///    rotor inertia alone: w(t) = w0 / (1 + c w0 t), c = (60 / 2 pi) kappa_t k_n / I_r, about 0.3 s
+///    to half speed from hover and 3 s to a tenth;
 ///  - jam (propeller hit): w' = -w / jam_tau_s (1 ms, stopped within a few ms) for the jam
 ///    duration, then driven again from rest.
 struct MotorParams {
@@ -25,7 +25,7 @@ struct MotorParams {
 	double rpm_idle{1500.0};
 	double thrust_coefficient_n_rpm2{1.41e-8};
 	double yaw_torque_coefficient_m{0.0107};
-	double rotor_inertia_kg_m2{2.0e-5};  ///< 5-inch propeller and motor bell
+	double rotor_inertia_kg_m2{6.0e-6};  ///< 5-inch propeller (4 g over 12.7 cm) and motor bell
 	double unloaded_factor{0.25};
 	double brake_tau_s{0.006};
 	double jam_tau_s{0.001};

@@ -180,14 +180,15 @@ TEST(Plant, FreewheelCoastsDownOverSeconds)
 		plant.step(kDt, {20000, 0, 0, 0});  // the command rises, the rotor does not follow
 	}
 
-	EXPECT_GT(plant.motor(0).speed_rpm(), 0.4 * 14140) << "still turning after 1 s";
-	EXPECT_LT(plant.motor(0).speed_rpm(), 0.6 * 14140);
+	// w0 / (1 + c w0 t) with c w0 = 3.4 /s: 23 % of the speed left after 1 s.
+	EXPECT_GT(plant.motor(0).speed_rpm(), 0.18 * 14140) << "still turning after 1 s";
+	EXPECT_LT(plant.motor(0).speed_rpm(), 0.28 * 14140);
 
 	for (int k = 0; k < 9000; k++) {
 		plant.step(kDt, {20000, 0, 0, 0});
 	}
 
-	EXPECT_LT(plant.motor(0).speed_rpm(), 0.15 * 14140) << "slow after 10 s";
+	EXPECT_LT(plant.motor(0).speed_rpm(), 0.05 * 14140) << "slow after 10 s";
 	EXPECT_GT(plant.motor(0).speed_rpm(), 0.0);
 }
 

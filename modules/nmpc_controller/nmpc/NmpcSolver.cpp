@@ -1,0 +1,413 @@
+// SPDX-License-Identifier: MIT
+#include "NmpcSolver.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "AttitudeError.hpp"
+
+namespace rfa::nmpc
+{
+
+const char *to_string(SolveResult result)
+{
+	switch (result) {
+	case SolveResult::ok: return "ok";
+
+	case SolveResult::qp_failed: return "qp_failed";
+
+	case SolveResult::not_finite: return "not_finite";
+
+	case SolveResult::not_initialised: return "not_initialised";
+	}
+
+	return "?";
+}
+
+struct NmpcSolver::Workspace {
+	std::array<StateMatrix, kMaxHorizon> A;
+	std::array<InputMatrix, kMaxHorizon> B;
+	std::array<StateVector, kMaxHorizon> defect;
+	std::array<StateMatrix, kMaxHorizon + 1> Qt;  ///< C' W C per node
+	std::array<StateVector, kMaxHorizon + 1> qt;  ///< C' W r per node
+	/// gamma[k][j] = d x_k / d u_j for j < k (condensing sensitivities).
+	std::array<std::array<InputMatrix, kMaxHorizon>, kMaxHorizon + 1> gamma;
+	std::array<std::array<InputMatrix, kMaxHorizon>, kMaxHorizon + 1> weighted_gamma;
+	Eigen::Matrix<double, kNz, kNz> H;
+	Eigen::Matrix<double, kNz, 1> g, lb, ub, z;
+	std::array<StateVector, kMaxHorizon + 1> e;
+	std::array<StateVector, kMaxHorizon + 1> lambda;
+	std::array<StateVector, kMaxHorizon + 1> x_saved;
+	std::array<InputVector, kMaxHorizon> u_saved;
+	double cost{0.0};
+	double max_defect{0.0};
+};
+
+NmpcSolver::NmpcSolver() : _ws(std::make_unique<Workspace>()) {}
+NmpcSolver::~NmpcSolver() = default;
+
+bool NmpcSolver::configure(const ModelParams &model, const SolverSettings &settings)
+{
+	if (!model.valid() || !settings.valid()) {
+		return false;
+	}
+
+	_model = model;
+	_settings = settings;
+	_initialised = false;
+	_prepared = false;
+	_failed_rotor = -1;
+	return true;
+}
+
+void NmpcSolver::initialise(const StateVector &x0, const InputVector &u)
+{
+	InputVector input = u;
+
+	if (_failed_rotor >= 0) {
+		input[_failed_rotor] = 0.0;
+	}
+
+	_x[0] = x0;
+
+	if (_failed_rotor >= 0) {
+		_x[0][idx::t + _failed_rotor] = 0.0;
+	}
+
+	for (int k = 0; k < _settings.horizon; k++) {
+		_u[k] = input;
+		_x[k + 1] = step(_x[k], input, _settings.dt_s, _settings.substeps, _model);
+	}
+
+	for (int k = _settings.horizon; k < kMaxHorizon; k++) {
+		_u[k].setZero();
+	}
+
+	_initialised = true;
+	_prepared = false;
+}
+
+void NmpcSolver::set_failed_rotor(int rotor, const StateVector &x0)
+{
+	_failed_rotor = rotor >= 0 && rotor < 4 ? rotor : -1;
+
+	if (_initialised) {
+		initialise(x0, _u[0]);
+	}
+}
+
+void NmpcSolver::advance(double elapsed_s)
+{
+	if (!_initialised) {
+		return;
+	}
+
+	const double alpha = std::clamp(elapsed_s / _settings.dt_s, 0.0, 1.0);
+	const int n = _settings.horizon;
+	const StateVector beyond = step(_x[n], _u[n - 1], _settings.dt_s, _settings.substeps, _model);
+
+	for (int k = 0; k <= n; k++) {
+		const StateVector &next = k < n ? _x[k + 1] : beyond;
+		_x[k] += alpha * (next - _x[k]);
+		_x[k].segment<4>(idx::q).normalize();
+	}
+
+	for (int k = 0; k + 1 < n; k++) {
+		_u[k] += alpha * (_u[k + 1] - _u[k]);
+	}
+
+	_prepared = false;
+}
+
+Eigen::Matrix<double, kNy, 1> NmpcSolver::weights_diagonal() const
+{
+	const CostWeights &w = _settings.weights;
+	Eigen::Matrix<double, kNy, 1> d;
+	d << w.position[0], w.position[1], w.position[2], w.attitude[0], w.attitude[1], w.attitude[2], w.attitude[3],
+	  w.velocity[0], w.velocity[1], w.velocity[2], w.rate[0], w.rate[1], w.rate[2], w.thrust[0], w.thrust[1],
+	  w.thrust[2], w.thrust[3], w.rate_bound, w.rate_bound, w.rate_bound;
+
+	if (_failed_rotor >= 0) {
+		d[6] = 0.0;   // yaw
+		d[12] = 0.0;  // yaw rate
+		d[19] = 0.0;  // yaw-rate bound: the spin is the point
+	}
+
+	return d;
+}
+
+void NmpcSolver::residual(int node, const StateVector &x, Eigen::Matrix<double, kNy, 1> &r,
+			  Eigen::Matrix<double, kNy, kNx> *jacobian) const
+{
+	const StageReference &ref = _reference[node];
+	r.segment<3>(0) = x.segment<3>(idx::p) - ref.position;
+	r.segment<3>(7) = x.segment<3>(idx::v) - ref.velocity;
+	r.segment<3>(10) = x.segment<3>(idx::w) - ref.rate;
+	r.segment<4>(13) = x.segment<4>(idx::t) - ref.thrust;
+
+	using D4 = Dual<4>;
+	const std::array<D4, 4> q{D4(x[idx::q], 0), D4(x[idx::q + 1], 1), D4(x[idx::q + 2], 2), D4(x[idx::q + 3], 3)};
+	const std::array<D4, 4> attitude = attitude_residual(q, ref.attitude);
+
+	for (int i = 0; i < 4; i++) {
+		r[3 + i] = attitude[i].v;
+	}
+
+	for (int i = 0; i < 3; i++) {
+		const double rate = x[idx::w + i];
+		const double limit = _settings.rate_max_rad_s[i];
+		r[17 + i] = rate > limit ? rate - limit : (rate < -limit ? rate + limit : 0.0);
+	}
+
+	if (jacobian == nullptr) {
+		return;
+	}
+
+	Eigen::Matrix<double, kNy, kNx> &C = *jacobian;
+	C.setZero();
+
+	for (int i = 0; i < 3; i++) {
+		C(i, idx::p + i) = 1.0;
+		C(7 + i, idx::v + i) = 1.0;
+		C(10 + i, idx::w + i) = 1.0;
+		C(17 + i, idx::w + i) = r[17 + i] != 0.0 ? 1.0 : 0.0;
+	}
+
+	for (int i = 0; i < 4; i++) {
+		C(13 + i, idx::t + i) = 1.0;
+		C.block<1, 4>(3 + i, idx::q) = attitude[i].d.transpose();
+	}
+}
+
+void NmpcSolver::prepare()
+{
+	if (!_initialised) {
+		return;
+	}
+
+	Workspace &ws = *_ws;
+	const int n = _settings.horizon;
+	const Eigen::Matrix<double, kNy, 1> w = weights_diagonal();
+	Eigen::Matrix<double, kNy, 1> r;
+	Eigen::Matrix<double, kNy, kNx> C;
+	ws.cost = 0.0;
+	ws.max_defect = 0.0;
+
+	for (int k = 0; k < n; k++) {
+		StateVector next;
+		linearise_step(_x[k], _u[k], _settings.dt_s, _settings.substeps, _model, next, ws.A[k], ws.B[k]);
+		ws.defect[k] = next - _x[k + 1];
+		ws.max_defect = std::max(ws.max_defect, ws.defect[k].lpNorm<Eigen::Infinity>());
+	}
+
+	for (int k = 1; k <= n; k++) {
+		residual(k, _x[k], r, &C);
+		const Eigen::Matrix<double, kNy, kNx> WC = w.asDiagonal() * C;
+		ws.Qt[k].noalias() = C.transpose() * WC;
+		ws.qt[k].noalias() = WC.transpose() * r;
+		ws.cost += r.dot(w.cwiseProduct(r));
+	}
+
+	const Eigen::Vector4d R(_settings.weights.input.data());
+
+	for (int k = 0; k < n; k++) {
+		const Eigen::Vector4d du = _u[k] - _reference[k].input;
+		ws.cost += du.dot(R.cwiseProduct(du));
+	}
+
+	// Condensing: gamma[k][j] = A_{k-1} ... A_{j+1} B_j, then H_ij = sum_k gamma_ki' Qt_k gamma_kj.
+	for (int j = 0; j < n; j++) {
+		ws.gamma[j + 1][j] = ws.B[j];
+
+		for (int k = j + 1; k < n; k++) {
+			ws.gamma[k + 1][j].noalias() = ws.A[k] * ws.gamma[k][j];
+		}
+
+		for (int k = j + 1; k <= n; k++) {
+			ws.weighted_gamma[k][j].noalias() = ws.Qt[k] * ws.gamma[k][j];
+		}
+	}
+
+	ws.H.setZero();
+
+	for (int j = 0; j < n; j++) {
+		for (int i = 0; i <= j; i++) {
+			Eigen::Matrix4d block = Eigen::Matrix4d::Zero();
+
+			for (int k = j + 1; k <= n; k++) {
+				block.noalias() += ws.gamma[k][i].transpose() * ws.weighted_gamma[k][j];
+			}
+
+			ws.H.block<4, 4>(4 * i, 4 * j) = block;
+			ws.H.block<4, 4>(4 * j, 4 * i) = block.transpose();
+		}
+
+		ws.H.block<4, 4>(4 * j, 4 * j).diagonal() += R;
+	}
+
+	// Unused nodes beyond the horizon: fixed at zero.
+	for (int j = n; j < kMaxHorizon; j++) {
+		ws.H.block<4, 4>(4 * j, 4 * j).setIdentity();
+	}
+
+	_prepared = true;
+}
+
+SolveStatus NmpcSolver::feedback(const StateVector &x0_measured)
+{
+	SolveStatus status;
+
+	if (!_initialised) {
+		return status;
+	}
+
+	if (!_prepared) {
+		prepare();
+	}
+
+	Workspace &ws = *_ws;
+	const int n = _settings.horizon;
+	StateVector x0 = x0_measured;
+
+	if (x0.segment<4>(idx::q).dot(_x[0].segment<4>(idx::q)) < 0.0) {
+		x0.segment<4>(idx::q) *= -1.0;  // the same attitude, on the trajectory's side
+	}
+
+	if (_failed_rotor >= 0) {
+		x0[idx::t + _failed_rotor] = 0.0;  // a failed rotor lifts nothing, whatever its rpm reads
+	}
+
+	status.cost = ws.cost;
+	status.defect = ws.max_defect;
+
+	if (!x0.allFinite()) {
+		status.result = SolveResult::not_finite;
+		return status;
+	}
+
+	// Gradient for this x0: forward sweep of the unperturbed deviations, adjoint sweep back.
+	ws.e[0] = x0 - _x[0];
+
+	for (int k = 0; k < n; k++) {
+		ws.e[k + 1].noalias() = ws.A[k] * ws.e[k];
+		ws.e[k + 1] += ws.defect[k];
+	}
+
+	ws.lambda[n].noalias() = ws.Qt[n] * ws.e[n];
+	ws.lambda[n] += ws.qt[n];
+
+	for (int k = n - 1; k >= 1; k--) {
+		ws.lambda[k].noalias() = ws.Qt[k] * ws.e[k];
+		ws.lambda[k] += ws.qt[k];
+		ws.lambda[k].noalias() += ws.A[k].transpose() * ws.lambda[k + 1];
+	}
+
+	const Eigen::Vector4d R(_settings.weights.input.data());
+
+	for (int j = 0; j < kMaxHorizon; j++) {
+		if (j >= n) {
+			ws.g.segment<4>(4 * j).setZero();
+			ws.lb.segment<4>(4 * j).setZero();
+			ws.ub.segment<4>(4 * j).setZero();
+			continue;
+		}
+
+		ws.g.segment<4>(4 * j).noalias() = ws.B[j].transpose() * ws.lambda[j + 1];
+		ws.g.segment<4>(4 * j) += R.cwiseProduct(_u[j] - _reference[j].input);
+
+		for (int i = 0; i < 4; i++) {
+			const bool failed = i == _failed_rotor;
+			ws.lb[4 * j + i] = -_u[j][i];  // inputs stay >= 0
+			ws.ub[4 * j + i] = failed ? -_u[j][i] : _settings.thrust_max_n - _u[j][i];
+		}
+	}
+
+	ws.z.setZero();
+	const auto qp = _qp.solve(ws.H, ws.g, ws.lb, ws.ub, ws.z, _settings.qp_max_iterations);
+	status.qp_iterations = qp.iterations;
+	status.active_bounds = qp.active;
+
+	if (qp.result == BoxQp<kNz>::Result::not_convex || qp.result == BoxQp<kNz>::Result::invalid_input) {
+		status.result = SolveResult::qp_failed;
+		return status;
+	}
+
+	ws.x_saved = _x;
+	ws.u_saved = _u;
+	StateVector dx = x0 - _x[0];
+	_x[0] = x0;
+
+	for (int k = 0; k < n; k++) {
+		const InputVector du = ws.z.segment<4>(4 * k);
+		StateVector next_dx = ws.A[k] * dx + ws.B[k] * du + ws.defect[k];
+		_u[k] += du;
+		_x[k + 1] += next_dx;
+		_x[k + 1].segment<4>(idx::q).normalize();
+		dx = next_dx;
+	}
+
+	bool finite = true;
+
+	for (int k = 0; k <= n && finite; k++) {
+		finite = _x[k].allFinite() && (k == n || _u[k].allFinite());
+	}
+
+	if (!finite) {
+		_x = ws.x_saved;
+		_u = ws.u_saved;
+		status.result = SolveResult::not_finite;
+		return status;
+	}
+
+	_prepared = false;
+	status.result = SolveResult::ok;
+	return status;
+}
+
+double NmpcSolver::rollout_cost(const StateVector &x0, const std::array<InputVector, kMaxHorizon> &inputs) const
+{
+	const Eigen::Matrix<double, kNy, 1> w = weights_diagonal();
+	const Eigen::Vector4d R(_settings.weights.input.data());
+	Eigen::Matrix<double, kNy, 1> r;
+	StateVector x = x0;
+	double cost = 0.0;
+
+	for (int k = 0; k < _settings.horizon; k++) {
+		x = step(x, inputs[k], _settings.dt_s, _settings.substeps, _model);
+		residual(k + 1, x, r, nullptr);
+		cost += r.dot(w.cwiseProduct(r));
+		const Eigen::Vector4d du = inputs[k] - _reference[k].input;
+		cost += du.dot(R.cwiseProduct(du));
+	}
+
+	return cost;
+}
+
+SolveStatus NmpcSolver::solve_to_convergence(const StateVector &x0, int max_iterations, double tolerance)
+{
+	SolveStatus status;
+
+	for (int i = 0; i < max_iterations; i++) {
+		const std::array<InputVector, kMaxHorizon> before = _u;
+		prepare();
+		status = feedback(x0);
+
+		if (status.result != SolveResult::ok) {
+			return status;
+		}
+
+		double change = 0.0;
+
+		for (int k = 0; k < _settings.horizon; k++) {
+			change = std::max(change, (_u[k] - before[k]).lpNorm<Eigen::Infinity>());
+		}
+
+		if (change < tolerance) {
+			break;
+		}
+	}
+
+	return status;
+}
+
+}  // namespace rfa::nmpc

@@ -1,0 +1,131 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+#include <array>
+#include <memory>
+
+#include <Eigen/Core>
+
+#include "BoxQp.hpp"
+#include "QuadrotorModel.hpp"
+
+namespace rfa::nmpc
+{
+
+inline constexpr int kMaxHorizon = 20;
+inline constexpr int kNy = 20;  ///< residual rows: p 3, attitude 4, v 3, w 3, t 4, body-rate bound 3
+inline constexpr int kNz = kNu * kMaxHorizon;
+
+/// Weights of the paper's Eqs. (12)-(15) (defaults: paper_results.md), Q_N = Q.
+struct CostWeights {
+	std::array<double, 3> position{100, 100, 600};
+	std::array<double, 4> attitude{60, 60, 60, 60};  ///< tilt x, tilt y, tilt magnitude, yaw
+	std::array<double, 3> velocity{5, 5, 5};
+	std::array<double, 3> rate{1, 1, 1};
+	std::array<double, 4> thrust{1, 1, 1, 1};
+	std::array<double, 4> input{1, 1, 1, 1};
+	double rate_bound{100};  ///< soft body-rate bound: weight on the excess over rate_max
+};
+
+struct SolverSettings {
+	int horizon{20};
+	double dt_s{0.05};
+	int substeps{1};
+	double thrust_max_n{8.81};
+	std::array<double, 3> rate_max_rad_s{6.0, 6.0, 20.0};
+	int qp_max_iterations{30};
+	CostWeights weights{};
+
+	bool valid() const
+	{
+		return horizon >= 2 && horizon <= kMaxHorizon && dt_s > 0 && substeps >= 1 && substeps <= 8 && thrust_max_n > 0
+		       && qp_max_iterations >= 1;
+	}
+};
+
+/// Reference of one shooting node.
+struct StageReference {
+	Eigen::Vector3d position{Eigen::Vector3d::Zero()};
+	Eigen::Vector3d velocity{Eigen::Vector3d::Zero()};
+	std::array<double, 4> attitude{1, 0, 0, 0};  ///< w x y z
+	Eigen::Vector3d rate{Eigen::Vector3d::Zero()};
+	Eigen::Vector4d thrust{Eigen::Vector4d::Zero()};
+	Eigen::Vector4d input{Eigen::Vector4d::Zero()};
+};
+
+enum class SolveResult { ok, qp_failed, not_finite, not_initialised };
+const char *to_string(SolveResult result);
+
+struct SolveStatus {
+	SolveResult result{SolveResult::not_initialised};
+	int qp_iterations{0};
+	int active_bounds{0};
+	double cost{0.0};       ///< Gauss-Newton cost at the linearisation point
+	double defect{0.0};     ///< largest multiple-shooting gap before the step
+};
+
+/// Real-time-iteration SQP (Gauss-Newton, multiple shooting) for the quadrotor OCP with rotor
+/// thrusts as inputs. Per control tick: advance() (warm start), set the references, prepare()
+/// (linearise every node with exact AD sensitivities and condense to a dense QP in the 4N inputs:
+/// everything that does not depend on the measured state) and feedback(x0) (the x0-dependent
+/// gradient by one forward and one adjoint sweep, then a box QP). Workspace fixed at configure();
+/// nothing allocates afterwards. A QP failure or a non-finite result restores the previous
+/// trajectory and is reported: the caller keeps flying the last safe inputs.
+class NmpcSolver
+{
+public:
+	NmpcSolver();
+	~NmpcSolver();
+
+	bool configure(const ModelParams &model, const SolverSettings &settings);
+
+	/// Trajectory by rolling out constant `u` from `x0` (start-up, and after a failure).
+	void initialise(const StateVector &x0, const InputVector &u);
+
+	/// Rotor `rotor` failed (-1: none): its input bounds become 0, yaw and yaw-rate weights 0,
+	/// and the trajectory is re-initialised by rollout from x0 with the other inputs kept.
+	void set_failed_rotor(int rotor, const StateVector &x0);
+	int failed_rotor() const { return _failed_rotor; }
+
+	/// Moves the trajectory forward by `elapsed_s` (a fraction of a node) for the warm start.
+	void advance(double elapsed_s);
+
+	StageReference &reference(int node) { return _reference[node]; }
+
+	void prepare();
+	SolveStatus feedback(const StateVector &x0);
+
+	/// The first input of the current (last successful) solution [N].
+	InputVector first_input() const { return _u[0]; }
+	const StateVector &predicted_state(int node) const { return _x[node]; }
+	const InputVector &planned_input(int node) const { return _u[node]; }
+	const SolverSettings &settings() const { return _settings; }
+	int horizon() const { return _settings.horizon; }
+
+	/// Nonlinear cost of rolling out `inputs` from x0 against the current references.
+	double rollout_cost(const StateVector &x0, const std::array<InputVector, kMaxHorizon> &inputs) const;
+
+	/// Full SQP: repeats prepare/feedback until the step is below `tolerance` (for benchmarks and tests).
+	SolveStatus solve_to_convergence(const StateVector &x0, int max_iterations = 50, double tolerance = 1e-8);
+
+private:
+	struct Workspace;
+
+	void residual(int node, const StateVector &x, Eigen::Matrix<double, kNy, 1> &r,
+		      Eigen::Matrix<double, kNy, kNx> *jacobian) const;
+	Eigen::Matrix<double, kNy, 1> weights_diagonal() const;
+
+	ModelParams _model;
+	SolverSettings _settings;
+	int _failed_rotor{-1};
+	bool _initialised{false};
+	bool _prepared{false};
+
+	std::array<StateVector, kMaxHorizon + 1> _x;
+	std::array<InputVector, kMaxHorizon> _u;
+	std::array<StageReference, kMaxHorizon + 1> _reference;
+	std::unique_ptr<Workspace> _ws;
+	BoxQp<kNz> _qp;
+};
+
+}  // namespace rfa::nmpc
