@@ -9,4 +9,5 @@ set(RFA_MODULES
 	sensors
 	simulator
 	nmpc_controller
+	commander
 )

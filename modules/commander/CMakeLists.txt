@@ -1,0 +1,12 @@
+# SPDX-License-Identifier: MIT
+# Commander: arming, flight phases, modes; publishes the `trajectory` reference.
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+
+# Reference curves and the piecewise polynomials of the trajectory topic (plain library).
+add_library(trajectory STATIC trajectory/PolynomialTrajectory.cpp trajectory/ReferenceCurves.cpp)
+target_include_directories(trajectory PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(trajectory PUBLIC Eigen3::Eigen)
+
+if(BUILD_TESTING AND NOT CMAKE_CROSSCOMPILING)
+	rfa_add_test(NAME test_trajectory SRCS trajectory/test/test_trajectory.cpp LIBS trajectory)
+endif()
