@@ -1,6 +1,7 @@
 # State of the SITL plant (ground truth, contact, injected failures), 10 Hz and on change.
 uint64 timestamp                # time since boot [us] (= sim time)
 float64 sim_time_s
+float64 last_failure_time_s     # sim time the last failure took effect, -1 if none [s]
 float32 realtime_factor         # simulated seconds per host second
 float32[3] position_m           # world frame [m]
 float32[3] velocity_m_s         # world frame [m/s]
@@ -12,6 +13,9 @@ uint32 failures_injected
 uint8[4] motor_failure          # MOTOR_*
 uint8 contact                   # CONTACT_*
 uint8 crash_reason              # CRASH_*
+uint8 last_failure_unit         # vehicle_command FAILURE_UNIT_*
+uint8 last_failure_type         # vehicle_command FAILURE_TYPE_*
+uint8 last_failure_rotor
 uint8 MOTOR_OK = 0
 uint8 MOTOR_STOPPED = 1
 uint8 MOTOR_FREEWHEEL = 2

@@ -6,6 +6,7 @@
 #include <cstdlib>
 
 #include <param/param.hpp>
+#include <time/TimePump.hpp>
 #include <time/hrt.hpp>
 #include <work_queue/Scheduler.hpp>
 
@@ -72,6 +73,11 @@ int SimulatorModule::start(const CommandArgs &args, Console &console)
 			continue;
 		}
 
+		if (args[i] == "--driven") {
+			_driven = true;
+			continue;
+		}
+
 		if (args[i] == "--speed" && i + 1 < args.size()) {
 			char *end = nullptr;
 			_speed = std::strtod(args[++i].c_str(), &end);
@@ -126,8 +132,17 @@ int SimulatorModule::start(const CommandArgs &args, Console &console)
 	_ack_pub.advertise();
 	_command_sub.subscribe();
 
-	_running.store(true);
-	_thread = std::thread([this] { run(); });
+	_oracle_pub.advertise();
+	hrt::lockstep_advance_to(_simulation->time_us());
+
+	if (_driven) {
+		set_time_pump([this] { step_once(); });
+
+	} else {
+		_running.store(true);
+		_thread = std::thread([this] { run(); });
+	}
+
 	console.print("sim: started, world %s (%zu obstacles), dt %u us, seed %llu, speed %s, lidar %s\n",
 		      world_path.empty() ? "empty" : world_path.c_str(), _simulation->world().obstacle_count(), config.dt_us,
 		      static_cast<unsigned long long>(config.seed), _speed > 0 ? std::to_string(_speed).c_str() : "max",
@@ -137,6 +152,11 @@ int SimulatorModule::start(const CommandArgs &args, Console &console)
 
 void SimulatorModule::stop()
 {
+	if (_driven) {
+		set_time_pump({});
+		_driven = false;
+	}
+
 	_running.store(false);
 
 	if (_thread.joinable()) {
@@ -187,19 +207,11 @@ int SimulatorModule::status(Console &console)
 
 void SimulatorModule::run()
 {
-	Scheduler &scheduler = Scheduler::global();
 	const auto wall_start = std::chrono::steady_clock::now();
 	const uint64_t sim_start_us = _simulation->time_us();
-	hrt::lockstep_advance_to(_simulation->time_us());
 
 	while (_running.load(std::memory_order_acquire)) {
-		handle_commands();
-		publish_sensors(_simulation->sensors());
-		publish_status(false);
-		scheduler.run_pending();
-
-		_simulation->step(rotor_setpoints());
-		scheduler.advance_to(_simulation->time_us());
+		step_once();
 
 		// Pacing and the real-time factor are the one place that looks at the host clock.
 		const double sim_elapsed_s = (_simulation->time_us() - sim_start_us) * 1e-6;
@@ -211,6 +223,55 @@ void SimulatorModule::run()
 			std::this_thread::sleep_until(wall_start + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
 							      std::chrono::duration<double>(sim_elapsed_s / _speed)));
 		}
+	}
+}
+
+void SimulatorModule::step_once()
+{
+	Scheduler &scheduler = Scheduler::global();
+	handle_commands();
+	publish_sensors(_simulation->sensors());
+	publish_status(false);
+	publish_oracle();
+	_last_failures_applied = _simulation->failures_applied();
+	scheduler.run_pending();
+
+	_simulation->step(rotor_setpoints());
+	scheduler.advance_to(_simulation->time_us());
+}
+
+void SimulatorModule::publish_oracle()
+{
+	const uint32_t applied = _simulation->failures_applied();
+
+	if (param_get<params::ParamId::SIM_ORACLE>() == 0 || applied == 0) {
+		return;
+	}
+
+	const bool new_failure = applied != _last_failures_applied;
+
+	if (new_failure) {
+		const FailureRequest &f = _simulation->last_failure();
+		_oracle.failed_rotor = static_cast<uint8_t>(f.rotor);
+		_oracle.method = rotor_failure_status_s::METHOD_COMPOSITE;
+		uint8_t state = rotor_failure_status_s::STATE_MOTOR_FAILED;
+
+		if (f.unit == FailureRequest::Unit::propeller) {
+			state = f.type == FailureRequest::Type::partial ? rotor_failure_status_s::STATE_DEGRADED
+				: rotor_failure_status_s::STATE_PROPELLER_FAILED;
+		}
+
+		_oracle.state[f.rotor] = f.type == FailureRequest::Type::ok ? rotor_failure_status_s::STATE_OK : state;
+		_oracle.detector[f.rotor] = rotor_failure_status_s::DETECTOR_ORACLE;
+		_oracle.detection_time_us[f.rotor] = static_cast<uint64_t>(_simulation->last_failure_time_s() * 1e6);
+		_oracle.thrust_loss_estimate[f.rotor] = f.unit == FailureRequest::Unit::propeller && f.type == FailureRequest::Type::partial
+							? static_cast<float>(f.thrust_loss) : 1.f;
+		_oracle_active = true;
+	}
+
+	if (_oracle_active && (new_failure || _simulation->time_us() % 5000 == 0)) {
+		_oracle.timestamp = _simulation->time_us();
+		_oracle_pub.publish(_oracle);
 	}
 }
 
@@ -346,7 +407,6 @@ void SimulatorModule::publish_status(bool force)
 	}
 
 	_last_contact = contact;
-	_last_failures_applied = _simulation->failures_applied();
 	simulator_status_s s{};
 	s.timestamp = _simulation->time_us();
 	s.sim_time_s = _simulation->time_s();
@@ -369,6 +429,10 @@ void SimulatorModule::publish_status(bool force)
 	}
 
 	s.failures_injected = _simulation->failures_applied();
+	s.last_failure_time_s = _simulation->last_failure_time_s();
+	s.last_failure_unit = static_cast<uint8_t>(_simulation->last_failure().unit);
+	s.last_failure_type = static_cast<uint8_t>(_simulation->last_failure().type);
+	s.last_failure_rotor = static_cast<uint8_t>(std::max(0, _simulation->last_failure().rotor));
 	s.contact = contact;
 	s.crash_reason = static_cast<uint8_t>(plant.crash_reason());
 	_status_pub.publish(s);

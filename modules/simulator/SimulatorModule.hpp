@@ -9,6 +9,7 @@
 #include <uORB/Subscription.hpp>
 #include <uORB/topics/actuator_motors.hpp>
 #include <uORB/topics/esc_telemetry.hpp>
+#include <uORB/topics/rotor_failure_status.hpp>
 #include <uORB/topics/sensor_imu.hpp>
 #include <uORB/topics/sensor_lidar_points.hpp>
 #include <uORB/topics/simulator_status.hpp>
@@ -27,6 +28,8 @@ namespace rfa::sim
 /// Per step at time t: apply injected-failure commands, publish the sensors due at t and run
 /// their consumers, read actuator_motors, step the plant to t + dt, run every timer due in
 /// (t, t + dt]. With --speed F > 0 the loop waits to keep F simulated seconds per host second.
+/// With --driven there is no thread: the simulator installs the time pump (TimePump.hpp) and
+/// whoever waits in system time steps it (the scenario runner).
 class SimulatorModule final : public ModuleBase
 {
 public:
@@ -39,6 +42,8 @@ public:
 
 private:
 	void run();
+	void step_once();
+	void publish_oracle();
 	void handle_commands();
 	void publish_sensors(const SensorOutputs &outputs);
 	void publish_status(bool force);
@@ -47,6 +52,7 @@ private:
 
 	std::unique_ptr<Simulation> _simulation;
 	double _speed{0.0};
+	bool _driven{false};
 	std::atomic<bool> _running{false};
 	std::thread _thread;
 	double _realtime_factor{0.0};
@@ -61,6 +67,9 @@ private:
 	uORB::Publication<vehicle_odometry_s> _odometry_pub{topic::vehicle_odometry};
 	uORB::Publication<simulator_status_s> _status_pub{topic::simulator_status};
 	uORB::Publication<sensor_lidar_points_s> _lidar_pub{topic::sensor_lidar_points};
+	uORB::Publication<rotor_failure_status_s> _oracle_pub{topic::rotor_failure_status};
+	rotor_failure_status_s _oracle{};
+	bool _oracle_active{false};
 	sensor_lidar_points_s _lidar_packet{};
 	uORB::Publication<vehicle_command_ack_s> _ack_pub{topic::vehicle_command_ack};
 	uORB::Subscription<simulator_status_s> _status_sub{topic::simulator_status};

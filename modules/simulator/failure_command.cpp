@@ -1,15 +1,9 @@
 // SPDX-License-Identifier: MIT
 // `failure <unit> <type> -i ROTOR [-d S] [-p F] [-t S]` (PX4 syntax): checked here, sent as
 // vehicle_command INJECT_FAILURE, acknowledged by the simulator.
-#include <chrono>
-
 #include <param/param.hpp>
 #include <shell/CommandRegistry.hpp>
-#include <time/hrt.hpp>
-#include <uORB/Publication.hpp>
-#include <uORB/SubscriptionBlocking.hpp>
-#include <uORB/topics/vehicle_command.hpp>
-#include <uORB/topics/vehicle_command_ack.hpp>
+#include <shell/VehicleCommandClient.hpp>
 
 #include <plant/FailureInjection.hpp>
 
@@ -51,43 +45,24 @@ int failure_command(const CommandArgs &args, Console &console)
 		return kCommandFailed;
 	}
 
-	static uint32_t sequence = 0;  // shell commands are serialised
-	static uORB::Publication<vehicle_command_s> command_pub{topic::vehicle_command};
-	uORB::SubscriptionBlockingTyped<vehicle_command_ack_s> ack_sub{topic::vehicle_command_ack};
-	command_pub.advertise();
-	ack_sub.register_callback();
-	vehicle_command_ack_s ack{};
-
-	while (ack_sub.update(ack)) {}  // older answers are not ours
-
 	const FailureRequest &r = parsed.request;
 	vehicle_command_s command{};
-	command.timestamp = hrt_absolute_time();
 	command.command = vehicle_command_s::VEHICLE_CMD_INJECT_FAILURE;
-	command.sequence = ++sequence;
 	command.param1 = static_cast<float>(r.unit);
 	command.param2 = static_cast<float>(r.type);
 	command.param3 = static_cast<float>(r.rotor);
 	command.param4 = static_cast<float>(r.type == FailureRequest::Type::jam ? r.duration_s : r.thrust_loss);
 	command.param5 = r.at_time_s;
-	command_pub.publish(command);
+	vehicle_command_ack_s ack{};
 
-	for (int attempt = 0; attempt < 20; attempt++) {
-		while (ack_sub.update(ack)) {
-			if (ack.command_sequence != command.sequence) {
-				continue;
-			}
-
-			if (ack.result == vehicle_command_ack_s::RESULT_ACCEPTED) {
-				console.print("failure: %s\n", r.describe().c_str());
-				return kCommandOk;
-			}
-
-			console.error("[failure] the simulator refused %s", r.describe().c_str());
-			return kCommandFailed;
+	if (send_vehicle_command(command, ack)) {
+		if (ack.result == vehicle_command_ack_s::RESULT_ACCEPTED) {
+			console.print("failure: %s\n", r.describe().c_str());
+			return kCommandOk;
 		}
 
-		ack_sub.wait(std::chrono::milliseconds(100));
+		console.error("[failure] the simulator refused %s", r.describe().c_str());
+		return kCommandFailed;
 	}
 
 	console.error("[failure] no simulator answered within 2 s (is 'sim' running?)");

@@ -214,3 +214,10 @@ parameters:
     max: 1.0
     unit: m
     description: LiDAR range noise.
+  SIM_ORACLE:
+    type: int32
+    default: 0
+    min: 0
+    max: 1
+    unit: ''
+    description: Tests only. Publish rotor_failure_status from the simulator at the instant a failure takes effect (perfect detection).

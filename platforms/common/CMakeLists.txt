@@ -2,7 +2,7 @@
 # Platform libraries shared by every board. Include paths are this folder: <uORB/...>, <time/...>.
 set(common_include ${CMAKE_CURRENT_SOURCE_DIR})
 
-add_library(rfa_time STATIC time/hrt.cpp)
+add_library(rfa_time STATIC time/hrt.cpp time/TimePump.cpp)
 target_include_directories(rfa_time PUBLIC ${common_include})
 
 find_package(Threads REQUIRED)
@@ -51,5 +51,6 @@ add_library(rfa_system_shell STATIC
 	shell/commands/sleep_command.cpp
 	shell/commands/system_commands.cpp
 	shell/commands/uorb_command.cpp
+	shell/VehicleCommandClient.cpp
 )
 target_link_libraries(rfa_system_shell PUBLIC rfa_module rfa_params uorb_msgs rfa_build_info)

@@ -98,6 +98,7 @@ void Simulation::step(const std::array<double, 4> &rpm_setpoints)
 			apply_failure(request, _plant);
 			_failures_applied++;
 			_last_failure_time_s = time_s();
+			_last_failure = request;
 			_pending.erase(_pending.begin() + static_cast<long>(i));
 
 		} else {

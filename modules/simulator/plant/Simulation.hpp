@@ -88,6 +88,7 @@ public:
 	uint32_t failures_applied() const { return _failures_applied; }
 	/// Sim time of the most recent failure applied, negative if none yet.
 	double last_failure_time_s() const { return _last_failure_time_s; }
+	const FailureRequest &last_failure() const { return _last_failure; }
 
 	uint64_t time_us() const { return _time_us; }
 	double time_s() const { return static_cast<double>(_time_us) * 1e-6; }
@@ -109,6 +110,7 @@ private:
 	std::vector<FailureRequest> _pending;
 	uint32_t _failures_applied{0};
 	double _last_failure_time_s{-1.0};
+	FailureRequest _last_failure{};
 	uint64_t _time_us{0};
 	uint64_t _last_imu_us{0};
 	bool _imu_started{false};

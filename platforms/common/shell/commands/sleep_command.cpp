@@ -6,6 +6,7 @@
 #include <mutex>
 
 #include <shell/Shell.hpp>
+#include <time/TimePump.hpp>
 #include <time/hrt.hpp>
 #include <work_queue/ScheduledWorkItem.hpp>
 
@@ -66,9 +67,17 @@ int sleep_command(const CommandArgs &args, Console &console)
 		return kCommandUsage;
 	}
 
+	const hrt_abstime delay_us = static_cast<hrt_abstime>(seconds * 1e6);
+
+	if (time_pump_installed()) {
+		const hrt_abstime until = hrt_absolute_time() + delay_us;
+		pump_until([until] { return hrt_absolute_time() >= until; }, delay_us);
+		return kCommandOk;
+	}
+
 	Alarm alarm;
 
-	if (!alarm.wait(static_cast<hrt_abstime>(seconds * 1e6), std::chrono::seconds(5))) {
+	if (!alarm.wait(delay_us, std::chrono::seconds(5))) {
 		console.error("[sleep] time does not advance (in SITL: is 'sim' running?)");
 		return kCommandFailed;
 	}

@@ -1,0 +1,52 @@
+// SPDX-License-Identifier: MIT
+#include "VehicleCommandClient.hpp"
+
+#include <chrono>
+
+#include <time/TimePump.hpp>
+#include <uORB/Publication.hpp>
+#include <uORB/SubscriptionBlocking.hpp>
+
+namespace rfa
+{
+
+bool send_vehicle_command(vehicle_command_s command, vehicle_command_ack_s &ack, int patience_ms)
+{
+	static uint32_t sequence = 0;  // shell commands are serialised
+	static uORB::Publication<vehicle_command_s> command_pub{topic::vehicle_command};
+	uORB::SubscriptionBlockingTyped<vehicle_command_ack_s> ack_sub{topic::vehicle_command_ack};
+	command_pub.advertise();
+	ack_sub.register_callback();
+
+	while (ack_sub.update(ack)) {}  // older answers are not ours
+
+	command.timestamp = hrt_absolute_time();
+	command.sequence = ++sequence;
+	command_pub.publish(command);
+
+	auto answered = [&] {
+		while (ack_sub.update(ack)) {
+			if (ack.command_sequence == command.sequence && ack.command == command.command) {
+				return true;
+			}
+		}
+
+		return false;
+	};
+
+	if (time_pump_installed()) {
+		return pump_until(answered, static_cast<hrt_abstime>(patience_ms) * 1000);
+	}
+
+	for (int waited_ms = 0; waited_ms < patience_ms; waited_ms += 100) {
+		if (answered()) {
+			return true;
+		}
+
+		ack_sub.wait(std::chrono::milliseconds(100));
+	}
+
+	return answered();
+}
+
+}  // namespace rfa
