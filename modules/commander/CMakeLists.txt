@@ -10,3 +10,11 @@ target_link_libraries(trajectory PUBLIC Eigen3::Eigen)
 if(BUILD_TESTING AND NOT CMAKE_CROSSCOMPILING)
 	rfa_add_test(NAME test_trajectory SRCS trajectory/test/test_trajectory.cpp LIBS trajectory)
 endif()
+
+add_library(trajectory_message INTERFACE)
+target_include_directories(trajectory_message INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(trajectory_message INTERFACE trajectory uorb_msgs)
+
+rfa_add_params(commander_params.yaml)
+rfa_add_module(NAME commander COMMAND commander REGISTER rfa_register_commander
+	SRCS CommanderModule.cpp DEPENDS trajectory_message)

@@ -11,3 +11,9 @@ if(BUILD_TESTING AND NOT CMAKE_CROSSCOMPILING)
 	rfa_add_test(NAME test_nmpc SRCS nmpc/test/test_model.cpp nmpc/test/test_box_qp.cpp nmpc/test/test_closed_loop.cpp
 		LIBS nmpc_solver sim_plant)
 endif()
+
+rfa_add_params(nmpc_params.yaml)
+target_sources(nmpc_solver PRIVATE nmpc/FlatReference.cpp)
+target_link_libraries(nmpc_solver PUBLIC trajectory)
+rfa_add_module(NAME nmpc_controller COMMAND nmpc REGISTER rfa_register_nmpc
+	SRCS NmpcModule.cpp DEPENDS nmpc_solver vehicle_model trajectory_message)

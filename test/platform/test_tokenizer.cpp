@@ -56,7 +56,8 @@ TEST(Tokenizer, Variables)
 {
 	EXPECT_EQ(words("source $R/init.d/rcS"), (Words{"source", "/etc/rfa/init.d/rcS"}));
 	EXPECT_EQ(words("echo ${R}x \"in $R quotes\""), (Words{"echo", "/etc/rfax", "in /etc/rfa quotes"}));
-	EXPECT_EQ(words("echo $EMPTY"), (Words{"echo", ""}));
+	EXPECT_EQ(words("echo $EMPTY"), (Words{"echo"})) << "a bare empty expansion is no word";
+	EXPECT_EQ(words("echo \"$EMPTY\" x"), (Words{"echo", "", "x"})) << "a quoted one is";
 	EXPECT_EQ(words("sim start --speed ${SPEED:-1} ${R:-unused}"), (Words{"sim", "start", "--speed", "1", "/etc/rfa"}));
 }
 

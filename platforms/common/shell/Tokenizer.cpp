@@ -22,7 +22,18 @@ TokenizeResult tokenize(std::string_view line,
 	TokenizeResult result;
 	std::string word;
 	bool in_word = false;
+	bool quoted = false;  // a word with quotes is kept even when empty; a bare empty expansion is no word
 	size_t i = 0;
+
+	auto finish_word = [&] {
+		if (!word.empty() || quoted) {
+			result.words.push_back(std::move(word));
+		}
+
+		word.clear();
+		in_word = false;
+		quoted = false;
+	};
 
 	auto fail = [&](std::string message) {
 		result.ok = false;
@@ -86,9 +97,7 @@ TokenizeResult tokenize(std::string_view line,
 
 		if (std::isspace(static_cast<unsigned char>(c))) {
 			if (in_word) {
-				result.words.push_back(std::move(word));
-				word.clear();
-				in_word = false;
+				finish_word();
 			}
 
 			i++;
@@ -114,10 +123,12 @@ TokenizeResult tokenize(std::string_view line,
 
 			word.append(line.substr(i + 1, end - i - 1));
 			in_word = true;
+			quoted = true;
 			i = end + 1;
 
 		} else if (c == '"') {
 			in_word = true;
+			quoted = true;
 			i++;
 
 			for (;;) {
@@ -159,7 +170,7 @@ TokenizeResult tokenize(std::string_view line,
 	}
 
 	if (in_word) {
-		result.words.push_back(std::move(word));
+		finish_word();
 	}
 
 	return result;

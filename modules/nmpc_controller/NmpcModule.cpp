@@ -1,0 +1,314 @@
+// SPDX-License-Identifier: MIT
+#include "NmpcModule.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include <module/ModuleRegistry.hpp>
+#include <param/param.hpp>
+#include <time/hrt.hpp>
+#include <time/perf_counter.hpp>
+#include <trajectory_message.hpp>
+#include <VehicleModel.hpp>
+
+#include <nmpc/FlatReference.hpp>
+
+namespace rfa::nmpc
+{
+
+namespace
+{
+
+constexpr uint32_t kInterval_us = 5000;  // 200 Hz
+
+double yaw_of(const vehicle_odometry_s &o)
+{
+	return std::atan2(2.0 * (o.q[0] * o.q[3] + o.q[1] * o.q[2]), 1.0 - 2.0 * (o.q[2] * o.q[2] + o.q[3] * o.q[3]));
+}
+
+}  // namespace
+
+NmpcModule::NmpcModule() : ScheduledWorkItem("nmpc", wq_configurations::rate_ctrl) {}
+
+NmpcModule::~NmpcModule()
+{
+	stop();
+}
+
+int NmpcModule::start(const CommandArgs &args, Console &console)
+{
+	if (!args.empty()) {
+		console.error("[nmpc] start takes no options");
+		return kCommandUsage;
+	}
+
+	using params::ParamId;
+	const VehicleModel vehicle = vehicle_model_from_params();
+	std::string reason;
+
+	if (!vehicle.valid(&reason)) {
+		console.error("[nmpc] vehicle parameters: %s", reason.c_str());
+		return kCommandFailed;
+	}
+
+	_model.mass_kg = vehicle.mass_kg;
+	_model.inertia_kg_m2 = {vehicle.inertia_xx_kg_m2, vehicle.inertia_yy_kg_m2, vehicle.inertia_zz_kg_m2};
+	_model.rotor_distance_m = vehicle.rotor_distance_m;
+	_model.yaw_torque_coefficient_m = vehicle.yaw_torque_coefficient_m;
+	_model.yaw_damping_n_m_s = vehicle.yaw_damping_n_m_s;
+	_model.drag_kg_s = {vehicle.drag_x_kg_s, vehicle.drag_y_kg_s, vehicle.drag_z_kg_s};
+	_model.motor_time_constant_s = vehicle.motor_time_constant_s;
+	_model.thrust_coefficient_n_rpm2 = vehicle.thrust_coefficient_n_rpm2;
+	_thrust_coefficient = vehicle.thrust_coefficient_n_rpm2;
+	_rpm_idle = vehicle.rpm_idle;
+	_rpm_max = vehicle.rpm_max;
+
+	SolverSettings settings;
+	settings.horizon = param_get<ParamId::MPC_HORIZON>();
+	settings.dt_s = param_get<ParamId::MPC_DT>();
+	settings.substeps = param_get<ParamId::MPC_SUBSTEPS>();
+	settings.thrust_max_n = vehicle.max_rotor_thrust_n();
+	settings.rate_max_rad_s = {param_get<ParamId::MPC_RATE_XY>(), param_get<ParamId::MPC_RATE_XY>(), param_get<ParamId::MPC_RATE_Z>()};
+	CostWeights &w = settings.weights;
+	const double qxy = param_get<ParamId::MPC_Q_XY>();
+	w.position = {qxy, qxy, param_get<ParamId::MPC_Q_Z>()};
+	w.attitude.fill(param_get<ParamId::MPC_Q_ATT>());
+	w.velocity.fill(param_get<ParamId::MPC_Q_VEL>());
+	w.rate.fill(param_get<ParamId::MPC_Q_RATE>());
+	w.thrust.fill(param_get<ParamId::MPC_Q_THRUST>());
+	w.input.fill(param_get<ParamId::MPC_R>());
+	_odometry_timeout_us = static_cast<uint64_t>(param_get<ParamId::MPC_ODOM_TOUT>()) * 1000;
+
+	if (!_solver.configure(_model, settings)) {
+		console.error("[nmpc] invalid solver settings");
+		return kCommandFailed;
+	}
+
+	_motors_pub.advertise();
+	_nmpc_status_pub.advertise();
+	ScheduleOnInterval(kInterval_us);
+	return kCommandOk;
+}
+
+void NmpcModule::stop()
+{
+	ScheduleClear();
+	deinit();
+}
+
+int NmpcModule::status(Console &console)
+{
+	const size_t count = std::min<size_t>(_timing_count.load(), kTimingSamples);
+	std::vector<double> times;  // shell thread: allocation is fine here
+
+	for (size_t i = 0; i < count; i++) {
+		times.push_back(_solve_ns[i].load(std::memory_order_relaxed) * 1e-3);
+	}
+
+	const char *modes[] = {"nominal", "three rotors", "holding last safe inputs"};
+	const int failed = _failed_rotor.load();
+	console.print("mode: %s, failed rotor: %s, solves %llu, failed solves %llu\n", modes[std::min<int>(_mode.load(), 2)],
+		      failed >= 0 ? std::to_string(failed).c_str() : "none", static_cast<unsigned long long>(_solves.load()),
+		      static_cast<unsigned long long>(_failed_solves.load()));
+
+	if (times.empty()) {
+		console.print("no solve yet\n");
+		return kCommandOk;
+	}
+
+	std::sort(times.begin(), times.end());
+	double mean = 0.0;
+
+	for (double t : times) {
+		mean += t / times.size();
+	}
+
+	console.print("solve time over the last %zu ticks: mean %.1f us, p99 %.1f us, max %.1f us\n", times.size(), mean,
+		      times[std::min(times.size() - 1, static_cast<size_t>(0.99 * times.size()))], times.back());
+	return kCommandOk;
+}
+
+bool NmpcModule::build_state(StateVector &x0)
+{
+	const vehicle_odometry_s &o = _odometry;
+
+	for (int i = 0; i < 3; i++) {
+		x0[idx::p + i] = o.position_m[i];
+		x0[idx::v + i] = o.velocity_m_s[i];
+		x0[idx::w + i] = o.angular_velocity_rad_s[i];
+	}
+
+	for (int i = 0; i < 4; i++) {
+		x0[idx::q + i] = o.q[i];
+	}
+
+	const bool esc_fresh = _esc.timestamp + 50000 >= hrt_absolute_time() && _esc.timestamp > 0;
+
+	for (int i = 0; i < 4; i++) {
+		// Measured rotor thrust k_n w^2; without telemetry, the solver's own prediction.
+		x0[idx::t + i] = esc_fresh && ((_esc.online_mask >> i) & 1) ? _thrust_coefficient * _esc.rpm[i] * _esc.rpm[i]
+				 : _solver.predicted_state(0)[idx::t + i];
+	}
+
+	const double norm = x0.segment<4>(idx::q).norm();
+
+	if (!x0.allFinite() || norm < 0.5) {
+		return false;
+	}
+
+	x0.segment<4>(idx::q) /= norm;
+	return true;
+}
+
+void NmpcModule::update_references(uint64_t now_us, double yaw_rad)
+{
+	const double dt = _solver.settings().dt_s;
+	const int failed = _solver.failed_rotor();
+
+	for (int k = 0; k <= _solver.horizon(); k++) {
+		const uint64_t t = now_us + static_cast<uint64_t>(k * dt * 1e6);
+		trajectory::FlatState flat;
+
+		if (_have_trajectory) {
+			flat = _trajectory.evaluate(t);
+
+		} else {
+			flat.position = Eigen::Vector3d(_odometry.position_m[0], _odometry.position_m[1], _odometry.position_m[2]);
+		}
+
+		const double yaw = failed >= 0 ? yaw_rad : flat.yaw_rad;
+		_solver.reference(k) = flat_reference(flat, _model, failed, yaw);
+	}
+}
+
+void NmpcModule::publish_motors(uint64_t now_us, uint64_t sample_us, const InputVector &thrust, bool armed_idle)
+{
+	actuator_motors_s motors{};
+	motors.timestamp = now_us;
+	motors.timestamp_sample = sample_us;
+	const int failed = _solver.failed_rotor();
+
+	for (int i = 0; i < 4; i++) {
+		double rpm = 0.0;
+
+		if (armed_idle) {
+			rpm = _rpm_idle;
+
+		} else if (i != failed && thrust[i] > 0.0) {
+			rpm = std::clamp(std::sqrt(thrust[i] / _thrust_coefficient), _rpm_idle, _rpm_max);
+		}
+
+		motors.rpm_setpoint[i] = static_cast<float>(rpm);
+		motors.thrust_setpoint_n[i] = static_cast<float>(armed_idle ? 0.0 : thrust[i]);
+	}
+
+	_motors_pub.publish(motors);
+}
+
+void NmpcModule::Run()
+{
+	const uint64_t now = hrt_absolute_time();
+	_odometry_sub.copy(_odometry);
+	_esc_sub.copy(_esc);
+	_status_sub.copy(_vehicle_status);
+	trajectory_s trajectory_message{};
+
+	if (_trajectory_sub.update(trajectory_message)) {
+		_have_trajectory = trajectory::from_message(trajectory_message, _trajectory) || _have_trajectory;
+	}
+
+	const bool armed = _vehicle_status.arming_state == vehicle_status_s::ARMING_STATE_ARMED;
+	const bool flying = armed && _vehicle_status.flight_phase != vehicle_status_s::PHASE_LANDED;
+
+	if (!armed) {
+		_active = false;
+		publish_motors(now, now, InputVector::Zero(), false);
+		return;
+	}
+
+	StateVector x0;
+	const bool odometry_ok = _odometry.valid && _odometry.timestamp + _odometry_timeout_us >= now && build_state(x0);
+
+	if (!flying) {
+		_active = false;
+		publish_motors(now, now, InputVector::Zero(), true);
+		return;
+	}
+
+	rotor_failure_status_s failure{};
+	const int failed = _failure_sub.copy(failure) && failure.failed_rotor < 4 ? failure.failed_rotor : -1;
+
+	if (odometry_ok && (!_active || failed != _solver.failed_rotor())) {
+		// Start-up from hover inputs, or a failure reconfiguration: both in this very tick.
+		const double hover = _model.mass_kg * _model.gravity_m_s2;
+
+		if (!_active) {
+			_solver.set_failed_rotor(failed, x0);
+			_solver.initialise(x0, InputVector::Constant(hover / 4));
+
+		} else {
+			_solver.set_failed_rotor(failed, x0);
+		}
+
+		_failed_rotor.store(failed);
+		_active = true;
+		_last_tick_us = now;
+	}
+
+	nmpc_status_s status{};
+	status.timestamp = now;
+	status.failed_rotor = failed >= 0 ? static_cast<uint8_t>(failed) : 255;
+
+	if (!odometry_ok || !_active) {
+		// No state to control from: keep flying the last safe inputs.
+		_mode.store(nmpc_status_s::MODE_HOLD_LAST);
+		status.mode = nmpc_status_s::MODE_HOLD_LAST;
+		publish_motors(now, now, _solver.first_input(), false);
+		_nmpc_status_pub.publish(status);
+		return;
+	}
+
+	const uint64_t started_ns = perf_counter_ns();
+	_solver.advance((now - _last_tick_us) * 1e-6);
+	_last_tick_us = now;
+	update_references(now, yaw_of(_odometry));
+	_solver.prepare();
+	const SolveStatus result = _solver.feedback(x0);
+	const uint64_t solve_ns = perf_counter_ns() - started_ns;
+
+	const size_t slot = _timing_count.fetch_add(1, std::memory_order_relaxed) % kTimingSamples;
+	_solve_ns[slot].store(static_cast<uint32_t>(std::min<uint64_t>(solve_ns, UINT32_MAX)), std::memory_order_relaxed);
+	_solves.fetch_add(1, std::memory_order_relaxed);
+
+	const bool ok = result.result == SolveResult::ok;
+	const uint8_t mode = !ok ? nmpc_status_s::MODE_HOLD_LAST : (failed >= 0 ? nmpc_status_s::MODE_THREE_ROTORS : nmpc_status_s::MODE_NOMINAL);
+	_mode.store(mode);
+
+	if (!ok) {
+		_failed_solves.fetch_add(1, std::memory_order_relaxed);
+	}
+
+	// On a failed solve the solver kept its previous trajectory: its first input is the last safe one.
+	publish_motors(now, _odometry.timestamp_sample, _solver.first_input(), false);
+	status.solve_time_us = static_cast<float>(solve_ns * 1e-3);
+	status.cost = static_cast<float>(result.cost);
+	status.residual = static_cast<float>(result.defect);
+	status.qp_iterations = static_cast<uint16_t>(result.qp_iterations);
+	status.mode = mode;
+	status.solve_ok = ok;
+	_nmpc_status_pub.publish(status);
+}
+
+}  // namespace rfa::nmpc
+
+namespace rfa
+{
+
+void rfa_register_nmpc(ModuleRegistry &registry)
+{
+	registry.add(ModuleDescriptor{"nmpc", "nonlinear MPC on rotor thrusts, reconfigured after a rotor failure", {},
+		[]() -> std::unique_ptr<ModuleBase> { return std::make_unique<nmpc::NmpcModule>(); }});
+}
+
+}  // namespace rfa

@@ -1,0 +1,76 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+#include <array>
+#include <atomic>
+
+#include <module/ModuleBase.hpp>
+#include <uORB/Publication.hpp>
+#include <uORB/Subscription.hpp>
+#include <uORB/topics/actuator_motors.hpp>
+#include <uORB/topics/esc_status.hpp>
+#include <uORB/topics/nmpc_status.hpp>
+#include <uORB/topics/rotor_failure_status.hpp>
+#include <uORB/topics/trajectory.hpp>
+#include <uORB/topics/vehicle_odometry.hpp>
+#include <uORB/topics/vehicle_status.hpp>
+#include <work_queue/ScheduledWorkItem.hpp>
+
+#include <nmpc/NmpcSolver.hpp>
+#include <trajectory/PolynomialTrajectory.hpp>
+
+namespace rfa::nmpc
+{
+
+/// `nmpc`: the 200 Hz NMPC on rate_ctrl. Reads odometry, measured rotor speeds, the trajectory,
+/// failure status and flight phase; publishes rotor speed setpoints and nmpc_status. After a
+/// detected failure the solver is reconfigured in the same tick.
+class NmpcModule final : public ModuleBase, public ScheduledWorkItem
+{
+public:
+	NmpcModule();
+	~NmpcModule() override;
+
+	int start(const CommandArgs &args, Console &console) override;
+	void stop() override;
+	int status(Console &console) override;
+
+private:
+	void Run() override;
+	bool build_state(StateVector &x0);
+	void update_references(uint64_t now_us, double yaw_rad);
+	void publish_motors(uint64_t now_us, uint64_t sample_us, const InputVector &thrust, bool armed_idle);
+
+	static constexpr int kTimingSamples = 2000;
+
+	NmpcSolver _solver;
+	ModelParams _model;
+	double _thrust_coefficient{1.41e-8};
+	double _rpm_idle{1500.0};
+	double _rpm_max{25000.0};
+	uint64_t _odometry_timeout_us{100000};
+	bool _active{false};
+	uint64_t _last_tick_us{0};
+	trajectory::PolynomialTrajectory _trajectory{};
+	bool _have_trajectory{false};
+	// Read by `nmpc status` on the shell thread while Run() writes them.
+	std::atomic<uint8_t> _mode{nmpc_status_s::MODE_NOMINAL};
+	std::atomic<int> _failed_rotor{-1};
+	std::atomic<uint64_t> _failed_solves{0};
+	std::atomic<uint64_t> _solves{0};
+	std::array<std::atomic<uint32_t>, kTimingSamples> _solve_ns{};  ///< ring of recent solve times
+	std::atomic<size_t> _timing_count{0};
+
+	uORB::Subscription<vehicle_odometry_s> _odometry_sub{topic::vehicle_odometry};
+	uORB::Subscription<esc_status_s> _esc_sub{topic::esc_status};
+	uORB::Subscription<trajectory_s> _trajectory_sub{topic::trajectory};
+	uORB::Subscription<rotor_failure_status_s> _failure_sub{topic::rotor_failure_status};
+	uORB::Subscription<vehicle_status_s> _status_sub{topic::vehicle_status};
+	uORB::Publication<actuator_motors_s> _motors_pub{topic::actuator_motors};
+	uORB::Publication<nmpc_status_s> _nmpc_status_pub{topic::nmpc_status};
+	vehicle_odometry_s _odometry{};
+	esc_status_s _esc{};
+	vehicle_status_s _vehicle_status{};
+};
+
+}  // namespace rfa::nmpc

@@ -1,0 +1,54 @@
+// SPDX-License-Identifier: MIT
+#include "FlatReference.hpp"
+
+#include <Eigen/Geometry>
+
+namespace rfa::nmpc
+{
+
+StageReference flat_reference(const trajectory::FlatState &flat, const ModelParams &m, int failed_rotor, double yaw_rad)
+{
+	StageReference r;
+	r.position = flat.position;
+	r.velocity = flat.velocity;
+	const Eigen::Vector3d drag(m.drag_kg_s[0], m.drag_kg_s[1], m.drag_kg_s[2]);
+	Eigen::Vector3d force = m.mass_kg * (flat.acceleration + Eigen::Vector3d(0, 0, m.gravity_m_s2)) + drag.cwiseProduct(flat.velocity);
+
+	if (force.z() < 0.1 * m.mass_kg * m.gravity_m_s2) {
+		force.z() = 0.1 * m.mass_kg * m.gravity_m_s2;  // never ask for an inverted attitude
+	}
+
+	const double thrust = force.norm();
+	const Eigen::Vector3d z_b = force / thrust;
+	const Eigen::Vector3d x_c(std::cos(yaw_rad), std::sin(yaw_rad), 0.0);
+	Eigen::Vector3d y_b = z_b.cross(x_c);
+	y_b = y_b.norm() > 1e-6 ? Eigen::Vector3d(y_b.normalized()) : Eigen::Vector3d::UnitY();
+	const Eigen::Vector3d x_b = y_b.cross(z_b);
+	Eigen::Matrix3d R;
+	R << x_b, y_b, z_b;
+	const Eigen::Quaterniond q(R);
+	r.attitude = {q.w(), q.x(), q.y(), q.z()};
+
+	// Roll and pitch rates from the jerk (no yaw rate: the heading is held).
+	const Eigen::Vector3d h = (m.mass_kg / thrust) * (flat.jerk - z_b.dot(flat.jerk) * z_b);
+	r.rate = Eigen::Vector3d(-h.dot(y_b), h.dot(x_b), 0.0);
+
+	if (failed_rotor >= 0 && failed_rotor < 4) {
+		constexpr int kOpposite[4] = {1, 0, 3, 2};  // DESIGN.md section 5
+		const int opposite = kOpposite[failed_rotor];
+
+		for (int i = 0; i < 4; i++) {
+			r.thrust[i] = (i == failed_rotor || i == opposite) ? 0.0 : thrust / 2.0;
+		}
+
+		r.rate.setZero();
+
+	} else {
+		r.thrust.setConstant(thrust / 4.0);
+	}
+
+	r.input = r.thrust;
+	return r;
+}
+
+}  // namespace rfa::nmpc

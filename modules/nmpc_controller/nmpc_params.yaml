@@ -1,0 +1,98 @@
+# SPDX-License-Identifier: MIT
+# NMPC (paper Section IV-A); weights default to the paper's.
+group: NMPC
+parameters:
+  MPC_HORIZON:
+    type: int32
+    default: 20
+    min: 2
+    max: 20
+    unit: nodes
+    description: Prediction horizon N.
+    reboot_required: true
+  MPC_DT:
+    type: float
+    default: 0.05
+    min: 0.01
+    max: 0.2
+    unit: s
+    description: Node spacing of the prediction.
+    reboot_required: true
+  MPC_SUBSTEPS:
+    type: int32
+    default: 1
+    min: 1
+    max: 8
+    unit: ''
+    description: RK4 sub-steps per node.
+    reboot_required: true
+  MPC_Q_XY:
+    type: float
+    default: 100.0
+    min: 0.0
+    max: 10000.0
+    unit: ''
+    description: Horizontal position weight.
+  MPC_Q_Z:
+    type: float
+    default: 600.0
+    min: 0.0
+    max: 10000.0
+    unit: ''
+    description: Vertical position weight.
+  MPC_Q_ATT:
+    type: float
+    default: 60.0
+    min: 0.0
+    max: 10000.0
+    unit: ''
+    description: Attitude weight (each of the four tilt-prioritised entries).
+  MPC_Q_VEL:
+    type: float
+    default: 5.0
+    min: 0.0
+    max: 1000.0
+    unit: ''
+    description: Velocity weight.
+  MPC_Q_RATE:
+    type: float
+    default: 1.0
+    min: 0.0
+    max: 1000.0
+    unit: ''
+    description: Body-rate weight.
+  MPC_Q_THRUST:
+    type: float
+    default: 1.0
+    min: 0.0
+    max: 1000.0
+    unit: ''
+    description: Rotor thrust state weight.
+  MPC_R:
+    type: float
+    default: 1.0
+    min: 0.01
+    max: 1000.0
+    unit: ''
+    description: Input (commanded thrust) weight.
+  MPC_RATE_XY:
+    type: float
+    default: 6.0
+    min: 0.5
+    max: 30.0
+    unit: rad/s
+    description: Soft bound on the roll and pitch rates.
+  MPC_RATE_Z:
+    type: float
+    default: 20.0
+    min: 0.5
+    max: 40.0
+    unit: rad/s
+    description: Soft bound on the yaw rate (dropped after a failure).
+  MPC_ODOM_TOUT:
+    type: int32
+    default: 100
+    min: 10
+    max: 1000
+    unit: ms
+    description: Odometry older than this stops the solver and holds the last safe inputs.
