@@ -342,7 +342,8 @@ void SimulatorModule::publish_sensors(const SensorOutputs &out)
 		_groundtruth_pub.publish(odometry);
 	}
 
-	if (out.odometry_due) {
+	// Read live: switching the odometry stand-in off in flight is how tests lose odometry.
+	if (out.odometry_due && param_get<params::ParamId::SIM_ODOM_EN>() != 0) {
 		vehicle_odometry_s odometry{};
 		to_odometry(out.odometry, out.time_us, out.odometry_measured_us, odometry);
 		const OdometryNoiseParams &noise = _simulation->config().odometry;

@@ -44,7 +44,6 @@ SimulatorConfig simulator_config_from_params()
 	c.dt_us = static_cast<uint32_t>(param_get<ParamId::SIM_DT_US>());
 	c.esc_delay_us = static_cast<uint32_t>(param_get<ParamId::SIM_ESC_DELAY_US>());
 	c.odometry_latency_us = static_cast<uint32_t>(param_get<ParamId::SIM_ODOM_LAT_US>());
-	c.publish_odometry = param_get<ParamId::SIM_ODOM_EN>() != 0;
 	return c;
 }
 

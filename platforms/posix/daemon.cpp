@@ -21,6 +21,7 @@
 #include <work_queue/Scheduler.hpp>
 
 #include "CommandServer.hpp"
+#include "boot.hpp"
 #include "ThreadedExecutor.hpp"
 
 namespace rfa
@@ -92,14 +93,6 @@ int parse_options(int argc, char *argv[], Options &options)
 	return 0;
 }
 
-/// The ROMFS the build installed beside the binary: <prefix>/bin/rfa -> <prefix>/etc.
-std::filesystem::path romfs_root()
-{
-	std::error_code error;
-	const std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe", error);
-	return error ? std::filesystem::path("etc") : exe.parent_path().parent_path() / "etc";
-}
-
 /// SIGINT/SIGTERM become a shutdown request on a thread of their own (sigwait), so nothing
 /// runs in a signal handler. Called before any other thread exists so that all inherit the mask.
 void handle_termination_signals(Shell &shell)
@@ -142,6 +135,40 @@ void run_prompt(Shell &shell)
 
 }  // namespace
 
+std::filesystem::path romfs_root()
+{
+	std::error_code error;
+	const std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe", error);
+	return error ? std::filesystem::path("etc") : exe.parent_path().parent_path() / "etc";
+}
+
+void boot_shell(Shell &shell, int instance, bool realtime)
+{
+	if (!realtime) {
+		hrt::enable_lockstep(0);
+	}
+
+	publish_parameter_updates();
+	register_system_commands(shell);
+	register_board_modules(shell.modules());
+
+	ScriptInterpreter &interpreter = shell.interpreter();
+	interpreter.set_variable("ROMFS", std::filesystem::absolute(romfs_root()).string());
+	interpreter.set_variable("BOARD", build_info::kBoard);
+	interpreter.set_variable("INSTANCE", std::to_string(instance));
+	interpreter.set_variable("WORKDIR", std::filesystem::current_path().string());
+
+	// RFA_<NAME>=value in the environment becomes script variable NAME (e.g. RFA_SIM_SPEED=0).
+	for (char **entry = environ; *entry != nullptr; entry++) {
+		const std::string text = *entry;
+		const size_t equals = text.find('=');
+
+		if (text.rfind("RFA_", 0) == 0 && equals != std::string::npos && equals > 4) {
+			interpreter.set_variable(text.substr(4, equals - 4), text.substr(equals + 1));
+		}
+	}
+}
+
 int daemon_main(int argc, char *argv[])
 {
 	Options options;
@@ -167,30 +194,9 @@ int daemon_main(int argc, char *argv[])
 
 	if (options.realtime) {
 		executor.start();
-
-	} else {
-		hrt::enable_lockstep(0);
 	}
 
-	publish_parameter_updates();
-	register_system_commands(shell);
-	register_board_modules(shell.modules());
-
-	ScriptInterpreter &interpreter = shell.interpreter();
-	interpreter.set_variable("ROMFS", romfs.string());
-	interpreter.set_variable("BOARD", build_info::kBoard);
-	interpreter.set_variable("INSTANCE", std::to_string(options.instance));
-	interpreter.set_variable("WORKDIR", std::filesystem::current_path().string());
-
-	// RFA_<NAME>=value in the environment becomes script variable NAME (e.g. RFA_SIM_SPEED=0).
-	for (char **entry = environ; *entry != nullptr; entry++) {
-		const std::string text = *entry;
-		const size_t equals = text.find('=');
-
-		if (text.rfind("RFA_", 0) == 0 && equals != std::string::npos && equals > 4) {
-			interpreter.set_variable(text.substr(4, equals - 4), text.substr(equals + 1));
-		}
-	}
+	boot_shell(shell, options.instance, options.realtime);
 
 	CommandServer server(shell);
 	std::string server_error;

@@ -4,6 +4,7 @@
 #include <string>
 
 #include "client.hpp"
+#include "boot.hpp"
 #include "daemon.hpp"
 
 int main(int argc, char *argv[])
@@ -13,6 +14,10 @@ int main(int argc, char *argv[])
 
 	if (name.rfind("rfa-", 0) == 0 && name.size() > 4) {
 		return rfa::client_main(name.substr(4), argc, argv);
+	}
+
+	if (argc > 1 && std::strcmp(argv[1], "scenario") == 0) {
+		return rfa::scenario_main(argc - 1, argv + 1);
 	}
 
 	return rfa::daemon_main(argc, argv);

@@ -7,4 +7,6 @@ set(RFA_MODULES
 	vehicle_model
 	dshot_output
 	sensors
+	nmpc_controller
+	commander
 )

@@ -80,7 +80,7 @@ const SensorOutputs &Simulation::sensors()
 		_odometry_line.push(_time_us, _odometry_noise.apply(truth));
 	}
 
-	out.odometry_due = _config.publish_odometry && out.groundtruth_due && _time_us >= _config.odometry_latency_us
+	out.odometry_due = out.groundtruth_due && _time_us >= _config.odometry_latency_us
 			   && _odometry_line.newest_before(_time_us - _config.odometry_latency_us, out.odometry,
 					   out.odometry_measured_us);
 	out.lidar = _lidar.returns();

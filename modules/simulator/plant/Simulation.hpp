@@ -32,7 +32,6 @@ struct SimulatorConfig {
 	uint32_t groundtruth_interval_us{4000};  ///< 250 Hz, also the odometry stand-in
 	uint32_t esc_delay_us{1000};
 	uint32_t odometry_latency_us{4000};
-	bool publish_odometry{true};
 };
 
 /// What the sensors deliver at the current instant; each group only when it is due.

@@ -14,6 +14,11 @@ void set_time_pump(TimePump pump)
 	g_pump = std::move(pump);
 }
 
+TimePump current_time_pump()
+{
+	return g_pump;
+}
+
 bool time_pump_installed()
 {
 	return static_cast<bool>(g_pump);

@@ -16,6 +16,8 @@ using TimePump = std::function<void()>;
 
 void set_time_pump(TimePump pump);
 bool time_pump_installed();
+/// The installed pump (empty if none), e.g. to wrap it with an observer.
+TimePump current_time_pump();
 
 /// One step of the pump; false when no pump is installed.
 bool pump_time();

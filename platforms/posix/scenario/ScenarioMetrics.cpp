@@ -1,0 +1,44 @@
+// SPDX-License-Identifier: MIT
+#include "ScenarioMetrics.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace rfa::scenario
+{
+
+void ScenarioMetrics::failure(const FailureRecord &record)
+{
+	_failures.push_back(record);
+}
+
+void ScenarioMetrics::crash(bool collided)
+{
+	_crashed = true;
+	_collided = _collided || collided;
+}
+
+void ScenarioMetrics::sample(double time_s, const Eigen::Vector3d &position, const Eigen::Vector3d &reference,
+			     double yaw_rate_rad_s)
+{
+	const double error = (position - reference).norm();
+	_current_error_m = error;
+	_min_altitude_all_m = std::min(_min_altitude_all_m, position.z());
+
+	if (_measuring) {
+		_sum_squared += error * error;
+		_count++;
+		_max_error_m = std::max(_max_error_m, error);
+	}
+
+	if (!_failures.empty() && time_s >= _failures.front().time_s) {
+		_min_altitude_after_m = std::min(_min_altitude_after_m, position.z());
+		_max_spin_rad_s = std::max(_max_spin_rad_s, std::abs(yaw_rate_rad_s));
+
+		if (time_s >= _failures.front().time_s + kSettle_s) {
+			_max_error_after_settle_m = std::max(_max_error_after_settle_m, error);
+		}
+	}
+}
+
+}  // namespace rfa::scenario

@@ -1,0 +1,68 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+#include <cstdint>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+namespace rfa::scenario
+{
+
+/// One injected failure as the JSON reports it.
+struct FailureRecord {
+	double time_s;
+	std::string unit;
+	std::string type;
+	int rotor;
+};
+
+/// The metrics of DESIGN.md section 11 from ground-truth samples and the reference.
+///
+/// RMSE and max error cover the measuring window (`measure start` .. `measure stop`, or the
+/// whole flight after the first `measure start`). After the first failure: the lowest altitude,
+/// the highest |yaw rate|, and the largest error from 5 s after the failure on, which decides
+/// success (<= 1 m, and no crash).
+class ScenarioMetrics
+{
+public:
+	static constexpr double kSettle_s = 5.0;
+	static constexpr double kSuccessError_m = 1.0;
+
+	void set_measuring(bool measuring) { _measuring = measuring; }
+	void failure(const FailureRecord &record);
+	void crash(bool collided);
+
+	/// One ground-truth sample with the reference position at the same instant.
+	void sample(double time_s, const Eigen::Vector3d &position, const Eigen::Vector3d &reference, double yaw_rate_rad_s);
+
+	double rmse_m() const { return _count > 0 ? std::sqrt(_sum_squared / _count) : 0.0; }
+	double max_error_m() const { return _max_error_m; }
+	double min_altitude_m() const { return _failures.empty() ? _min_altitude_all_m : _min_altitude_after_m; }
+	double max_spin_rad_s() const { return _max_spin_rad_s; }
+	double max_error_after_settle_m() const { return _max_error_after_settle_m; }
+	double current_error_m() const { return _current_error_m; }
+	bool crashed() const { return _crashed; }
+	bool collided() const { return _collided; }
+	bool success() const { return !_crashed && _max_error_after_settle_m <= kSuccessError_m; }
+	size_t samples() const { return _count; }
+	const std::vector<FailureRecord> &failures() const { return _failures; }
+
+private:
+	bool _measuring{false};
+	double _sum_squared{0.0};
+	size_t _count{0};
+	double _max_error_m{0.0};
+	double _current_error_m{0.0};
+	double _min_altitude_all_m{std::numeric_limits<double>::infinity()};
+	double _min_altitude_after_m{std::numeric_limits<double>::infinity()};
+	double _max_spin_rad_s{0.0};
+	double _max_error_after_settle_m{0.0};
+	bool _crashed{false};
+	bool _collided{false};
+	std::vector<FailureRecord> _failures;
+};
+
+}  // namespace rfa::scenario

@@ -1,0 +1,25 @@
+# SPDX-License-Identifier: MIT
+# SITL scenarios (label sitl): each passes when `rfa scenario` exits 0.
+set(scenarios ${CMAKE_CURRENT_SOURCE_DIR}/scenarios)
+
+function(rfa_add_scenario name file)
+	add_test(NAME ${name} COMMAND $<TARGET_FILE:rfa> scenario ${scenarios}/${file} ${ARGN})
+	set_tests_properties(${name} PROPERTIES LABELS sitl TIMEOUT 900)
+endfunction()
+
+rfa_add_scenario(sitl_hover hover.rfa)
+rfa_add_scenario(sitl_lemniscate_1ms lemniscate.rfa)
+rfa_add_scenario(sitl_lemniscate_2ms lemniscate.rfa)
+set_tests_properties(sitl_lemniscate_2ms PROPERTIES ENVIRONMENT "RFA_SPEED=2.0;RFA_RMSE=0.10")
+rfa_add_scenario(sitl_modes modes.rfa)
+
+foreach(rotor 0 1 2 3)
+	rfa_add_scenario(sitl_failure_hover_rotor${rotor} failure_hover.rfa)
+	set_tests_properties(sitl_failure_hover_rotor${rotor} PROPERTIES ENVIRONMENT "RFA_ROTOR=${rotor}")
+	rfa_add_scenario(sitl_failure_lemniscate_rotor${rotor} failure_lemniscate.rfa)
+	set_tests_properties(sitl_failure_lemniscate_rotor${rotor} PROPERTIES ENVIRONMENT "RFA_ROTOR=${rotor}")
+endforeach()
+
+add_test(NAME sitl_determinism COMMAND ${RFA_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_determinism.py $<TARGET_FILE:rfa>
+	${scenarios}/failure_hover.rfa)
+set_tests_properties(sitl_determinism PROPERTIES LABELS sitl TIMEOUT 900)
