@@ -7,5 +7,9 @@ build=${1:?usage: run_benchmarks.sh BUILD_DIR}
 for bench in "$build"/bench/bench_*; do
 	[ -x "$bench" ] || continue
 	echo "== $(basename "$bench")"
-	"$bench" --benchmark_min_time=0.2
+	if "$bench" --help 2>&1 | grep -q benchmark_filter; then
+		"$bench" --benchmark_min_time=0.2   # Google Benchmark
+	else
+		"$bench"                             # table runner
+	fi
 done

@@ -1,12 +1,33 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: MIT
-# `make run`: boots SITL headless in a fresh working directory and runs the headline script.
+# `make run`: flies the headline SITL scenario headless and prints the outcome.
 # Usage: Tools/sitl/run.sh BUILD_DIR
-set -eu
+set -u
 build=${1:?usage: run.sh BUILD_DIR}
 src=$(cd "$(dirname "$0")/../.." && pwd)
-workdir="$build/rootfs/run"
-rm -rf "$workdir"
-mkdir -p "$workdir"
-RFA_SIM_SPEED=0 "$build/bin/rfa" -d -i 0 -w "$workdir" -s "$src/Tools/sitl/boot_check.rfa"
-echo "working directory: $workdir"
+out="$build/rootfs/run"
+mkdir -p "$out"
+json="$out/headline.json"
+echo "Flying test/sitl/scenarios/headline.rfa (lockstep, as fast as the CPU allows) ..."
+"$build/bin/rfa" scenario "$src/test/sitl/scenarios/headline.rfa" --json "$json" > "$out/headline.log" 2>&1
+status=$?
+/usr/bin/python3 - "$json" <<'PY'
+import json, sys
+r = json.load(open(sys.argv[1]))
+w = r.get('windows', {})
+f = r['failures'][0] if r['failures'] else None
+print(f"result: {r['result']}   crashed: {r['crashed']}")
+if f:
+    print(f"failure: {f['unit']} {f['type']} on rotor {f['rotor']} at {f['time_s']:.2f} s "
+          "(failure information: simulator oracle; the detector comes with fdd_monitor)")
+print(f"spin after the failure: max {r['max_spin_rad_s']:.1f} rad/s (paper: 11.0)")
+print(f"min altitude after the failure: {r['min_altitude_m']:.2f} m")
+for name in ('before_failure', 'after_failure'):
+    if name in w:
+        print(f"tracking RMSE {name.replace('_', ' ')}: {w[name]['rmse_m']:.3f} m (max {w[name]['max_error_m']:.3f} m)")
+print(f"simulated {r['sim_time_s']:.1f} s in {r['wall_time_s']:.1f} s ({r['realtime_factor']:.1f}x real time)")
+PY
+echo "summary: $json"
+echo "console output: $out/headline.log"
+echo "flight log: none yet (the ULog logger is not part of this build)"
+exit $status

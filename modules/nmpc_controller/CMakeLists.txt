@@ -17,3 +17,9 @@ target_sources(nmpc_solver PRIVATE nmpc/FlatReference.cpp)
 target_link_libraries(nmpc_solver PUBLIC trajectory)
 rfa_add_module(NAME nmpc_controller COMMAND nmpc REGISTER rfa_register_nmpc
 	SRCS NmpcModule.cpp DEPENDS nmpc_solver vehicle_model trajectory_message)
+
+if(BUILD_TESTING AND NOT CMAKE_CROSSCOMPILING)
+	add_executable(bench_nmpc bench/bench_nmpc.cpp)
+	target_link_libraries(bench_nmpc PRIVATE nmpc_solver sim_plant rfa_time)
+	set_target_properties(bench_nmpc PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bench)
+endif()

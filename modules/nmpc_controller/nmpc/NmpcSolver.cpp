@@ -46,6 +46,28 @@ struct NmpcSolver::Workspace {
 NmpcSolver::NmpcSolver() : _ws(std::make_unique<Workspace>()) {}
 NmpcSolver::~NmpcSolver() = default;
 
+NmpcSolver::NmpcSolver(const NmpcSolver &other) : _ws(std::make_unique<Workspace>())
+{
+	*this = other;
+}
+
+NmpcSolver &NmpcSolver::operator=(const NmpcSolver &other)
+{
+	if (this != &other) {
+		_model = other._model;
+		_settings = other._settings;
+		_failed_rotor = other._failed_rotor;
+		_initialised = other._initialised;
+		_prepared = other._prepared;
+		_x = other._x;
+		_u = other._u;
+		_reference = other._reference;
+		*_ws = *other._ws;
+	}
+
+	return *this;
+}
+
 bool NmpcSolver::configure(const ModelParams &model, const SolverSettings &settings)
 {
 	if (!model.valid() || !settings.valid()) {
@@ -203,8 +225,9 @@ void NmpcSolver::prepare()
 	for (int k = 1; k <= n; k++) {
 		residual(k, _x[k], r, &C);
 		const Eigen::Matrix<double, kNy, kNx> WC = w.asDiagonal() * C;
-		ws.Qt[k].noalias() = C.transpose() * WC;
-		ws.qt[k].noalias() = WC.transpose() * r;
+		// Small fixed sizes: coefficient-wise products beat Eigen's blocked GEMM and its packing.
+		ws.Qt[k].noalias() = C.transpose().lazyProduct(WC);
+		ws.qt[k].noalias() = WC.transpose().lazyProduct(r);
 		ws.cost += r.dot(w.cwiseProduct(r));
 	}
 
@@ -220,11 +243,15 @@ void NmpcSolver::prepare()
 		ws.gamma[j + 1][j] = ws.B[j];
 
 		for (int k = j + 1; k < n; k++) {
-			ws.gamma[k + 1][j].noalias() = ws.A[k] * ws.gamma[k][j];
+			ws.gamma[k + 1][j].noalias() = ws.A[k].lazyProduct(ws.gamma[k][j]);
 		}
 
 		for (int k = j + 1; k <= n; k++) {
-			ws.weighted_gamma[k][j].noalias() = ws.Qt[k] * ws.gamma[k][j];
+			// Qt is diagonal but for the attitude block (rows and columns of q): 132 instead of 1156 products.
+			const InputMatrix &G = ws.gamma[k][j];
+			InputMatrix &WG = ws.weighted_gamma[k][j];
+			WG = ws.Qt[k].diagonal().asDiagonal() * G;
+			WG.middleRows<4>(idx::q).noalias() = ws.Qt[k].block<4, 4>(idx::q, idx::q).lazyProduct(G.middleRows<4>(idx::q));
 		}
 	}
 
@@ -235,7 +262,7 @@ void NmpcSolver::prepare()
 			Eigen::Matrix4d block = Eigen::Matrix4d::Zero();
 
 			for (int k = j + 1; k <= n; k++) {
-				block.noalias() += ws.gamma[k][i].transpose() * ws.weighted_gamma[k][j];
+				block.noalias() += ws.gamma[k][i].transpose().lazyProduct(ws.weighted_gamma[k][j]);
 			}
 
 			ws.H.block<4, 4>(4 * i, 4 * j) = block;
@@ -289,17 +316,17 @@ SolveStatus NmpcSolver::feedback(const StateVector &x0_measured)
 	ws.e[0] = x0 - _x[0];
 
 	for (int k = 0; k < n; k++) {
-		ws.e[k + 1].noalias() = ws.A[k] * ws.e[k];
+		ws.e[k + 1].noalias() = ws.A[k].lazyProduct(ws.e[k]);
 		ws.e[k + 1] += ws.defect[k];
 	}
 
-	ws.lambda[n].noalias() = ws.Qt[n] * ws.e[n];
+	ws.lambda[n].noalias() = ws.Qt[n].lazyProduct(ws.e[n]);
 	ws.lambda[n] += ws.qt[n];
 
 	for (int k = n - 1; k >= 1; k--) {
-		ws.lambda[k].noalias() = ws.Qt[k] * ws.e[k];
+		ws.lambda[k].noalias() = ws.Qt[k].lazyProduct(ws.e[k]);
 		ws.lambda[k] += ws.qt[k];
-		ws.lambda[k].noalias() += ws.A[k].transpose() * ws.lambda[k + 1];
+		ws.lambda[k].noalias() += ws.A[k].transpose().lazyProduct(ws.lambda[k + 1]);
 	}
 
 	const Eigen::Vector4d R(_settings.weights.input.data());
@@ -312,7 +339,7 @@ SolveStatus NmpcSolver::feedback(const StateVector &x0_measured)
 			continue;
 		}
 
-		ws.g.segment<4>(4 * j).noalias() = ws.B[j].transpose() * ws.lambda[j + 1];
+		ws.g.segment<4>(4 * j).noalias() = ws.B[j].transpose().lazyProduct(ws.lambda[j + 1]);
 		ws.g.segment<4>(4 * j) += R.cwiseProduct(_u[j] - _reference[j].input);
 
 		for (int i = 0; i < 4; i++) {
@@ -339,7 +366,7 @@ SolveStatus NmpcSolver::feedback(const StateVector &x0_measured)
 
 	for (int k = 0; k < n; k++) {
 		const InputVector du = ws.z.segment<4>(4 * k);
-		StateVector next_dx = ws.A[k] * dx + ws.B[k] * du + ws.defect[k];
+		StateVector next_dx = ws.A[k].lazyProduct(dx) + ws.B[k].lazyProduct(du) + ws.defect[k];
 		_u[k] += du;
 		_x[k + 1] += next_dx;
 		_x[k + 1].segment<4>(idx::q).normalize();

@@ -76,6 +76,8 @@ class NmpcSolver
 public:
 	NmpcSolver();
 	~NmpcSolver();
+	NmpcSolver(const NmpcSolver &other);
+	NmpcSolver &operator=(const NmpcSolver &other);
 
 	bool configure(const ModelParams &model, const SolverSettings &settings);
 

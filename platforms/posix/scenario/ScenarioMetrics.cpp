@@ -7,6 +7,32 @@
 namespace rfa::scenario
 {
 
+void ScenarioMetrics::start_window(const std::string &name)
+{
+	if (_measuring) {
+		stop_window();
+	}
+
+	_measuring = true;
+	_window_name = name;
+	_window_sum_squared = 0.0;
+	_window_count = 0;
+	_window_max_m = 0.0;
+}
+
+void ScenarioMetrics::stop_window()
+{
+	if (!_measuring) {
+		return;
+	}
+
+	_measuring = false;
+
+	if (!_window_name.empty()) {
+		_windows.push_back({_window_name, _window_count > 0 ? std::sqrt(_window_sum_squared / _window_count) : 0.0, _window_max_m});
+	}
+}
+
 void ScenarioMetrics::failure(const FailureRecord &record)
 {
 	_failures.push_back(record);
@@ -19,7 +45,7 @@ void ScenarioMetrics::crash(bool collided)
 }
 
 void ScenarioMetrics::sample(double time_s, const Eigen::Vector3d &position, const Eigen::Vector3d &reference,
-			     double yaw_rate_rad_s)
+			     double yaw_rate_rad_s, bool landing)
 {
 	const double error = (position - reference).norm();
 	_current_error_m = error;
@@ -29,10 +55,15 @@ void ScenarioMetrics::sample(double time_s, const Eigen::Vector3d &position, con
 		_sum_squared += error * error;
 		_count++;
 		_max_error_m = std::max(_max_error_m, error);
+		_window_sum_squared += error * error;
+		_window_count++;
+		_window_max_m = std::max(_window_max_m, error);
 	}
 
 	if (!_failures.empty() && time_s >= _failures.front().time_s) {
-		_min_altitude_after_m = std::min(_min_altitude_after_m, position.z());
+		if (!landing) {
+			_min_altitude_after_m = std::min(_min_altitude_after_m, position.z());
+		}
 		_max_spin_rad_s = std::max(_max_spin_rad_s, std::abs(yaw_rate_rad_s));
 
 		if (time_s >= _failures.front().time_s + kSettle_s) {

@@ -31,12 +31,23 @@ public:
 	static constexpr double kSettle_s = 5.0;
 	static constexpr double kSuccessError_m = 1.0;
 
-	void set_measuring(bool measuring) { _measuring = measuring; }
+	/// A named window's RMSE and max error, kept when the window closes.
+	struct Window {
+		std::string name;
+		double rmse_m;
+		double max_error_m;
+	};
+
+	void start_window(const std::string &name);
+	void stop_window();
+	const std::vector<Window> &windows() const { return _windows; }
 	void failure(const FailureRecord &record);
 	void crash(bool collided);
 
-	/// One ground-truth sample with the reference position at the same instant.
-	void sample(double time_s, const Eigen::Vector3d &position, const Eigen::Vector3d &reference, double yaw_rate_rad_s);
+	/// One ground-truth sample with the reference position at the same instant. `landing`: the
+	/// vehicle is on its way down on purpose, which does not count for the minimum altitude.
+	void sample(double time_s, const Eigen::Vector3d &position, const Eigen::Vector3d &reference, double yaw_rate_rad_s,
+		    bool landing = false);
 
 	double rmse_m() const { return _count > 0 ? std::sqrt(_sum_squared / _count) : 0.0; }
 	double max_error_m() const { return _max_error_m; }
@@ -52,6 +63,11 @@ public:
 
 private:
 	bool _measuring{false};
+	std::string _window_name;
+	double _window_sum_squared{0.0};
+	size_t _window_count{0};
+	double _window_max_m{0.0};
+	std::vector<Window> _windows;
 	double _sum_squared{0.0};
 	size_t _count{0};
 	double _max_error_m{0.0};

@@ -135,7 +135,9 @@ public:
 			_truth = truth;
 			const Eigen::Vector3d position(truth.position_m[0], truth.position_m[1], truth.position_m[2]);
 			const Eigen::Vector3d reference = _have_trajectory ? _trajectory.evaluate(truth.timestamp).position : position;
-			metrics.sample(truth.timestamp * 1e-6, position, reference, truth.angular_velocity_rad_s[2]);
+			const bool landing = _vehicle_status.flight_phase == vehicle_status_s::PHASE_LANDING
+					     || _vehicle_status.flight_phase == vehicle_status_s::PHASE_LANDED;
+			metrics.sample(truth.timestamp * 1e-6, position, reference, truth.angular_velocity_rad_s[2], landing);
 		}
 	}
 
@@ -378,12 +380,19 @@ int scenario_main(int argc, char *argv[])
 	});
 
 	commands.add("measure", "scenario: start or stop the RMSE window", [&](const CommandArgs & args, Console & out) {
-		if (args.size() != 2 || (args[1] != "start" && args[1] != "stop")) {
-			out.error("[scenario] measure start|stop");
+		if (args.size() < 2 || (args[1] == "start" && args.size() > 3) || (args[1] == "stop" && args.size() != 2)
+		    || (args[1] != "start" && args[1] != "stop")) {
+			out.error("[scenario] measure start [NAME] | measure stop");
 			return kCommandUsage;
 		}
 
-		observer.metrics.set_measuring(args[1] == "start");
+		if (args[1] == "start") {
+			observer.metrics.start_window(args.size() == 3 ? args[2] : "");
+
+		} else {
+			observer.metrics.stop_window();
+		}
+
 		return kCommandOk;
 	});
 
@@ -427,6 +436,7 @@ int scenario_main(int argc, char *argv[])
 	});
 
 	const int status = interpreter.run_file(file, console);
+	observer.metrics.stop_window();
 	const bool bad = status == kCommandUsage || status == kCommandNotFound;
 	const scenario::ScenarioMetrics &m = observer.metrics;
 
@@ -471,16 +481,26 @@ int scenario_main(int argc, char *argv[])
 		failures += text;
 	}
 
-	char json[2048];
+	std::string windows;
+
+	for (const auto &w : m.windows()) {
+		char text[200];
+		std::snprintf(text, sizeof(text), "%s\"%s\":{\"rmse_m\":%.4f,\"max_error_m\":%.4f}", windows.empty() ? "" : ",",
+			      json_escape(w.name).c_str(), w.rmse_m, w.max_error_m);
+		windows += text;
+	}
+
+	char json[4096];
 	std::snprintf(json, sizeof(json),
 		      "{\"scenario\":\"%s\",\"seed\":%ld,\"result\":\"%s\",\"crashed\":%s,\"collided\":%s,\"min_altitude_m\":%.4f,"
 		      "\"max_spin_rad_s\":%.3f,\"rmse_m\":%.4f,\"max_error_m\":%.4f,\"max_error_after_failure_m\":%.4f,"
-		      "\"sim_time_s\":%.3f,\"wall_time_s\":%.3f,\"realtime_factor\":%.1f,\"failures\":[%s],\"unmet\":\"%s\"}",
+		      "\"sim_time_s\":%.3f,\"wall_time_s\":%.3f,\"realtime_factor\":%.1f,\"failures\":[%s],\"windows\":{%s},"
+		      "\"unmet\":\"%s\"}",
 		      json_escape(std::filesystem::path(file).filename().string()).c_str(), seed,
 		      bad ? "bad_scenario" : (success ? "success" : "failure"), m.crashed() ? "true" : "false",
 		      m.collided() ? "true" : "false", std::isfinite(m.min_altitude_m()) ? m.min_altitude_m() : 0.0, m.max_spin_rad_s(),
 		      m.rmse_m(), m.max_error_m(), m.max_error_after_settle_m(), sim_time_s, wall_time_s,
-		      wall_time_s > 0 ? sim_time_s / wall_time_s : 0.0, failures.c_str(), json_escape(unmet).c_str());
+		      wall_time_s > 0 ? sim_time_s / wall_time_s : 0.0, failures.c_str(), windows.c_str(), json_escape(unmet).c_str());
 	std::printf("%s\n", json);
 
 	if (!json_path.empty()) {
