@@ -58,14 +58,16 @@ void SensorsModule::stop()
 
 int SensorsModule::status(Console &console)
 {
-	console.print("vehicle_imu published %llu, raw samples refused %u (not finite %u, out of range %u, not newer %u)\n",
-		      static_cast<unsigned long long>(_imu_published), _imu.rejected_count(), _imu_rejects_by_reason[1],
-		      _imu_rejects_by_reason[2], _imu_rejects_by_reason[3]);
-	const uint8_t online = _esc.online_mask(hrt_absolute_time());
-	console.print("esc_status published %llu\nESC  online  rpm      frame errors\n", static_cast<unsigned long long>(_esc_published));
+	console.print("vehicle_imu published %llu, raw samples refused: not finite %u, out of range %u, not newer %u\n",
+		      static_cast<unsigned long long>(_imu_published.load()), _imu_rejects_by_reason[1].load(),
+		      _imu_rejects_by_reason[2].load(), _imu_rejects_by_reason[3].load());
+	esc_status_s esc{};
+	_esc_status_sub.copy(esc);
+	console.print("esc_status published %llu\nESC  online  rpm      frame errors\n", static_cast<unsigned long long>(_esc_published.load()));
 
 	for (int i = 0; i < EscTelemetryDecoder::kEscCount; i++) {
-		console.print("%3d  %-6s  %7.0f  %u\n", i, (online >> i) & 1 ? "yes" : "no", _esc.rpm(i), _esc.error_count(i));
+		console.print("%3d  %-6s  %7.0f  %u\n", i, (esc.online_mask >> i) & 1 ? "yes" : "no", static_cast<double>(esc.rpm[i]),
+			      esc.frame_error_count[i]);
 	}
 
 	return kCommandOk;
@@ -88,7 +90,7 @@ void SensorsModule::process_imu()
 		const ImuReject reject = _imu.update(raw.timestamp_sample, accel, gyro, out);
 
 		if (reject != ImuReject::none) {
-			_imu_rejects_by_reason[static_cast<int>(reject)]++;
+			_imu_rejects_by_reason[static_cast<int>(reject)].fetch_add(1, std::memory_order_relaxed);
 			continue;
 		}
 
@@ -109,7 +111,7 @@ void SensorsModule::process_imu()
 		imu.rejected_count = _imu.rejected_count();
 		_vehicle_imu_pub.publish(imu);
 		_angular_acceleration_pub.publish(angular);
-		_imu_published++;
+		_imu_published.fetch_add(1, std::memory_order_relaxed);
 	}
 }
 
@@ -144,7 +146,7 @@ void SensorsModule::process_esc()
 	}
 
 	_esc_status_pub.publish(status);
-	_esc_published++;
+	_esc_published.fetch_add(1, std::memory_order_relaxed);
 }
 
 }  // namespace rfa::sensors

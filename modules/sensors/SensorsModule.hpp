@@ -1,8 +1,11 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
+#include <atomic>
+
 #include <module/ModuleBase.hpp>
 #include <uORB/Publication.hpp>
+#include <uORB/Subscription.hpp>
 #include <uORB/SubscriptionCallbackWorkItem.hpp>
 #include <uORB/topics/esc_status.hpp>
 #include <uORB/topics/esc_telemetry.hpp>
@@ -36,9 +39,11 @@ private:
 
 	ImuProcessor _imu;
 	EscTelemetryDecoder _esc;
-	uint32_t _imu_rejects_by_reason[4] {};
-	uint64_t _imu_published{0};
-	uint64_t _esc_published{0};
+	// Counters read by `sensors status` on the shell thread.
+	std::atomic<uint32_t> _imu_rejects_by_reason[4] {};
+	std::atomic<uint64_t> _imu_published{0};
+	std::atomic<uint64_t> _esc_published{0};
+	uORB::Subscription<esc_status_s> _esc_status_sub{topic::esc_status};  ///< for `sensors status`
 
 	uORB::SubscriptionCallbackWorkItem<sensor_imu_s> _imu_sub{this, topic::sensor_imu};
 	uORB::SubscriptionCallbackWorkItem<esc_telemetry_s> _esc_sub{this, topic::esc_telemetry};

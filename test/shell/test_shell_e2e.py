@@ -103,6 +103,20 @@ class DaemonTest(unittest.TestCase):
         self.proc, self.boot_output = start_daemon(self.workdir)
         self.assertEqual(client('param', 'get', 'VEH_MASS'), (0, '1.2\n'), 'saved values survive a restart')
 
+    def test_module_status_while_flying(self):
+        # Status commands read from other threads than the modules run on (ThreadSanitizer watches).
+        self.assertEqual(client('commander', 'arm')[0], 0, client('commander', 'status')[1])
+        self.assertEqual(client('commander', 'takeoff', '1.0')[0], 0)
+        self.assertEqual(client('sleep', '6')[0], 0)  # a 1 m climb at 0.5 m/s peak takes 4.4 s
+        for command in (['sensors', 'status'], ['nmpc', 'status'], ['commander', 'status'], ['sim', 'status'],
+                        ['uorb', 'top'], ['listener', 'vehicle_status']):
+            status, out = client(*command)
+            self.assertEqual(status, 0, (command, out))
+        self.assertIn('phase flying', client('commander', 'status')[1])
+        self.assertIn('solve time', client('nmpc', 'status')[1])
+        status, out = client('commander', 'goto', 'x', '1', '1')
+        self.assertNotEqual(status, 0)
+
     def test_other_commands(self):
         status, out = client('ver')
         self.assertEqual(status, 0, out)
