@@ -13,8 +13,12 @@ namespace rfa::nmpc
 /// sensitivities of the integrator with respect to the 17 states and 4 inputs in one pass.
 template<int N>
 struct Dual {
+	/// Gradient storage rounded up to an even length: Eigen vectorises fixed-size vectors only when
+	/// their bytes are a multiple of 16, and 21 doubles are not (the padding stays 0).
+	static constexpr int kStorage = (N + 1) / 2 * 2;
+
 	double v{0.0};
-	Eigen::Matrix<double, N, 1> d{Eigen::Matrix<double, N, 1>::Zero()};
+	Eigen::Matrix<double, kStorage, 1> d{Eigen::Matrix<double, kStorage, 1>::Zero()};
 
 	Dual() = default;
 	Dual(double value) : v(value) {}  // NOLINT: constants mix freely with duals

@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include <Eigen/Cholesky>
+
 #include "AttitudeError.hpp"
 
 namespace rfa::nmpc
@@ -32,7 +34,11 @@ struct NmpcSolver::Workspace {
 	std::array<StateVector, kMaxHorizon + 1> qt;  ///< C' W r per node
 	/// gamma[k][j] = d x_k / d u_j for j < k (condensing sensitivities).
 	std::array<std::array<InputMatrix, kMaxHorizon>, kMaxHorizon + 1> gamma;
-	std::array<std::array<InputMatrix, kMaxHorizon>, kMaxHorizon + 1> weighted_gamma;
+	/// Per node: the attitude block of the cost Jacobian and which body-rate bounds are active.
+	std::array<Eigen::Matrix4d, kMaxHorizon + 1> attitude_jacobian;
+	std::array<Eigen::Vector3d, kMaxHorizon + 1> rate_bound_active;
+	/// W^1/2 C gamma of one node, all inputs side by side: H += M'M is one symmetric rank update.
+	Eigen::Matrix<double, kNy, kNz> weighted_sensitivity;
 	Eigen::Matrix<double, kNz, kNz> H;
 	Eigen::Matrix<double, kNz, 1> g, lb, ub, z;
 	std::array<StateVector, kMaxHorizon + 1> e;
@@ -224,6 +230,8 @@ void NmpcSolver::prepare()
 
 	for (int k = 1; k <= n; k++) {
 		residual(k, _x[k], r, &C);
+		ws.attitude_jacobian[k] = C.block<4, 4>(3, idx::q);
+		ws.rate_bound_active[k] = C.block<3, 3>(17, idx::w).diagonal();
 		const Eigen::Matrix<double, kNy, kNx> WC = w.asDiagonal() * C;
 		// Small fixed sizes: coefficient-wise products beat Eigen's blocked GEMM and its packing.
 		ws.Qt[k].noalias() = C.transpose().lazyProduct(WC);
@@ -238,37 +246,40 @@ void NmpcSolver::prepare()
 		ws.cost += du.dot(R.cwiseProduct(du));
 	}
 
-	// Condensing: gamma[k][j] = A_{k-1} ... A_{j+1} B_j, then H_ij = sum_k gamma_ki' Qt_k gamma_kj.
+	// Condensing: gamma[k][j] = A_{k-1} ... A_{j+1} B_j = d x_k / d u_j, and
+	// H = sum_k gamma_k' C_k' W C_k gamma_k + R, as one symmetric rank update per node of
+	// M_k = W^1/2 C_k gamma_k (C_k is the identity but for the attitude block and the rate bounds).
 	for (int j = 0; j < n; j++) {
 		ws.gamma[j + 1][j] = ws.B[j];
 
 		for (int k = j + 1; k < n; k++) {
 			ws.gamma[k + 1][j].noalias() = ws.A[k].lazyProduct(ws.gamma[k][j]);
 		}
-
-		for (int k = j + 1; k <= n; k++) {
-			// Qt is diagonal but for the attitude block (rows and columns of q): 132 instead of 1156 products.
-			const InputMatrix &G = ws.gamma[k][j];
-			InputMatrix &WG = ws.weighted_gamma[k][j];
-			WG = ws.Qt[k].diagonal().asDiagonal() * G;
-			WG.middleRows<4>(idx::q).noalias() = ws.Qt[k].block<4, 4>(idx::q, idx::q).lazyProduct(G.middleRows<4>(idx::q));
-		}
 	}
 
+	const Eigen::Matrix<double, kNy, 1> sqrt_w = w.cwiseSqrt();
 	ws.H.setZero();
 
-	for (int j = 0; j < n; j++) {
-		for (int i = 0; i <= j; i++) {
-			Eigen::Matrix4d block = Eigen::Matrix4d::Zero();
+	for (int k = 1; k <= n; k++) {
+		Eigen::Matrix<double, kNy, kNz> &M = ws.weighted_sensitivity;
 
-			for (int k = j + 1; k <= n; k++) {
-				block.noalias() += ws.gamma[k][i].transpose().lazyProduct(ws.weighted_gamma[k][j]);
-			}
-
-			ws.H.block<4, 4>(4 * i, 4 * j) = block;
-			ws.H.block<4, 4>(4 * j, 4 * i) = block.transpose();
+		for (int j = 0; j < k; j++) {
+			const InputMatrix &G = ws.gamma[k][j];
+			auto block = M.block<kNy, 4>(0, 4 * j);
+			block.topRows<3>() = sqrt_w.head<3>().asDiagonal() * G.middleRows<3>(idx::p);
+			block.middleRows<4>(3).noalias() = sqrt_w.segment<4>(3).asDiagonal() * ws.attitude_jacobian[k].lazyProduct(G.middleRows<4>(idx::q));
+			block.middleRows<3>(7) = sqrt_w.segment<3>(7).asDiagonal() * G.middleRows<3>(idx::v);
+			block.middleRows<3>(10) = sqrt_w.segment<3>(10).asDiagonal() * G.middleRows<3>(idx::w);
+			block.middleRows<4>(13) = sqrt_w.segment<4>(13).asDiagonal() * G.middleRows<4>(idx::t);
+			block.bottomRows<3>() = (sqrt_w.tail<3>().cwiseProduct(ws.rate_bound_active[k])).asDiagonal() * G.middleRows<3>(idx::w);
 		}
 
+		ws.H.topLeftCorner(4 * k, 4 * k).template selfadjointView<Eigen::Lower>().rankUpdate(M.leftCols(4 * k).transpose());
+	}
+
+	ws.H.template triangularView<Eigen::StrictlyUpper>() = ws.H.transpose();
+
+	for (int j = 0; j < n; j++) {
 		ws.H.block<4, 4>(4 * j, 4 * j).diagonal() += R;
 	}
 

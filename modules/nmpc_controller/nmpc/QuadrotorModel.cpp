@@ -24,7 +24,7 @@ void linearise_step(const StateVector &x, const InputVector &u, double dt_s, int
 	for (int i = 0; i < kNx; i++) {
 		next[i] = out[i].v;
 		A.row(i) = out[i].d.template head<kNx>().transpose();
-		B.row(i) = out[i].d.template tail<kNu>().transpose();
+		B.row(i) = out[i].d.template segment<kNu>(kNx).transpose();
 	}
 }
 

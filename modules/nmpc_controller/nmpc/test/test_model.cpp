@@ -59,6 +59,21 @@ TEST(NmpcModel, SensitivitiesMatchFiniteDifferences)
 	}
 }
 
+TEST(NmpcModel, JacobianStructureTheCondensingRelies)
+{
+	ModelParams m;
+	InputVector u;
+	u << 3.0, 2.0, 4.0, 2.5;
+	StateVector next;
+	StateMatrix A;
+	InputMatrix B;
+	linearise_step(flying_state(), u, 0.05, 1, m, next, A, B);
+	EXPECT_TRUE((A.block<3, 3>(0, 0).isIdentity(0.0))) << "position feeds only itself";
+	EXPECT_TRUE((A.block<kNx - 3, 3>(3, 0).isZero(0.0)));
+	EXPECT_TRUE((A.block<4, kNx - 4>(idx::t, 0).isZero(0.0))) << "thrust states depend on themselves";
+	EXPECT_TRUE((A.block<4, 4>(idx::t, idx::t).isDiagonal(0.0)));
+}
+
 TEST(NmpcModel, AgreesWithThePlant)
 {
 	rfa::sim::PlantParams plant_params;
