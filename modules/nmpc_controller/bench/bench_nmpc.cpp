@@ -10,6 +10,7 @@
 
 #include <nmpc/FlatReference.hpp>
 #include <nmpc/NmpcSolver.hpp>
+#include <nmpc/test/plant_state.hpp>
 #include <plant/QuadrotorPlant.hpp>
 #include <time/perf_counter.hpp>
 #include <trajectory/ReferenceCurves.hpp>
@@ -44,20 +45,7 @@ Result fly(const rfa::trajectory::ReferenceCurve &curve, double seconds, int fai
 		plant.motor(i).set_speed_rpm(std::sqrt(hover / kn));
 	}
 
-	auto state = [&] {
-		const auto &s = plant.state();
-		StateVector x;
-		x.segment<3>(idx::p) = s.position_m;
-		x.segment<4>(idx::q) << s.attitude.w(), s.attitude.x(), s.attitude.y(), s.attitude.z();
-		x.segment<3>(idx::v) = s.velocity_m_s;
-		x.segment<3>(idx::w) = s.angular_velocity_rad_s;
-
-		for (int i = 0; i < 4; i++) {
-			x[idx::t + i] = kn * plant.motor(i).speed_rpm() * plant.motor(i).speed_rpm();
-		}
-
-		return x;
-	};
+	auto state = [&] { return state_of(plant); };
 
 	solver.initialise(state(), InputVector::Constant(hover));
 	Result result;

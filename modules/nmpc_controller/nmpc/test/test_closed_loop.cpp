@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include <nmpc/NmpcSolver.hpp>
+#include <nmpc/test/plant_state.hpp>
 #include <plant/QuadrotorPlant.hpp>
 
 namespace
@@ -41,21 +42,7 @@ struct ClosedLoop {
 		solver.initialise(state(), InputVector::Constant(hover));
 	}
 
-	StateVector state() const
-	{
-		const auto &s = plant.state();
-		StateVector x;
-		x.segment<3>(idx::p) = s.position_m;
-		x.segment<4>(idx::q) << s.attitude.w(), s.attitude.x(), s.attitude.y(), s.attitude.z();
-		x.segment<3>(idx::v) = s.velocity_m_s;
-		x.segment<3>(idx::w) = s.angular_velocity_rad_s;
-
-		for (int i = 0; i < 4; i++) {
-			x[idx::t + i] = kn * plant.motor(i).speed_rpm() * plant.motor(i).speed_rpm();
-		}
-
-		return x;
-	}
+	StateVector state() const { return state_of(plant); }
 
 	void set_hover_reference(const Eigen::Vector3d &target)
 	{
