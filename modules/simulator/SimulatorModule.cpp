@@ -101,6 +101,11 @@ int SimulatorModule::start(const CommandArgs &args, Console &console)
 	SimulatorConfig config = simulator_config_from_params();
 	std::string reason;
 
+	if (1000 % config.dt_us != 0) {
+		console.error("[sim] SIM_DT_US must divide 1000 us (250, 500 or 1000), not %u", config.dt_us);
+		return kCommandFailed;
+	}
+
 	if (!config.plant.vehicle.valid(&reason)) {
 		console.error("[sim] vehicle parameters: %s", reason.c_str());
 		return kCommandFailed;

@@ -14,9 +14,9 @@ parameters:
     type: int32
     default: 1000
     min: 250
-    max: 4000
+    max: 1000
     unit: us
-    description: Physics step; RK4 at 1 kHz by default. IMU, ESC and odometry rates are multiples of it.
+    description: Physics step, a divisor of 1000 (250, 500 or 1000); RK4 at 1 kHz by default. The sensor rates are multiples of it.
     reboot_required: true
   SIM_NOISE:
     type: int32
