@@ -253,7 +253,15 @@ void NmpcSolver::prepare()
 		ws.gamma[j + 1][j] = ws.B[j];
 
 		for (int k = j + 1; k < n; k++) {
-			ws.gamma[k + 1][j].noalias() = ws.A[k].lazyProduct(ws.gamma[k][j]);
+			// Nothing depends on the position and the thrust states only on themselves:
+			// A = [I X; 0 A'] with a diagonal thrust block (checked by the model tests).
+			constexpr int kRest = kNx - 3;
+			const StateMatrix &A = ws.A[k];
+			const InputMatrix &G = ws.gamma[k][j];
+			InputMatrix &next = ws.gamma[k + 1][j];
+			next.topRows<idx::t>().noalias() = A.block<idx::t, kRest>(0, 3).lazyProduct(G.bottomRows<kRest>());
+			next.topRows<3>() += G.topRows<3>();
+			next.bottomRows<4>() = A.block<4, 4>(idx::t, idx::t).diagonal().asDiagonal() * G.bottomRows<4>();
 		}
 	}
 

@@ -7,24 +7,29 @@ namespace rfa::nmpc
 void linearise_step(const StateVector &x, const InputVector &u, double dt_s, int substeps, const ModelParams &m,
 		    StateVector &next, StateMatrix &A, InputMatrix &B)
 {
-	using D = Dual<kNx + kNu>;
+	// Nothing depends on the position, so its columns of A are [I; 0] and need no seeds: 14 state
+	// and 4 input directions (18, an even count the dual gradients vectorise over).
+	constexpr int kRigidFree = kNx - 3;
+	using D = Dual<kRigidFree + kNu>;
 	std::array<D, kNx> xd;
 	std::array<D, 4> ud;
 
 	for (int i = 0; i < kNx; i++) {
-		xd[i] = D(x[i], i);
+		xd[i] = i < 3 ? D(x[i]) : D(x[i], i - 3);
 	}
 
 	for (int i = 0; i < kNu; i++) {
-		ud[i] = D(u[i], kNx + i);
+		ud[i] = D(u[i], kRigidFree + i);
 	}
 
 	const std::array<D, kNx> out = discrete_step(xd, ud, dt_s, substeps, m);
+	A.leftCols<3>().setZero();
+	A.block<3, 3>(0, 0).setIdentity();
 
 	for (int i = 0; i < kNx; i++) {
 		next[i] = out[i].v;
-		A.row(i) = out[i].d.template head<kNx>().transpose();
-		B.row(i) = out[i].d.template segment<kNu>(kNx).transpose();
+		A.block<1, kRigidFree>(i, 3) = out[i].d.template head<kRigidFree>().transpose();
+		B.row(i) = out[i].d.template segment<kNu>(kRigidFree).transpose();
 	}
 }
 
