@@ -34,11 +34,6 @@ struct NmpcSolver::Workspace {
 	std::array<StateVector, kMaxHorizon + 1> qt;  ///< C' W r per node
 	/// gamma[k][j] = d x_k / d u_j for j < k (condensing sensitivities).
 	std::array<std::array<InputMatrix, kMaxHorizon>, kMaxHorizon + 1> gamma;
-	/// Per node: the attitude block of the cost Jacobian and which body-rate bounds are active.
-	std::array<Eigen::Matrix4d, kMaxHorizon + 1> attitude_jacobian;
-	std::array<Eigen::Vector3d, kMaxHorizon + 1> rate_bound_active;
-	/// W^1/2 C gamma of one node, all inputs side by side: H += M'M is one symmetric rank update.
-	Eigen::Matrix<double, kNy, kNz> weighted_sensitivity;
 	Eigen::Matrix<double, kNz, kNz> H;
 	Eigen::Matrix<double, kNz, 1> g, lb, ub, z;
 	std::array<StateVector, kMaxHorizon + 1> e;
@@ -230,8 +225,6 @@ void NmpcSolver::prepare()
 
 	for (int k = 1; k <= n; k++) {
 		residual(k, _x[k], r, &C);
-		ws.attitude_jacobian[k] = C.block<4, 4>(3, idx::q);
-		ws.rate_bound_active[k] = C.block<3, 3>(17, idx::w).diagonal();
 		const Eigen::Matrix<double, kNy, kNx> WC = w.asDiagonal() * C;
 		// Small fixed sizes: coefficient-wise products beat Eigen's blocked GEMM and its packing.
 		ws.Qt[k].noalias() = C.transpose().lazyProduct(WC);
@@ -247,8 +240,7 @@ void NmpcSolver::prepare()
 	}
 
 	// Condensing: gamma[k][j] = A_{k-1} ... A_{j+1} B_j = d x_k / d u_j, and
-	// H = sum_k gamma_k' C_k' W C_k gamma_k + R, as one symmetric rank update per node of
-	// M_k = W^1/2 C_k gamma_k (C_k is the identity but for the attitude block and the rate bounds).
+	// H = sum_k gamma_k' Qt_k gamma_k + R (O(N^2) in the horizon, see below).
 	for (int j = 0; j < n; j++) {
 		ws.gamma[j + 1][j] = ws.B[j];
 
@@ -265,27 +257,35 @@ void NmpcSolver::prepare()
 		}
 	}
 
-	const Eigen::Matrix<double, kNy, 1> sqrt_w = w.cwiseSqrt();
+	// H_ij (i >= j) = B_i' V_{i+1} with V_k = Qt_k gamma_kj + A_k' V_{k+1} from V_N = Qt_N gamma_Nj:
+	// one backward sweep per input column block, with Qt and A taken by their structure.
+	auto weighted = [&ws](int k, const InputMatrix & G, InputMatrix & out) {
+		out = ws.Qt[k].diagonal().asDiagonal() * G;
+		out.middleRows<4>(idx::q).noalias() = ws.Qt[k].block<4, 4>(idx::q, idx::q).lazyProduct(G.middleRows<4>(idx::q));
+	};
+	constexpr int kRest = kNx - 3;
+	InputMatrix V, QG;
 	ws.H.setZero();
 
-	for (int k = 1; k <= n; k++) {
-		Eigen::Matrix<double, kNy, kNz> &M = ws.weighted_sensitivity;
+	for (int j = 0; j < n; j++) {
+		weighted(n, ws.gamma[n][j], V);
 
-		for (int j = 0; j < k; j++) {
-			const InputMatrix &G = ws.gamma[k][j];
-			auto block = M.block<kNy, 4>(0, 4 * j);
-			block.topRows<3>() = sqrt_w.head<3>().asDiagonal() * G.middleRows<3>(idx::p);
-			block.middleRows<4>(3).noalias() = sqrt_w.segment<4>(3).asDiagonal() * ws.attitude_jacobian[k].lazyProduct(G.middleRows<4>(idx::q));
-			block.middleRows<3>(7) = sqrt_w.segment<3>(7).asDiagonal() * G.middleRows<3>(idx::v);
-			block.middleRows<3>(10) = sqrt_w.segment<3>(10).asDiagonal() * G.middleRows<3>(idx::w);
-			block.middleRows<4>(13) = sqrt_w.segment<4>(13).asDiagonal() * G.middleRows<4>(idx::t);
-			block.bottomRows<3>() = (sqrt_w.tail<3>().cwiseProduct(ws.rate_bound_active[k])).asDiagonal() * G.middleRows<3>(idx::w);
+		for (int k = n; k >= j + 1; k--) {
+			if (k < n) {
+				weighted(k, ws.gamma[k][j], QG);
+				const StateMatrix &A = ws.A[k];
+				InputMatrix next;
+				next.topRows<3>() = V.topRows<3>();
+				next.bottomRows<kRest>().noalias() = A.block<idx::t, kRest>(0, 3).transpose().lazyProduct(V.topRows<idx::t>());
+				next.bottomRows<4>() += A.block<4, 4>(idx::t, idx::t).diagonal().asDiagonal() * V.bottomRows<4>();
+				V = QG + next;
+			}
+
+			const Eigen::Matrix4d block = ws.B[k - 1].transpose().lazyProduct(V);
+			ws.H.block<4, 4>(4 * (k - 1), 4 * j) = block;
+			ws.H.block<4, 4>(4 * j, 4 * (k - 1)) = block.transpose();
 		}
-
-		ws.H.topLeftCorner(4 * k, 4 * k).template selfadjointView<Eigen::Lower>().rankUpdate(M.leftCols(4 * k).transpose());
 	}
-
-	ws.H.template triangularView<Eigen::StrictlyUpper>() = ws.H.transpose();
 
 	for (int j = 0; j < n; j++) {
 		ws.H.block<4, 4>(4 * j, 4 * j).diagonal() += R;
