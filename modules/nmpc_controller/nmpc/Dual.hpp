@@ -20,9 +20,14 @@ struct Dual {
 	double v{0.0};
 	Eigen::Matrix<double, kStorage, 1> d{Eigen::Matrix<double, kStorage, 1>::Zero()};
 
+	using Gradient = Eigen::Matrix<double, kStorage, 1>;
+
 	Dual() = default;
 	Dual(double value) : v(value) {}  // NOLINT: constants mix freely with duals
 	Dual(double value, int seed) : v(value) { d[seed] = 1.0; }
+	/// From a value and a gradient expression, evaluated straight into the member.
+	template<typename Expression>
+	Dual(double value, const Eigen::MatrixBase<Expression> &gradient) : v(value), d(gradient) {}
 
 	Dual &operator+=(const Dual &o) { v += o.v; d += o.d; return *this; }
 	Dual &operator-=(const Dual &o) { v -= o.v; d -= o.d; return *this; }
@@ -30,26 +35,30 @@ struct Dual {
 	Dual &operator/=(const Dual &o) { const double inv = 1.0 / o.v; d = (d - o.d * (v * inv)) * inv; v *= inv; return *this; }
 };
 
-template<int N> Dual<N> operator+(Dual<N> a, const Dual<N> &b) { return a += b; }
-template<int N> Dual<N> operator-(Dual<N> a, const Dual<N> &b) { return a -= b; }
-template<int N> Dual<N> operator*(Dual<N> a, const Dual<N> &b) { return a *= b; }
-template<int N> Dual<N> operator/(Dual<N> a, const Dual<N> &b) { return a /= b; }
-template<int N> Dual<N> operator+(Dual<N> a, double b) { a.v += b; return a; }
-template<int N> Dual<N> operator+(double b, Dual<N> a) { a.v += b; return a; }
-template<int N> Dual<N> operator-(Dual<N> a, double b) { a.v -= b; return a; }
-template<int N> Dual<N> operator-(double b, const Dual<N> &a) { Dual<N> r; r.v = b - a.v; r.d = -a.d; return r; }
-template<int N> Dual<N> operator*(Dual<N> a, double b) { a.v *= b; a.d *= b; return a; }
-template<int N> Dual<N> operator*(double b, Dual<N> a) { a.v *= b; a.d *= b; return a; }
-template<int N> Dual<N> operator/(Dual<N> a, double b) { a.v /= b; a.d /= b; return a; }
-template<int N> Dual<N> operator-(const Dual<N> &a) { Dual<N> r; r.v = -a.v; r.d = -a.d; return r; }
+// Binary operations build their result in one pass (no copy of an operand, no zeroed gradient).
+template<int N> Dual<N> operator+(const Dual<N> &a, const Dual<N> &b) { return {a.v + b.v, a.d + b.d}; }
+template<int N> Dual<N> operator-(const Dual<N> &a, const Dual<N> &b) { return {a.v - b.v, a.d - b.d}; }
+template<int N> Dual<N> operator*(const Dual<N> &a, const Dual<N> &b) { return {a.v * b.v, a.d * b.v + b.d * a.v}; }
+template<int N> Dual<N> operator/(const Dual<N> &a, const Dual<N> &b)
+{
+	const double inv = 1.0 / b.v;
+	const double q = a.v * inv;
+	return {q, (a.d - b.d * q) * inv};
+}
+template<int N> Dual<N> operator+(const Dual<N> &a, double b) { return {a.v + b, a.d}; }
+template<int N> Dual<N> operator+(double b, const Dual<N> &a) { return {a.v + b, a.d}; }
+template<int N> Dual<N> operator-(const Dual<N> &a, double b) { return {a.v - b, a.d}; }
+template<int N> Dual<N> operator-(double b, const Dual<N> &a) { return {b - a.v, -a.d}; }
+template<int N> Dual<N> operator*(const Dual<N> &a, double b) { return {a.v * b, a.d * b}; }
+template<int N> Dual<N> operator*(double b, const Dual<N> &a) { return {a.v * b, a.d * b}; }
+template<int N> Dual<N> operator/(const Dual<N> &a, double b) { return {a.v / b, a.d / b}; }
+template<int N> Dual<N> operator-(const Dual<N> &a) { return {-a.v, -a.d}; }
 
 template<int N>
 Dual<N> sqrt(const Dual<N> &a)
 {
-	Dual<N> r;
-	r.v = std::sqrt(a.v);
-	r.d = a.d * (0.5 / r.v);
-	return r;
+	const double root = std::sqrt(a.v);
+	return {root, a.d * (0.5 / root)};
 }
 
 inline double value_of(double x) { return x; }
