@@ -133,8 +133,13 @@ void report(const char *name, const Result &r)
 
 }  // namespace
 
-int main()
+int main(int argc, char *[])
 {
+	if (argc > 1) {
+		std::printf("Usage: bench_nmpc\n  solve time per NMPC tick over closed-loop flights and the RTI cost gap (no options)\n");
+		return 0;
+	}
+
 	std::printf("NMPC tick = prepare (linearise, condense) + feedback (gradient, box QP), one core, us\n\n");
 	std::printf("| %-34s | %6s | %8s | %8s | %8s | %8s | %9s | %9s |\n", "flight", "ticks", "mean", "p50", "p99", "max",
 		    "gap p50", "gap max");
