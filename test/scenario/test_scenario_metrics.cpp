@@ -1,0 +1,57 @@
+// SPDX-License-Identifier: MIT
+// The scenario metrics of DESIGN.md section 11 on synthetic samples.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include <scenario/ScenarioMetrics.hpp>
+
+namespace
+{
+
+using rfa::scenario::ScenarioMetrics;
+
+TEST(ScenarioMetrics, RmseIsTheStandardOneOverTheWindowOnly)
+{
+	ScenarioMetrics m;
+	m.sample(0.0, {0, 0, 1}, {0, 0, 2}, 0.0);  // outside the window: ignored
+	m.start_window("w");
+	m.sample(1.0, {0.3, 0, 1}, {0, 0, 1}, 0.0);
+	m.sample(2.0, {0, 0.4, 1}, {0, 0, 1}, 0.0);
+	m.stop_window();
+	m.sample(3.0, {5, 0, 1}, {0, 0, 1}, 0.0);  // after the window: ignored
+	EXPECT_NEAR(m.rmse_m(), std::sqrt((0.09 + 0.16) / 2), 1e-12);
+	EXPECT_NEAR(m.max_error_m(), 0.4, 1e-12);
+	ASSERT_EQ(m.windows().size(), 1u);
+	EXPECT_EQ(m.windows()[0].name, "w");
+	EXPECT_NEAR(m.windows()[0].rmse_m, m.rmse_m(), 1e-12);
+}
+
+TEST(ScenarioMetrics, AfterTheFailureAltitudeSpinAndSuccess)
+{
+	ScenarioMetrics m;
+	m.sample(9.0, {0, 0, 0.2}, {0, 0, 0.2}, 0.0);  // before the failure: not the post-failure minimum
+	m.failure({10.0, "propeller", "off", 0});
+	m.sample(10.5, {0, 0, 0.6}, {0, 0, 1}, -11.5);
+	m.sample(14.0, {2.0, 0, 1}, {0, 0, 1}, 10.0);  // large error, but within the 5 s settling
+	m.sample(16.0, {0.5, 0, 1}, {0, 0, 1}, 11.0);
+	m.sample(20.0, {0, 0, 0.0}, {0, 0, 0.0}, 0.0, true);  // landing: not a minimum
+	EXPECT_NEAR(m.min_altitude_m(), 0.6, 1e-12);
+	EXPECT_NEAR(m.max_spin_rad_s(), 11.5, 1e-12);
+	EXPECT_NEAR(m.max_error_after_settle_m(), 0.5, 1e-12);
+	EXPECT_TRUE(m.success());
+
+	m.sample(21.0, {1.5, 0, 1}, {0, 0, 1}, 0.0);
+	EXPECT_FALSE(m.success()) << "more than 1 m off after settling";
+}
+
+TEST(ScenarioMetrics, ACrashIsNoSuccess)
+{
+	ScenarioMetrics m;
+	m.crash(true);
+	EXPECT_TRUE(m.crashed());
+	EXPECT_TRUE(m.collided());
+	EXPECT_FALSE(m.success());
+}
+
+}  // namespace
