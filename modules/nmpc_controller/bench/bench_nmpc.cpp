@@ -97,16 +97,7 @@ Result fly(const rfa::trajectory::ReferenceCurve &curve, double seconds, int fai
 			result.gap.push_back((c_rti - c_sqp) / std::max(c_sqp, 1e-9));
 		}
 
-		const InputVector u = solver.first_input();
-		std::array<double, 4> rpm;
-
-		for (int i = 0; i < 4; i++) {
-			rpm[i] = u[i] > 0 ? std::sqrt(u[i] / kn) : 0.0;
-		}
-
-		for (int k = 0; k < 5; k++) {
-			plant.step(0.001, rpm);
-		}
+		fly_thrusts(plant, solver.first_input());
 	}
 
 	return result;

@@ -44,7 +44,19 @@ struct NmpcSolver::Workspace {
 	double max_defect{0.0};
 };
 
-NmpcSolver::NmpcSolver() : _ws(std::make_unique<Workspace>()) {}
+NmpcSolver::NmpcSolver() : _ws(std::make_unique<Workspace>())
+{
+	// Defined before the first initialise(): a caller holding "the last safe inputs" gets zeros,
+	// never uninitialised memory.
+	for (StateVector &x : _x) {
+		x.setZero();
+		x[idx::q] = 1.0;
+	}
+
+	for (InputVector &u : _u) {
+		u.setZero();
+	}
+}
 NmpcSolver::~NmpcSolver() = default;
 
 NmpcSolver::NmpcSolver(const NmpcSolver &other) : _ws(std::make_unique<Workspace>())

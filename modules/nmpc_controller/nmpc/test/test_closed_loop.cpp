@@ -83,16 +83,7 @@ struct ClosedLoop {
 				return false;
 			}
 
-			const InputVector u = solver.first_input();
-			std::array<double, 4> rpm;
-
-			for (int i = 0; i < 4; i++) {
-				rpm[i] = u[i] > 0 ? std::sqrt(u[i] / kn) : 0.0;
-			}
-
-			for (int k = 0; k < 5; k++) {
-				plant.step(0.001, rpm);
-			}
+			fly_thrusts(plant, solver.first_input());
 
 			if (tick * 0.005 >= settle_after_s) {
 				max_error_after_settle = std::max(max_error_after_settle, (plant.state().position_m - target).norm());

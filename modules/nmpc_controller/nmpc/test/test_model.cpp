@@ -6,6 +6,7 @@
 #include <Eigen/Geometry>
 
 #include <nmpc/AttitudeError.hpp>
+#include <nmpc/NmpcSolver.hpp>
 #include <nmpc/QuadrotorModel.hpp>
 #include <plant/QuadrotorPlant.hpp>
 
@@ -179,6 +180,18 @@ TEST(NmpcModel, AttitudeJacobianMatchesFiniteDifferences)
 			EXPECT_NEAR(r[i].d[j], (rp[i] - rm[i]) / 2e-7, 1e-6) << i << "," << j;
 		}
 	}
+}
+
+}  // namespace
+
+namespace
+{
+
+TEST(NmpcSolver, InputsAreDefinedBeforeTheFirstSolve)
+{
+	rfa::nmpc::NmpcSolver solver;
+	EXPECT_TRUE(solver.first_input().isZero(0.0));
+	EXPECT_EQ(solver.feedback(rfa::nmpc::StateVector::Zero()).result, rfa::nmpc::SolveResult::not_initialised);
 }
 
 }  // namespace
