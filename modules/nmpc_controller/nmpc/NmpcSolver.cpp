@@ -26,14 +26,17 @@ const char *to_string(SolveResult result)
 	return "?";
 }
 
+using Sensitivities = Eigen::Matrix<double, kNx, kNz>;
+
 struct NmpcSolver::Workspace {
 	std::array<StateMatrix, kMaxHorizon> A;
 	std::array<InputMatrix, kMaxHorizon> B;
 	std::array<StateVector, kMaxHorizon> defect;
 	std::array<StateMatrix, kMaxHorizon + 1> Qt;  ///< C' W C per node
 	std::array<StateVector, kMaxHorizon + 1> qt;  ///< C' W r per node
-	/// gamma[k][j] = d x_k / d u_j for j < k (condensing sensitivities).
-	std::array<std::array<InputMatrix, kMaxHorizon>, kMaxHorizon + 1> gamma;
+	/// gamma[k] = [d x_k / d u_0 ... d x_k / d u_{k-1}] (condensing sensitivities, 4k columns used).
+	std::array<Sensitivities, kMaxHorizon + 1> gamma;
+	Sensitivities V, carried;  ///< backward-sweep products of the condensing
 	Eigen::Matrix<double, kNz, kNz> H;
 	Eigen::Matrix<double, kNz, 1> g, lb, ub, z;
 	std::array<StateVector, kMaxHorizon + 1> e;
@@ -251,61 +254,67 @@ void NmpcSolver::prepare()
 		ws.cost += du.dot(R.cwiseProduct(du));
 	}
 
-	// Condensing: gamma[k][j] = A_{k-1} ... A_{j+1} B_j = d x_k / d u_j, and
-	// H = sum_k gamma_k' Qt_k gamma_k + R (O(N^2) in the horizon, see below).
-	for (int j = 0; j < n; j++) {
-		ws.gamma[j + 1][j] = ws.B[j];
+	// Condensing: gamma[k] = [d x_k / d u_0 ... d x_k / d u_{k-1}] with d x_k / d u_j =
+	// A_{k-1} ... A_{j+1} B_j, all columns of a node in one product. Nothing depends on the
+	// position and the thrust states only on themselves: A = [I X; 0 A'] with a diagonal thrust
+	// block (checked by the model tests).
+	constexpr int kRest = kNx - 3;
+	ws.gamma[1].leftCols<kNu>() = ws.B[0];
 
-		for (int k = j + 1; k < n; k++) {
-			// Nothing depends on the position and the thrust states only on themselves:
-			// A = [I X; 0 A'] with a diagonal thrust block (checked by the model tests).
-			constexpr int kRest = kNx - 3;
-			const StateMatrix &A = ws.A[k];
-			const InputMatrix &G = ws.gamma[k][j];
-			InputMatrix &next = ws.gamma[k + 1][j];
-			next.topRows<idx::t>().noalias() = A.block<idx::t, kRest>(0, 3).lazyProduct(G.bottomRows<kRest>());
-			next.topRows<3>() += G.topRows<3>();
-			next.bottomRows<4>() = A.block<4, 4>(idx::t, idx::t).diagonal().asDiagonal() * G.bottomRows<4>();
-		}
+	for (int k = 1; k < n; k++) {
+		const int c = kNu * k;
+		const StateMatrix &A = ws.A[k];
+		const auto G = ws.gamma[k].leftCols(c);
+		auto next = ws.gamma[k + 1].leftCols(c);
+		next.topRows<idx::t>().noalias() = A.block<idx::t, kRest>(0, 3).lazyProduct(G.bottomRows<kRest>());
+		next.topRows<3>() += G.topRows<3>();
+		next.bottomRows<4>() = A.block<4, 4>(idx::t, idx::t).diagonal().asDiagonal() * G.bottomRows<4>();
+		ws.gamma[k + 1].middleCols<kNu>(c) = ws.B[k];
 	}
 
-	// H_ij (i >= j) = B_i' V_{i+1} with V_k = Qt_k gamma_kj + A_k' V_{k+1} from V_N = Qt_N gamma_Nj:
-	// one backward sweep per input column block, with Qt and A taken by their structure.
-	auto weighted = [&ws](int k, const InputMatrix & G, InputMatrix & out) {
-		out = ws.Qt[k].diagonal().asDiagonal() * G;
-		out.middleRows<4>(idx::q).noalias() = ws.Qt[k].block<4, 4>(idx::q, idx::q).lazyProduct(G.middleRows<4>(idx::q));
+	// H_ij (i >= j) = B_i' V_{i+1,j} with V_kj = Qt_k gamma_kj + A_k' V_{k+1,j} from V_Nj = Qt_N gamma_Nj:
+	// one backward sweep over all input columns at once, Qt and A taken by their structure.
+	auto weighted = [&ws](int k, int columns, Sensitivities & out) {
+		const auto G = ws.gamma[k].leftCols(columns);
+		out.leftCols(columns) = ws.Qt[k].diagonal().asDiagonal() * G;
+		out.middleRows<4>(idx::q).leftCols(columns).noalias() =
+			ws.Qt[k].block<4, 4>(idx::q, idx::q).lazyProduct(G.middleRows<4>(idx::q));
 	};
-	constexpr int kRest = kNx - 3;
-	InputMatrix V, QG;
-	ws.H.setZero();
+	Sensitivities &V = ws.V;
+	weighted(n, kNu * n, V);
 
-	for (int j = 0; j < n; j++) {
-		weighted(n, ws.gamma[n][j], V);
+	for (int k = n; k >= 1; k--) {
+		const int c = kNu * k;
+		auto row = ws.H.block(kNu * (k - 1), 0, kNu, c);
+		row.noalias() = ws.B[k - 1].transpose().lazyProduct(V.leftCols(c));
+		ws.H.block(0, kNu * (k - 1), c, kNu) = row.transpose();
 
-		for (int k = n; k >= j + 1; k--) {
-			if (k < n) {
-				weighted(k, ws.gamma[k][j], QG);
-				const StateMatrix &A = ws.A[k];
-				InputMatrix next;
-				next.topRows<3>() = V.topRows<3>();
-				next.bottomRows<kRest>().noalias() = A.block<idx::t, kRest>(0, 3).transpose().lazyProduct(V.topRows<idx::t>());
-				next.bottomRows<4>() += A.block<4, 4>(idx::t, idx::t).diagonal().asDiagonal() * V.bottomRows<4>();
-				V = QG + next;
-			}
-
-			const Eigen::Matrix4d block = ws.B[k - 1].transpose().lazyProduct(V);
-			ws.H.block<4, 4>(4 * (k - 1), 4 * j) = block;
-			ws.H.block<4, 4>(4 * j, 4 * (k - 1)) = block.transpose();
+		if (k == 1) {
+			break;
 		}
+
+		// V_{k-1} = Qt_{k-1} gamma_{k-1} + A_{k-1}' V_k over the columns j < k - 1.
+		const int c_prev = c - kNu;
+		const StateMatrix &A = ws.A[k - 1];
+		auto carried = ws.carried.leftCols(c_prev);
+		const auto Vk = V.leftCols(c_prev);
+		carried.topRows<3>() = Vk.topRows<3>();
+		carried.bottomRows<kRest>().noalias() = A.block<idx::t, kRest>(0, 3).transpose().lazyProduct(Vk.topRows<idx::t>());
+		carried.bottomRows<4>() += A.block<4, 4>(idx::t, idx::t).diagonal().asDiagonal() * Vk.bottomRows<4>();
+		weighted(k - 1, c_prev, V);
+		V.leftCols(c_prev) += carried;
 	}
 
 	for (int j = 0; j < n; j++) {
 		ws.H.block<4, 4>(4 * j, 4 * j).diagonal() += R;
 	}
 
-	// Unused nodes beyond the horizon: fixed at zero.
-	for (int j = n; j < kMaxHorizon; j++) {
-		ws.H.block<4, 4>(4 * j, 4 * j).setIdentity();
+	// Unused nodes beyond the horizon: decoupled, fixed at zero by their bounds.
+	if (n < kMaxHorizon) {
+		const int used = kNu * n, unused = kNz - kNu * n;
+		ws.H.bottomRows(unused).setZero();
+		ws.H.topRightCorner(used, unused).setZero();
+		ws.H.bottomRightCorner(unused, unused).setIdentity();
 	}
 
 	_prepared = true;

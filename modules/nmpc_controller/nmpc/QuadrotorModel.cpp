@@ -4,8 +4,8 @@
 namespace rfa::nmpc
 {
 
-void linearise_step(const StateVector &x, const InputVector &u, double dt_s, int substeps, const ModelParams &m,
-		    StateVector &next, StateMatrix &A, InputMatrix &B)
+void linearise_step_autodiff(const StateVector &x, const InputVector &u, double dt_s, int substeps,
+			     const ModelParams &m, StateVector &next, StateMatrix &A, InputMatrix &B)
 {
 	// Nothing depends on the position, so its columns of A are [I; 0] and need no seeds: 14 state
 	// and 4 input directions (18, an even count the dual gradients vectorise over).

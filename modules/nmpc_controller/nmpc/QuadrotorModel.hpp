@@ -174,9 +174,15 @@ std::array<S, kNx> discrete_step(const std::array<S, kNx> &x0, const std::array<
 	return x;
 }
 
-/// x_{k+1} = F(x_k, u_k) and its Jacobians A = dF/dx, B = dF/du (exact, by forward-mode AD).
+/// x_{k+1} = F(x_k, u_k) and its Jacobians A = dF/dx, B = dF/du: the stage Jacobians derived by
+/// hand and chained through RK4 (the solver's path, QuadrotorLinearisation.cpp).
 void linearise_step(const StateVector &x, const InputVector &u, double dt_s, int substeps, const ModelParams &m,
 		    StateVector &next, StateMatrix &A, InputMatrix &B);
+
+/// The same by forward-mode AD through discrete_step(): slower, and the reference the hand-derived
+/// Jacobians are tested against.
+void linearise_step_autodiff(const StateVector &x, const InputVector &u, double dt_s, int substeps,
+			     const ModelParams &m, StateVector &next, StateMatrix &A, InputMatrix &B);
 
 /// x_{k+1} = F(x_k, u_k) only.
 StateVector step(const StateVector &x, const InputVector &u, double dt_s, int substeps, const ModelParams &m);

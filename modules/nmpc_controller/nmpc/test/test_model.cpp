@@ -60,6 +60,39 @@ TEST(NmpcModel, SensitivitiesMatchFiniteDifferences)
 	}
 }
 
+TEST(NmpcModel, HandDerivedSensitivitiesEqualAutodiff)
+{
+	ModelParams m;
+	StateVector spinning = flying_state();
+	spinning.segment<3>(idx::w) << 1.5, -2.0, 11.0;
+	spinning[idx::t] = 0.0;  // a rotor without its propeller: no momentum term, no reaction
+	StateVector hover = StateVector::Zero();
+	hover[idx::q] = 1.0;
+	hover.segment<4>(idx::t).setConstant(2.82);
+	InputVector u;
+	u << 3.0, 2.0, 4.0, 2.5;
+	InputVector u_failed = u;
+	u_failed[0] = 0.0;
+
+	struct Case {
+		StateVector x;
+		InputVector u;
+		int substeps;
+	};
+	const Case cases[] = {{flying_state(), u, 1}, {flying_state(), u, 3}, {spinning, u_failed, 1}, {hover, u, 2}};
+
+	for (const Case &c : cases) {
+		StateVector next_hand, next_ad;
+		StateMatrix A_hand, A_ad;
+		InputMatrix B_hand, B_ad;
+		linearise_step(c.x, c.u, 0.05, c.substeps, m, next_hand, A_hand, B_hand);
+		linearise_step_autodiff(c.x, c.u, 0.05, c.substeps, m, next_ad, A_ad, B_ad);
+		EXPECT_LT((next_hand - next_ad).lpNorm<Eigen::Infinity>(), 1e-13);
+		EXPECT_LT((A_hand - A_ad).lpNorm<Eigen::Infinity>(), 1e-11) << "substeps " << c.substeps;
+		EXPECT_LT((B_hand - B_ad).lpNorm<Eigen::Infinity>(), 1e-11) << "substeps " << c.substeps;
+	}
+}
+
 TEST(NmpcModel, JacobianStructureTheCondensingRelies)
 {
 	ModelParams m;
