@@ -7,6 +7,7 @@ set(RFA_MODULES
 	vehicle_model
 	dshot_output
 	sensors
+	fdd_monitor
 	nmpc_controller
 	commander
 )

@@ -8,6 +8,7 @@ set(RFA_MODULES
 	dshot_output
 	sensors
 	simulator
+	fdd_monitor
 	nmpc_controller
 	commander
 )

@@ -1,0 +1,12 @@
+# SPDX-License-Identifier: MIT
+# Failure detection: the composite detector library (motor index, propeller observer, takeoff
+# index, motor response) and the fdd module that runs it on the bus.
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+
+add_library(fdd STATIC fdd/FailureDetector.cpp fdd/ThrustLossObserver.cpp)
+target_include_directories(fdd PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(fdd PUBLIC vehicle_model sensors_processing Eigen3::Eigen)
+
+if(BUILD_TESTING AND NOT CMAKE_CROSSCOMPILING)
+	rfa_add_test(NAME test_fdd SRCS fdd/test/test_failure_detector.cpp LIBS fdd sim_plant)
+endif()

@@ -1,0 +1,261 @@
+// SPDX-License-Identifier: MIT
+#include "FailureDetector.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "TakeoffDetector.hpp"
+
+namespace rfa::fdd
+{
+
+namespace
+{
+
+constexpr double kGravity_m_s2 = 9.80665;
+/// A rotor the takeoff index names is a motor failure if its speed has left the command this far.
+constexpr double kTakeoffMotorIndex = 0.5;
+constexpr uint64_t kRetypeWindow_us = 100000;
+
+Eigen::Matrix3d rotation_of(const Eigen::Vector4d &q)
+{
+	const double w = q[0], x = q[1], y = q[2], z = q[3];
+	Eigen::Matrix3d R;
+	R << 1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y),
+	2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x),
+	2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y);
+	return R;
+}
+
+}  // namespace
+
+const char *to_string(RotorState state)
+{
+	switch (state) {
+	case RotorState::ok: return "ok";
+
+	case RotorState::motor_failed: return "motor failed";
+
+	case RotorState::propeller_failed: return "propeller failed";
+
+	case RotorState::degraded: return "degraded";
+
+	case RotorState::esc_offline: return "esc offline";
+	}
+
+	return "?";
+}
+
+const char *to_string(Detector detector)
+{
+	switch (detector) {
+	case Detector::none: return "-";
+
+	case Detector::motor_index: return "motor index";
+
+	case Detector::propeller_observer: return "propeller observer";
+
+	case Detector::takeoff: return "takeoff";
+
+	case Detector::oracle: return "oracle";
+
+	case Detector::motor_response: return "motor response";
+	}
+
+	return "?";
+}
+
+bool DetectorSettings::valid() const
+{
+	auto in_unit = [](double v) { return v > 0.0 && v <= 1.0; };
+	return in_unit(motor_index_threshold) && in_unit(response_threshold) && in_unit(propeller_threshold)
+	       && in_unit(degraded_threshold) && degraded_threshold < propeller_threshold && motor_min_command_rpm >= 0.0
+	       && motor_confirm_s >= 0.0 && response_confirm_s >= 0.0 && propeller_confirm_s >= 0.0 && degraded_confirm_s >= 0.0
+	       && takeoff_confirm_s >= 0.0 && takeoff_angular_threshold_rad_s2 > 0.0 && takeoff_acceleration_threshold_m_s2 > 0.0
+	       && motor_time_constant_s > 0.0 && rpm_max > 0.0;
+}
+
+bool FailureDetector::configure(const DetectorSettings &settings, const ObserverModel &model, double sample_hz)
+{
+	if (!settings.valid() || !(sample_hz > 0.0) || !_observer.configure(model, sample_hz, settings.observer_cutoff_hz)) {
+		return false;
+	}
+
+	_settings = settings;
+	_dt_s = 1.0 / sample_hz;
+	reset();
+	return true;
+}
+
+void FailureDetector::reset()
+{
+	_rotors = {};
+	_observer.reset();
+	_modelled_rpm.setConstant(-1.0);  // set from the first measurement
+	_motor_timer_s = {};
+	_response_timer_s = {};
+	_propeller_timer_s = {};
+	_degraded_timer_s = {};
+	_takeoff_timer_s = {};
+	_failed_rotor = -1;
+	_new_detection = false;
+}
+
+bool FailureDetector::confirmed(double &timer_s, bool condition, double confirm_s) const
+{
+	// Consecutive samples: the first one that meets the condition counts one period.
+	timer_s = condition ? timer_s + _dt_s : 0.0;
+	return condition && timer_s >= std::max(confirm_s, _dt_s) - 1e-9;
+}
+
+void FailureDetector::latch(int rotor, RotorState state, Detector detector, uint64_t time_us)
+{
+	RotorReport &r = _rotors[rotor];
+
+	if (r.state == RotorState::motor_failed || r.state == RotorState::propeller_failed) {
+		return;
+	}
+
+	r.state = state;
+	r.detector = detector;
+	r.detection_time_us = time_us;
+	_new_detection = true;
+
+	if (state == RotorState::motor_failed || state == RotorState::propeller_failed) {
+		_failed_rotor = rotor;
+		r.thrust_loss = 1.0;
+	}
+}
+
+bool FailureDetector::update(const DetectorInput &in)
+{
+	if (!in.command_rpm.allFinite() || !in.measured_rpm.allFinite() || !in.specific_force_m_s2.allFinite()
+	    || !in.angular_acceleration_rad_s2.allFinite() || !in.angular_velocity_rad_s.allFinite()
+	    || !in.attitude.allFinite() || !in.velocity_m_s.allFinite() || !(in.attitude.norm() > 0.5)) {
+		_rejected++;
+		return false;
+	}
+
+	const DetectorSettings &s = _settings;
+	const Eigen::Vector4d command = in.command_rpm.cwiseMax(0.0).cwiseMin(s.rpm_max);
+
+	// The speed a healthy motor would have now: the first-order lag of the plant's motors.
+	if (_modelled_rpm[0] < 0.0 || !in.armed) {
+		_modelled_rpm = in.measured_rpm;
+	} else {
+		_modelled_rpm += (command - _modelled_rpm) * (1.0 - std::exp(-_dt_s / s.motor_time_constant_s));
+	}
+
+	for (int i = 0; i < 4; i++) {
+		RotorReport &r = _rotors[i];
+		r.motor_index = command[i] >= s.motor_min_command_rpm ? in.measured_rpm[i] / command[i] : 1.0;
+		r.response_index = _modelled_rpm[i] >= s.motor_min_command_rpm ? in.measured_rpm[i] / _modelled_rpm[i] : 1.0;
+		const bool online = (in.esc_online_mask >> i) & 1;
+
+		if (!online && r.state == RotorState::ok) {
+			r.state = RotorState::esc_offline;
+		} else if (online && r.state == RotorState::esc_offline) {
+			r.state = RotorState::ok;
+		}
+	}
+
+	const bool airborne = in.armed && in.phase == FlightPhase::flying;
+	const Eigen::Matrix3d R = rotation_of(in.attitude / in.attitude.norm());
+
+	if (airborne) {
+		ObserverSample sample;
+		sample.dt_s = _dt_s;
+		sample.rotor_rpm = in.measured_rpm;
+		sample.specific_force_m_s2 = in.specific_force_m_s2;
+		sample.angular_acceleration_rad_s2 = in.angular_acceleration_rad_s2;
+		sample.angular_velocity_rad_s = in.angular_velocity_rad_s;
+		sample.body_velocity_m_s = R.transpose() * in.velocity_m_s;
+		_observer.update(sample);
+
+		for (int i = 0; i < 4; i++) {
+			_rotors[i].propeller_index = _observer.propeller_index()[i];
+		}
+	} else {
+		_observer.reset();
+
+		for (RotorReport &r : _rotors) {
+			r.propeller_index = 0.0;
+		}
+	}
+
+	if (_failed_rotor >= 0) {
+		// A rotor named by its motion alone (takeoff index, observer) is re-typed as a motor failure
+		// when its speed evidence arrives shortly after: telemetry lags the airframe's response.
+		RotorReport &r = _rotors[_failed_rotor];
+
+		if (r.state == RotorState::propeller_failed && in.time_us < r.detection_time_us + kRetypeWindow_us
+		    && (r.motor_index <= s.motor_index_threshold || r.response_index <= s.response_threshold)) {
+			r.state = RotorState::motor_failed;
+			_new_detection = true;
+		}
+	}
+
+	if (!in.armed || _failed_rotor >= 0) {
+		return true;  // a failure is latched: nothing more to diagnose (see the class comment)
+	}
+
+	for (int i = 0; i < 4; i++) {
+		RotorReport &r = _rotors[i];
+		const bool online = (in.esc_online_mask >> i) & 1;
+
+		if (online && confirmed(_motor_timer_s[i], command[i] >= s.motor_min_command_rpm && r.motor_index <= s.motor_index_threshold,
+					s.motor_confirm_s)) {
+			latch(i, RotorState::motor_failed, Detector::motor_index, in.time_us);
+			return true;
+		}
+
+		if (online && confirmed(_response_timer_s[i], _modelled_rpm[i] >= s.motor_min_command_rpm
+					&& r.response_index <= s.response_threshold, s.response_confirm_s)) {
+			latch(i, RotorState::motor_failed, Detector::motor_response, in.time_us);
+			return true;
+		}
+
+		// The propeller observer: a rotor that turns as commanded but lifts (almost) nothing.
+		const bool turning = r.motor_index > kTakeoffMotorIndex && r.response_index > s.response_threshold;
+
+		if (airborne && confirmed(_propeller_timer_s[i], turning && r.propeller_index > s.propeller_threshold,
+					  s.propeller_confirm_s)) {
+			latch(i, RotorState::propeller_failed, Detector::propeller_observer, in.time_us);
+			return true;
+		}
+
+		if (airborne && r.state == RotorState::ok
+		    && confirmed(_degraded_timer_s[i], turning && r.propeller_index > s.degraded_threshold, s.degraded_confirm_s)) {
+			latch(i, RotorState::degraded, Detector::propeller_observer, in.time_us);
+		}
+
+		if (airborne) {
+			r.thrust_loss = std::clamp(r.propeller_index, 0.0, 1.0);
+		}
+	}
+
+	if (in.phase == FlightPhase::takeoff) {
+		// Horizontal acceleration in the heading frame (yaw removed): R f + g.
+		const Eigen::Vector3d acceleration = R * in.specific_force_m_s2 - Eigen::Vector3d(0.0, 0.0, kGravity_m_s2);
+		const double yaw = std::atan2(R(1, 0), R(0, 0));
+		const double c = std::cos(yaw), sn = std::sin(yaw);
+		const Eigen::Vector2d horizontal(c * acceleration.x() + sn * acceleration.y(), -sn * acceleration.x() + c * acceleration.y());
+		const int rotor = takeoff_rotor(in.angular_acceleration_rad_s2.head<2>(), horizontal, s.takeoff_angular_threshold_rad_s2,
+						s.takeoff_acceleration_threshold_m_s2);
+
+		for (int i = 0; i < 4; i++) {
+			if (confirmed(_takeoff_timer_s[i], rotor == i, s.takeoff_confirm_s)) {
+				const RotorReport &r = _rotors[i];
+				const bool motor = r.motor_index <= kTakeoffMotorIndex || r.response_index <= s.response_threshold;
+				latch(i, motor ? RotorState::motor_failed : RotorState::propeller_failed, Detector::takeoff, in.time_us);
+				return true;
+			}
+		}
+	} else {
+		_takeoff_timer_s = {};
+	}
+
+	return true;
+}
+
+}  // namespace rfa::fdd

@@ -1,0 +1,113 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+#include <array>
+#include <cstdint>
+
+#include <Eigen/Core>
+
+#include "ThrustLossObserver.hpp"
+
+namespace rfa::fdd
+{
+
+enum class RotorState : uint8_t { ok, motor_failed, propeller_failed, degraded, esc_offline };
+enum class Detector : uint8_t { none, motor_index, propeller_observer, takeoff, oracle, motor_response };
+enum class FlightPhase : uint8_t { landed, takeoff, flying, landing };
+
+const char *to_string(RotorState state);
+const char *to_string(Detector detector);
+
+/// Thresholds and windows (FDD_* parameters; defaults from the paper where it gives them).
+struct DetectorSettings {
+	double motor_index_threshold{0.2};     ///< gamma_M: M_i = w_meas / w_cmd at or below this
+	double motor_min_command_rpm{3000.0};  ///< M_i is evaluated only above this command
+	double motor_confirm_s{0.004};
+	/// Measured speed over the speed a healthy motor would have reached (first-order lag of the
+	/// commands): a freewheeling motor coasts down slowly while its command rises.
+	double response_threshold{0.8};
+	double response_confirm_s{0.02};
+	double propeller_threshold{0.8};       ///< gamma_P
+	double propeller_confirm_s{0.02};
+	double degraded_threshold{0.25};       ///< a partial loss: P_i above this for degraded_confirm_s
+	double degraded_confirm_s{0.3};
+	double observer_cutoff_hz{15.0};
+	double takeoff_angular_threshold_rad_s2{12.0};  ///< gamma_Q for alpha_x, alpha_y
+	double takeoff_acceleration_threshold_m_s2{2.0}; ///< gamma_Q for the horizontal acceleration
+	double takeoff_confirm_s{0.004};
+	double motor_time_constant_s{0.030};
+	double rpm_max{25000.0};
+
+	bool valid() const;
+};
+
+/// What the detector reads at each update (all from the bus; body frame FLU, world ENU).
+struct DetectorInput {
+	uint64_t time_us{0};
+	bool armed{false};
+	FlightPhase phase{FlightPhase::landed};
+	Eigen::Vector4d command_rpm{Eigen::Vector4d::Zero()};
+	Eigen::Vector4d measured_rpm{Eigen::Vector4d::Zero()};  ///< "stopped" telemetry arrives as 0
+	uint8_t esc_online_mask{0x0F};
+	Eigen::Vector3d specific_force_m_s2{Eigen::Vector3d::Zero()};
+	Eigen::Vector3d angular_acceleration_rad_s2{Eigen::Vector3d::Zero()};
+	Eigen::Vector3d angular_velocity_rad_s{Eigen::Vector3d::Zero()};
+	Eigen::Vector4d attitude{1.0, 0.0, 0.0, 0.0};  ///< body to world, w x y z
+	Eigen::Vector3d velocity_m_s{Eigen::Vector3d::Zero()};  ///< world frame
+};
+
+struct RotorReport {
+	RotorState state{RotorState::ok};
+	Detector detector{Detector::none};
+	uint64_t detection_time_us{0};
+	double motor_index{1.0};     ///< M_i
+	double response_index{1.0};  ///< measured over modelled speed
+	double propeller_index{0.0}; ///< P_i
+	double thrust_loss{0.0};     ///< estimated lost fraction, 0..1
+};
+
+/// The composite detector of the paper (Section IV-B): the motor index for motor failures, the
+/// thrust/torque observer for propeller failures and partial losses, and the takeoff index while
+/// taking off; plus the motor response for motors that coast instead of stopping. A detection is
+/// latched until reset() (the module resets on disarm and on `fdd reset`). After the first failed
+/// rotor nothing more is diagnosed: the airframe then spins on purpose, where the observer's
+/// assumptions stop holding, and the controller flies on three rotors whatever else happens.
+class FailureDetector
+{
+public:
+	bool configure(const DetectorSettings &settings, const ObserverModel &model, double sample_hz);
+	void reset();
+
+	/// One sample at the configured rate. Returns false, counts it and changes nothing if an input
+	/// is not finite.
+	bool update(const DetectorInput &input);
+
+	const std::array<RotorReport, 4> &rotors() const { return _rotors; }
+	/// The first rotor found failed (motor or propeller), -1 for none.
+	int failed_rotor() const { return _failed_rotor; }
+	uint32_t rejected_samples() const { return _rejected; }
+	/// True once after an update that latched a new detection.
+	bool take_new_detection()
+	{
+		const bool fresh = _new_detection;
+		_new_detection = false;
+		return fresh;
+	}
+
+private:
+	void latch(int rotor, RotorState state, Detector detector, uint64_t time_us);
+	bool confirmed(double &timer_s, bool condition, double confirm_s) const;
+
+	DetectorSettings _settings;
+	ThrustLossObserver _observer;
+	double _dt_s{0.005};
+	std::array<RotorReport, 4> _rotors{};
+	Eigen::Vector4d _modelled_rpm{Eigen::Vector4d::Zero()};
+	std::array<double, 4> _motor_timer_s{}, _response_timer_s{}, _propeller_timer_s{}, _degraded_timer_s{};
+	std::array<double, 4> _takeoff_timer_s{};
+	int _failed_rotor{-1};
+	uint32_t _rejected{0};
+	bool _new_detection{false};
+};
+
+}  // namespace rfa::fdd

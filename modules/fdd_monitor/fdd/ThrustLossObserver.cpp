@@ -1,0 +1,114 @@
+// SPDX-License-Identifier: MIT
+#include "ThrustLossObserver.hpp"
+
+#include <cmath>
+
+#include <Eigen/Geometry>
+#include <Eigen/LU>
+
+#include <RotorGeometry.hpp>
+
+namespace rfa::fdd
+{
+
+namespace
+{
+
+constexpr double kRpmToRadS = 2.0 * 3.14159265358979323846 / 60.0;
+constexpr double kMinExpectedThrust_n = 0.2;  ///< below this a rotor's P_i is not meaningful
+constexpr std::array<double, 4> kSpin{1.0, 1.0, -1.0, -1.0};  ///< rotor spin about z_B (yaw sign reversed)
+
+}  // namespace
+
+bool ThrustLossObserver::configure(const ObserverModel &model, double sample_hz, double cutoff_hz)
+{
+	if (!(model.mass_kg > 0.0) || !(model.inertia_kg_m2.minCoeff() > 0.0) || !(model.thrust_coefficient_n_rpm2 > 0.0)
+	    || !sensors::LowPassFilter2p::valid(sample_hz, cutoff_hz)) {
+		return false;
+	}
+
+	RotorGeometry geometry;
+	geometry.rotor_distance_m = model.rotor_distance_m;
+	geometry.yaw_torque_coefficient_m = model.yaw_torque_coefficient_m;
+	_effectiveness_inverse = effectiveness_matrix(geometry).inverse();
+	_model = model;
+	_force_filter.configure(sample_hz, cutoff_hz);
+	_torque_filter.configure(sample_hz, cutoff_hz);
+	reset();
+	return true;
+}
+
+void ThrustLossObserver::reset()
+{
+	_force_filter.reset(Eigen::Vector3d::Zero());
+	_torque_filter.reset(Eigen::Vector3d::Zero());
+	_started = false;
+	_loss_n.setZero();
+	_index.setZero();
+	_expected_n.setZero();
+}
+
+bool ThrustLossObserver::update(const ObserverSample &s)
+{
+	if (!(s.dt_s > 0.0) || !s.rotor_rpm.allFinite() || !s.specific_force_m_s2.allFinite()
+	    || !s.angular_acceleration_rad_s2.allFinite() || !s.angular_velocity_rad_s.allFinite()
+	    || !s.body_velocity_m_s.allFinite()) {
+		return false;
+	}
+
+	const ObserverModel &m = _model;
+	const Eigen::Vector4d thrust = m.thrust_coefficient_n_rpm2 * s.rotor_rpm.cwiseAbs2();
+
+	if (!_started) {
+		// Start from the first sample as steady: no filter transient, no speed derivative.
+		_previous_rpm = s.rotor_rpm;
+		_started = true;
+	}
+
+	const Eigen::Vector4d rpm_rate = (s.rotor_rpm - _previous_rpm) / s.dt_s;
+	_previous_rpm = s.rotor_rpm;
+
+	// Eq. 19 along z_B: expected force (thrusts less rotor drag) minus the measured m f.
+	const double force_loss = thrust.sum() - m.drag_kg_s.z() * s.body_velocity_m_s.z() - m.mass_kg * s.specific_force_m_s2.z();
+
+	// Eq. 20: expected torque of the measured thrusts (with yaw damping, the rotors' spin-up
+	// reaction and their gyroscopic torque: the paper's A(r)) minus the measured I alpha + w x I w.
+	RotorGeometry geometry;
+	geometry.rotor_distance_m = m.rotor_distance_m;
+	geometry.yaw_torque_coefficient_m = m.yaw_torque_coefficient_m;
+	const Eigen::Vector3d &w = s.angular_velocity_rad_s;
+	double momentum_z = 0.0, reaction_z = 0.0;
+
+	for (int i = 0; i < 4; i++) {
+		momentum_z += kSpin[i] * m.rotor_inertia_kg_m2 * s.rotor_rpm[i] * kRpmToRadS;
+		reaction_z -= kSpin[i] * m.rotor_inertia_kg_m2 * rpm_rate[i] * kRpmToRadS;
+	}
+
+	const double a = geometry.arm_m();
+	Eigen::Vector3d expected_torque = Eigen::Vector3d::Zero();
+
+	for (int i = 0; i < 4; i++) {
+		const auto &sign = RotorGeometry::kPositionSign[i];
+		expected_torque += Eigen::Vector3d(sign[1] * a, -sign[0] * a, RotorGeometry::kYawSign[i] * m.yaw_torque_coefficient_m) * thrust[i];
+	}
+
+	expected_torque.z() += -m.yaw_damping_n_m_s * w.z() + reaction_z;
+	expected_torque -= w.cross(Eigen::Vector3d(0.0, 0.0, momentum_z));
+	const Eigen::Vector3d inertia = m.inertia_kg_m2;
+	const Eigen::Vector3d measured_torque = inertia.cwiseProduct(s.angular_acceleration_rad_s2) + w.cross(inertia.cwiseProduct(w));
+
+	const double force_filtered = _force_filter.apply(Eigen::Vector3d(force_loss, 0.0, 0.0)).x();
+	const Eigen::Vector3d torque_filtered = _torque_filter.apply(expected_torque - measured_torque);
+	const Eigen::Vector4d residual(force_filtered, torque_filtered.x(), torque_filtered.y(), torque_filtered.z());
+	_loss_n = _effectiveness_inverse * residual;
+
+	_expected_n = thrust;
+
+	for (int i = 0; i < 4; i++) {
+		_index[i] = thrust[i] > kMinExpectedThrust_n ? _loss_n[i] / thrust[i] : 0.0;
+	}
+
+	return true;
+}
+
+}  // namespace rfa::fdd

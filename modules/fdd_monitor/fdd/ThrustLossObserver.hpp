@@ -1,0 +1,73 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+#include <array>
+
+#include <Eigen/Core>
+
+#include <processing/LowPassFilter2p.hpp>
+
+namespace rfa::fdd
+{
+
+/// Vehicle constants the observer needs (VEH_* parameters).
+struct ObserverModel {
+	double mass_kg{1.15};
+	Eigen::Vector3d inertia_kg_m2{6.862e-3, 6.992e-3, 8.650e-3};
+	Eigen::Vector3d drag_kg_s{0.48, 0.50, 0.65};
+	double rotor_distance_m{0.063};
+	double yaw_torque_coefficient_m{0.0107};
+	double yaw_damping_n_m_s{0.011};
+	double thrust_coefficient_n_rpm2{1.41e-8};
+	double rotor_inertia_kg_m2{6.0e-6};  ///< for the spin-up reaction and the rotors' gyroscopic torque
+};
+
+/// One sample of what the observer compares: measured rotor speeds, the filtered IMU (specific force
+/// and angular acceleration in the body frame) and the odometry (attitude, velocity, body rates).
+struct ObserverSample {
+	double dt_s{0.005};
+	Eigen::Vector4d rotor_rpm{Eigen::Vector4d::Zero()};
+	Eigen::Vector3d specific_force_m_s2{Eigen::Vector3d::Zero()};  ///< body frame
+	Eigen::Vector3d angular_acceleration_rad_s2{Eigen::Vector3d::Zero()};
+	Eigen::Vector3d angular_velocity_rad_s{Eigen::Vector3d::Zero()};
+	Eigen::Vector3d body_velocity_m_s{Eigen::Vector3d::Zero()};  ///< R' v
+};
+
+/// The paper's propeller observer (Eqs. 19-21), in the body frame:
+///   thrust loss  T_a = (sum T_i - d_z v_bz) - m f_z            (Eq. 19: expected minus measured force along z_B)
+///   torque loss  tau_a = tau(T_i) - k_dpsi w_z e_z - I_r sum s_i w_i' e_z - w x h_r - (I alpha + w x I w)   (Eq. 20)
+/// with T_i = k_n w_i^2 from the measured speeds. Eq. 19 is taken along z_B (signed) rather than as
+/// a norm: a norm cannot tell a loss from a surplus, and the x/y components are drag-model error.
+/// The four unknown per-rotor losses t* follow from [T_a; tau_a] = M_t t* by M_t's inverse: M_t of
+/// an X quadrotor is square and invertible, so the four equations determine the four losses
+/// exactly. Both residuals are low-pass filtered (one filter on the difference filters expected and
+/// measured terms alike). P_i = t*_i / T_i: the lost fraction of the thrust rotor i should make at
+/// its measured speed (DESIGN.md section 6).
+class ThrustLossObserver
+{
+public:
+	bool configure(const ObserverModel &model, double sample_hz, double cutoff_hz);
+	void reset();
+
+	/// Adds a sample; returns false (and changes nothing) if any input is not finite.
+	bool update(const ObserverSample &sample);
+
+	/// Estimated thrust lost per rotor [N] (filtered).
+	const Eigen::Vector4d &thrust_loss_n() const { return _loss_n; }
+	/// P_i = t*_i / (k_n w_i^2), 0 where the rotor is expected to make almost nothing.
+	const Eigen::Vector4d &propeller_index() const { return _index; }
+	/// The thrust each rotor should make at its measured speed [N].
+	const Eigen::Vector4d &expected_thrust_n() const { return _expected_n; }
+
+private:
+	ObserverModel _model;
+	Eigen::Matrix4d _effectiveness_inverse{Eigen::Matrix4d::Identity()};
+	sensors::LowPassFilter2p _force_filter, _torque_filter;
+	Eigen::Vector4d _previous_rpm{Eigen::Vector4d::Zero()};
+	bool _started{false};
+	Eigen::Vector4d _loss_n{Eigen::Vector4d::Zero()};
+	Eigen::Vector4d _index{Eigen::Vector4d::Zero()};
+	Eigen::Vector4d _expected_n{Eigen::Vector4d::Zero()};
+};
+
+}  // namespace rfa::fdd

@@ -1,0 +1,316 @@
+// SPDX-License-Identifier: MIT
+// The composite detector on signals from the simulated plant (an independent implementation of
+// the physics): the four rotors for each failure, the "stopped" telemetry value, a coasting motor,
+// a partial loss, the takeoff index, NaN inputs, and no detection in a large healthy manoeuvre.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include <fdd/FailureDetector.hpp>
+#include <fdd/TakeoffDetector.hpp>
+#include <plant/QuadrotorPlant.hpp>
+
+namespace
+{
+
+using namespace rfa::fdd;
+
+constexpr double kRate_hz = 200.0;
+constexpr double kHoverRpm = 14142.0;
+
+/// The plant in free air driven by rpm commands, read out as the detector's input every 5 ms.
+class PlantFeed
+{
+public:
+	explicit PlantFeed(FlightPhase phase = FlightPhase::flying) : _phase(phase)
+	{
+		rfa::sim::PlantParams params;
+		params.ground = false;
+		_plant.set_params(params);
+		rfa::sim::RigidBodyState start;
+		start.position_m = {0, 0, 5};
+		_plant.reset(start, false);
+
+		for (int i = 0; i < 4; i++) {
+			_plant.motor(i).set_speed_rpm(kHoverRpm);
+		}
+
+		_command.fill(kHoverRpm);
+		ObserverModel model;
+		EXPECT_TRUE(detector.configure(DetectorSettings{}, model, kRate_hz));
+	}
+
+	/// Advances 5 ms with the current commands and updates the detector.
+	void tick()
+	{
+		for (int k = 0; k < 5; k++) {
+			_plant.step(0.001, _command);
+		}
+
+		detector.update(input());
+	}
+
+	DetectorInput input() const
+	{
+		const auto &s = _plant.state();
+		DetectorInput in;
+		in.time_us = static_cast<uint64_t>(std::llround(_plant.time_s() * 1e6));
+		in.armed = true;
+		in.phase = _phase;
+
+		for (int i = 0; i < 4; i++) {
+			in.command_rpm[i] = _command[i];
+			in.measured_rpm[i] = _plant.motor(i).speed_rpm();
+		}
+
+		const Eigen::Matrix3d R = s.attitude.toRotationMatrix();
+		in.specific_force_m_s2 = R.transpose() * (_plant.acceleration_m_s2() + Eigen::Vector3d(0, 0, 9.80665));
+		in.angular_acceleration_rad_s2 = _plant.angular_acceleration_rad_s2();
+		in.angular_velocity_rad_s = s.angular_velocity_rad_s;
+		in.attitude << s.attitude.w(), s.attitude.x(), s.attitude.y(), s.attitude.z();
+		in.velocity_m_s = s.velocity_m_s;
+		return in;
+	}
+
+	/// Ticks until a detection or `seconds`; returns the time taken [s], or a negative value.
+	double run_until_detection(double seconds)
+	{
+		const double start_s = _plant.time_s();
+
+		while (_plant.time_s() - start_s < seconds) {
+			tick();
+
+			if (detector.failed_rotor() >= 0) {
+				return _plant.time_s() - start_s;
+			}
+		}
+
+		return -1.0;
+	}
+
+	rfa::sim::QuadrotorPlant &plant() { return _plant; }
+	std::array<double, 4> &command() { return _command; }
+
+	FailureDetector detector;
+
+private:
+	rfa::sim::QuadrotorPlant _plant;
+	std::array<double, 4> _command{};
+	FlightPhase _phase;
+};
+
+TEST(FailureDetector, HealthyHoverDetectsNothing)
+{
+	PlantFeed feed;
+	EXPECT_LT(feed.run_until_detection(2.0), 0.0);
+
+	for (const RotorReport &r : feed.detector.rotors()) {
+		EXPECT_EQ(r.state, RotorState::ok);
+		EXPECT_NEAR(r.motor_index, 1.0, 0.01);
+		EXPECT_LT(std::abs(r.propeller_index), 0.05);
+	}
+}
+
+TEST(FailureDetector, MotorStopOfEachRotorWithin30ms)
+{
+	for (int rotor = 0; rotor < 4; rotor++) {
+		PlantFeed feed;
+		feed.run_until_detection(0.2);
+		feed.plant().motor(rotor).fail_motor(rfa::sim::MotorFailure::stop);
+		const double t = feed.run_until_detection(0.5);
+		EXPECT_GT(t, 0.0) << "rotor " << rotor;
+		EXPECT_LE(t, 0.03) << "rotor " << rotor;
+		ASSERT_EQ(feed.detector.failed_rotor(), rotor);
+		EXPECT_EQ(feed.detector.rotors()[rotor].state, RotorState::motor_failed);
+		EXPECT_EQ(feed.detector.rotors()[rotor].detector, Detector::motor_index);
+	}
+}
+
+TEST(FailureDetector, StoppedTelemetryValueReadsAsZeroRpm)
+{
+	FailureDetector detector;
+	ASSERT_TRUE(detector.configure(DetectorSettings{}, ObserverModel{}, kRate_hz));
+	DetectorInput in;
+	in.armed = true;
+	in.phase = FlightPhase::flying;
+	in.command_rpm.setConstant(kHoverRpm);
+	in.measured_rpm.setConstant(kHoverRpm);
+	in.specific_force_m_s2 = {0, 0, 9.80665};
+	detector.update(in);
+	in.measured_rpm[2] = 0.0;  // the decoder's reading of the 0xFFF "stopped" frame
+
+	for (int k = 0; k < 3 && detector.failed_rotor() < 0; k++) {
+		in.time_us += 5000;
+		detector.update(in);
+	}
+
+	EXPECT_EQ(detector.failed_rotor(), 2);
+	EXPECT_EQ(detector.rotors()[2].state, RotorState::motor_failed);
+	EXPECT_DOUBLE_EQ(detector.rotors()[2].motor_index, 0.0);
+}
+
+TEST(FailureDetector, OfflineEscIsReportedNotFailed)
+{
+	FailureDetector detector;
+	ASSERT_TRUE(detector.configure(DetectorSettings{}, ObserverModel{}, kRate_hz));
+	DetectorInput in;
+	in.armed = true;
+	in.phase = FlightPhase::flying;
+	in.command_rpm.setConstant(kHoverRpm);
+	in.measured_rpm.setConstant(kHoverRpm);
+	in.measured_rpm[1] = 0.0;  // no telemetry at all from ESC 1
+	in.esc_online_mask = 0x0D;
+	in.specific_force_m_s2 = {0, 0, 9.80665};
+
+	for (int k = 0; k < 10; k++) {
+		detector.update(in);
+	}
+
+	EXPECT_EQ(detector.rotors()[1].state, RotorState::esc_offline);
+	EXPECT_EQ(detector.failed_rotor(), -1);
+}
+
+TEST(FailureDetector, PropellerLossOfEachRotorWithin120ms)
+{
+	for (int rotor = 0; rotor < 4; rotor++) {
+		PlantFeed feed;
+		feed.run_until_detection(0.2);
+		feed.plant().motor(rotor).remove_propeller();
+		const double t = feed.run_until_detection(0.5);
+		EXPECT_GT(t, 0.0) << "rotor " << rotor;
+		EXPECT_LE(t, 0.12) << "rotor " << rotor;
+		ASSERT_EQ(feed.detector.failed_rotor(), rotor);
+		EXPECT_EQ(feed.detector.rotors()[rotor].state, RotorState::propeller_failed);
+		EXPECT_EQ(feed.detector.rotors()[rotor].detector, Detector::propeller_observer);
+		EXPECT_GT(feed.detector.rotors()[rotor].propeller_index, 0.8);
+	}
+}
+
+TEST(FailureDetector, CoastingMotorIsFoundByItsResponseWithin200ms)
+{
+	for (int rotor = 0; rotor < 4; rotor++) {
+		PlantFeed feed;
+		feed.run_until_detection(0.2);
+		feed.plant().motor(rotor).fail_motor(rfa::sim::MotorFailure::freewheel);
+		double t = -1.0;
+
+		// The controller would ask for more from the rotor that sags: so does this command.
+		for (int k = 0; k < 40 && t < 0.0; k++) {
+			feed.command()[rotor] = std::min(25000.0, feed.command()[rotor] + 150.0);
+			t = feed.run_until_detection(0.005) >= 0.0 ? (k + 1) * 0.005 : -1.0;
+		}
+
+		EXPECT_GT(t, 0.0) << "rotor " << rotor;
+		EXPECT_LE(t, 0.2) << "rotor " << rotor;
+		ASSERT_EQ(feed.detector.failed_rotor(), rotor);
+		EXPECT_EQ(feed.detector.rotors()[rotor].state, RotorState::motor_failed);
+	}
+}
+
+TEST(FailureDetector, PartialLossIsDegradedWithAnEstimate)
+{
+	PlantFeed feed;
+	feed.run_until_detection(0.2);
+	feed.plant().motor(1).damage_propeller(0.4);
+
+	for (int k = 0; k < 100; k++) {  // 0.5 s: the plant tips over slowly, open loop
+		feed.tick();
+	}
+
+	EXPECT_EQ(feed.detector.failed_rotor(), -1);
+	EXPECT_EQ(feed.detector.rotors()[1].state, RotorState::degraded);
+	EXPECT_NEAR(feed.detector.rotors()[1].thrust_loss, 0.4, 0.08);
+
+	for (int i : {0, 2, 3}) {
+		EXPECT_EQ(feed.detector.rotors()[i].state, RotorState::ok);
+		EXPECT_LT(std::abs(feed.detector.rotors()[i].propeller_index), 0.1);
+	}
+}
+
+TEST(TakeoffDetector, SignPatternsFollowTheGeometry)
+{
+	// Rotor 0 sits front right: losing it drops the nose and the right side (alpha_x, alpha_y > 0)
+	// and the vehicle slides forward and right (a_x > 0, a_y < 0): the paper's Q_0.
+	EXPECT_EQ(loss_pattern(0).angular_acceleration, (std::array<int, 2>{1, 1}));
+	EXPECT_EQ(loss_pattern(0).acceleration, (std::array<int, 2>{1, -1}));
+
+	for (int rotor = 0; rotor < 4; rotor++) {
+		const LossPattern p = loss_pattern(rotor);
+		const Eigen::Vector2d alpha(20.0 * p.angular_acceleration[0], 20.0 * p.angular_acceleration[1]);
+		EXPECT_EQ(takeoff_rotor(alpha, Eigen::Vector2d::Zero(), 12.0, 2.0), rotor);
+		const Eigen::Vector2d accel(3.0 * p.acceleration[0], 3.0 * p.acceleration[1]);
+		EXPECT_EQ(takeoff_rotor(Eigen::Vector2d::Zero(), accel, 12.0, 2.0), rotor);
+	}
+
+	EXPECT_EQ(takeoff_rotor(Eigen::Vector2d(20.0, 5.0), Eigen::Vector2d::Zero(), 12.0, 2.0), -1) << "one axis is not enough";
+}
+
+TEST(FailureDetector, TakeoffIndexNamesEachRotorWithin20ms)
+{
+	for (int rotor = 0; rotor < 4; rotor++) {
+		for (bool motor : {false, true}) {
+			PlantFeed feed(FlightPhase::takeoff);
+			feed.command().fill(15500.0);  // climbing out
+			feed.run_until_detection(0.1);
+
+			if (motor) {
+				feed.plant().motor(rotor).fail_motor(rfa::sim::MotorFailure::stop);
+			} else {
+				feed.plant().motor(rotor).remove_propeller();
+			}
+
+			const double t = feed.run_until_detection(0.3);
+			EXPECT_GT(t, 0.0) << "rotor " << rotor;
+			EXPECT_LE(t, 0.02) << "rotor " << rotor << (motor ? " motor" : " propeller");
+			ASSERT_EQ(feed.detector.failed_rotor(), rotor);
+			EXPECT_EQ(feed.detector.rotors()[rotor].state, motor ? RotorState::motor_failed : RotorState::propeller_failed);
+		}
+	}
+}
+
+TEST(FailureDetector, NotFiniteInputIsIgnoredAndCounted)
+{
+	PlantFeed feed;
+	feed.run_until_detection(0.1);
+	const auto before = feed.detector.rotors();
+	DetectorInput in = feed.input();
+	in.measured_rpm[0] = std::nan("");
+	EXPECT_FALSE(feed.detector.update(in));
+	in = feed.input();
+	in.angular_acceleration_rad_s2.x() = INFINITY;
+	EXPECT_FALSE(feed.detector.update(in));
+	EXPECT_EQ(feed.detector.rejected_samples(), 2u);
+	EXPECT_EQ(feed.detector.failed_rotor(), -1);
+
+	for (int i = 0; i < 4; i++) {
+		EXPECT_EQ(feed.detector.rotors()[i].motor_index, before[i].motor_index);
+		EXPECT_EQ(feed.detector.rotors()[i].propeller_index, before[i].propeller_index);
+	}
+}
+
+TEST(FailureDetector, LargeHealthyManoeuvreDetectsNothing)
+{
+	// Roll and pitch doublets with +-25 % thrust differences and a collective step: angular
+	// accelerations of tens of rad/s^2, everything healthy.
+	PlantFeed feed;
+	double largest_alpha = 0.0;
+
+	for (int k = 0; k < 120; k++) {
+		const double t = k * 0.005;
+		const double roll = 0.25 * std::sin(2 * M_PI * 3.0 * t), pitch = 0.25 * std::cos(2 * M_PI * 2.0 * t);
+		const double collective = t > 0.3 ? 1.1 : 1.0;
+		feed.command() = {kHoverRpm * collective * (1 - roll - pitch), kHoverRpm * collective * (1 + roll + pitch),
+				  kHoverRpm * collective * (1 + roll - pitch), kHoverRpm * collective * (1 - roll + pitch)};
+		feed.tick();
+		largest_alpha = std::max(largest_alpha, feed.plant().angular_acceleration_rad_s2().head<2>().norm());
+	}
+
+	EXPECT_GT(largest_alpha, 20.0) << "the manoeuvre is large";
+	EXPECT_EQ(feed.detector.failed_rotor(), -1);
+
+	for (const RotorReport &r : feed.detector.rotors()) {
+		EXPECT_EQ(r.state, RotorState::ok);
+	}
+}
+
+}  // namespace
