@@ -10,3 +10,7 @@ target_link_libraries(fdd PUBLIC vehicle_model sensors_processing Eigen3::Eigen)
 if(BUILD_TESTING AND NOT CMAKE_CROSSCOMPILING)
 	rfa_add_test(NAME test_fdd SRCS fdd/test/test_failure_detector.cpp LIBS fdd sim_plant)
 endif()
+
+rfa_add_params(fdd_params.yaml)
+rfa_add_module(NAME fdd_monitor COMMAND fdd REGISTER rfa_register_fdd
+	SRCS FddModule.cpp DEPENDS fdd vehicle_model)

@@ -15,7 +15,9 @@ namespace
 constexpr double kGravity_m_s2 = 9.80665;
 /// A rotor the takeoff index names is a motor failure if its speed has left the command this far.
 constexpr double kTakeoffMotorIndex = 0.5;
-constexpr uint64_t kRetypeWindow_us = 100000;
+/// ... or if it turns slower than a healthy motor would by this much: a braking motor falls
+/// behind its model within milliseconds, a motor without its propeller runs ahead of it.
+constexpr double kTakeoffMotorResponse = 0.9;
 
 Eigen::Matrix3d rotation_of(const Eigen::Vector4d &q)
 {
@@ -149,7 +151,9 @@ bool FailureDetector::update(const DetectorInput &in)
 	for (int i = 0; i < 4; i++) {
 		RotorReport &r = _rotors[i];
 		r.motor_index = command[i] >= s.motor_min_command_rpm ? in.measured_rpm[i] / command[i] : 1.0;
-		r.response_index = _modelled_rpm[i] >= s.motor_min_command_rpm ? in.measured_rpm[i] / _modelled_rpm[i] : 1.0;
+		// Only while the motor is asked to turn: a motor commanded down is not coasting.
+		r.response_index = _modelled_rpm[i] >= s.motor_min_command_rpm && command[i] >= s.motor_min_command_rpm
+				   ? in.measured_rpm[i] / _modelled_rpm[i] : 1.0;
 		const bool online = (in.esc_online_mask >> i) & 1;
 
 		if (!online && r.state == RotorState::ok) {
@@ -180,18 +184,6 @@ bool FailureDetector::update(const DetectorInput &in)
 
 		for (RotorReport &r : _rotors) {
 			r.propeller_index = 0.0;
-		}
-	}
-
-	if (_failed_rotor >= 0) {
-		// A rotor named by its motion alone (takeoff index, observer) is re-typed as a motor failure
-		// when its speed evidence arrives shortly after: telemetry lags the airframe's response.
-		RotorReport &r = _rotors[_failed_rotor];
-
-		if (r.state == RotorState::propeller_failed && in.time_us < r.detection_time_us + kRetypeWindow_us
-		    && (r.motor_index <= s.motor_index_threshold || r.response_index <= s.response_threshold)) {
-			r.state = RotorState::motor_failed;
-			_new_detection = true;
 		}
 	}
 
@@ -246,7 +238,7 @@ bool FailureDetector::update(const DetectorInput &in)
 		for (int i = 0; i < 4; i++) {
 			if (confirmed(_takeoff_timer_s[i], rotor == i, s.takeoff_confirm_s)) {
 				const RotorReport &r = _rotors[i];
-				const bool motor = r.motor_index <= kTakeoffMotorIndex || r.response_index <= s.response_threshold;
+				const bool motor = r.motor_index <= kTakeoffMotorIndex || r.response_index <= kTakeoffMotorResponse;
 				latch(i, motor ? RotorState::motor_failed : RotorState::propeller_failed, Detector::takeoff, in.time_us);
 				return true;
 			}

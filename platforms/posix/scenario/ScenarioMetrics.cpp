@@ -72,4 +72,50 @@ void ScenarioMetrics::sample(double time_s, const Eigen::Vector3d &position, con
 	}
 }
 
+void ScenarioMetrics::detection(const DetectionRecord &record, bool first)
+{
+	for (DetectionRecord &d : _detections) {
+		if (d.rotor == record.rotor) {
+			d.state = record.state;  // re-typed
+			return;
+		}
+	}
+
+	if (first) {
+		_detections.push_back(record);
+	}
+}
+
+double ScenarioMetrics::fdd_time_s() const
+{
+	if (_failures.empty()) {
+		return std::numeric_limits<double>::infinity();
+	}
+
+	for (const DetectionRecord &d : _detections) {
+		if (d.rotor == _failures.front().rotor && d.time_s >= _failures.front().time_s) {
+			return d.time_s - _failures.front().time_s;
+		}
+	}
+
+	return std::numeric_limits<double>::infinity();
+}
+
+int ScenarioMetrics::false_alarms() const
+{
+	int count = 0;
+
+	for (const DetectionRecord &d : _detections) {
+		bool explained = false;
+
+		for (const FailureRecord &f : _failures) {
+			explained = explained || (f.rotor == d.rotor && f.type != "ok" && d.time_s >= f.time_s);
+		}
+
+		count += explained ? 0 : 1;
+	}
+
+	return count;
+}
+
 }  // namespace rfa::scenario

@@ -20,6 +20,14 @@ struct FailureRecord {
 	int rotor;
 };
 
+/// A rotor the failure detection reported failed (rotor_failure_status).
+struct DetectionRecord {
+	double time_s;
+	int rotor;
+	uint8_t state;     ///< rotor_failure_status STATE_*
+	uint8_t detector;  ///< rotor_failure_status DETECTOR_*
+};
+
 /// The metrics of DESIGN.md section 11 from ground-truth samples and the reference.
 ///
 /// RMSE and max error cover the measuring window (`measure start` .. `measure stop`, or the
@@ -44,6 +52,8 @@ public:
 	const std::vector<Window> &windows() const { return _windows; }
 	void failure(const FailureRecord &record);
 	void crash(bool collided);
+	/// A detection; `first`: the rotor's first report (a later one only re-types it).
+	void detection(const DetectionRecord &record, bool first);
 
 	/// One ground-truth sample with the reference position at the same instant. `landing`: the
 	/// vehicle is on its way down on purpose, which does not count for the minimum altitude.
@@ -61,6 +71,12 @@ public:
 	bool success() const { return !_crashed && _max_error_after_settle_m <= kSuccessError_m; }
 	size_t samples() const { return _count; }
 	const std::vector<FailureRecord> &failures() const { return _failures; }
+	const std::vector<DetectionRecord> &detections() const { return _detections; }
+	/// Detection time of the first failure: first correct detection minus injection [s]; infinite
+	/// without a failure or without its detection.
+	double fdd_time_s() const;
+	/// Detections before any failure, or of a rotor other than the failed one.
+	int false_alarms() const;
 
 private:
 	bool _measuring{false};
@@ -80,6 +96,7 @@ private:
 	bool _crashed{false};
 	bool _collided{false};
 	std::vector<FailureRecord> _failures;
+	std::vector<DetectionRecord> _detections;
 };
 
 }  // namespace rfa::scenario

@@ -14,6 +14,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -29,6 +30,7 @@
 #include <time/perf_counter.hpp>
 #include <trajectory_message.hpp>
 #include <uORB/Subscription.hpp>
+#include <uORB/topics/rotor_failure_status.hpp>
 #include <uORB/topics/simulator_status.hpp>
 #include <uORB/topics/trajectory.hpp>
 #include <uORB/topics/vehicle_odometry.hpp>
@@ -129,6 +131,22 @@ public:
 			}
 		}
 
+		rotor_failure_status_s detection{};
+
+		while (_failure_sub.update(detection)) {
+			for (int i = 0; i < 4; i++) {
+				const bool failed = detection.state[i] == rotor_failure_status_s::STATE_MOTOR_FAILED
+						    || detection.state[i] == rotor_failure_status_s::STATE_PROPELLER_FAILED;
+
+				if (failed && (_detected_state[i] != detection.state[i])) {
+					// The first report of a rotor counts for the time; a later re-typing counts for the type.
+					const bool first = _detected_state[i] == rotor_failure_status_s::STATE_OK;
+					_detected_state[i] = detection.state[i];
+					metrics.detection({detection.detection_time_us[i] * 1e-6, i, detection.state[i], detection.detector[i]}, first);
+				}
+			}
+		}
+
 		vehicle_odometry_s truth{};
 
 		while (_truth_sub.update(truth)) {
@@ -191,6 +209,8 @@ private:
 	uORB::Subscription<vehicle_status_s> _vehicle_status_sub{topic::vehicle_status};
 	uORB::Subscription<simulator_status_s> _simulator_sub{topic::simulator_status};
 	uORB::Subscription<vehicle_odometry_s> _truth_sub{topic::vehicle_odometry_groundtruth};
+	uORB::Subscription<rotor_failure_status_s> _failure_sub{topic::rotor_failure_status};
+	std::array<uint8_t, 4> _detected_state{};
 	trajectory::PolynomialTrajectory _trajectory{};
 	bool _have_trajectory{false};
 	vehicle_status_s _vehicle_status{};
@@ -417,7 +437,8 @@ int scenario_main(int argc, char *argv[])
 	});
 
 	static const std::vector<std::string> kMetrics = {"rmse_m", "max_error_m", "min_altitude_m", "max_spin_rad_s", "crashed",
-							   "collided", "failures", "max_error_after_failure_m"
+							   "collided", "failures", "max_error_after_failure_m", "fdd_time_s", "detected_rotor",
+							   "detected_state", "false_alarms"
 							  };
 
 	commands.add("expect", "scenario: a condition on a metric, checked at the end", [&](const CommandArgs & args, Console & out) {
@@ -427,7 +448,8 @@ int scenario_main(int argc, char *argv[])
 		if (args.size() != 4 || std::find(kMetrics.begin(), kMetrics.end(), args[1]) == kMetrics.end() || !valid_op(args[2])
 		    || *end != '\0') {
 			out.error("[scenario] expect METRIC OP NUMBER (metrics: rmse_m max_error_m min_altitude_m max_spin_rad_s"
-				  " crashed collided failures max_error_after_failure_m)");
+				  " crashed collided failures max_error_after_failure_m fdd_time_s detected_rotor detected_state"
+				  " false_alarms)");
 			return kCommandUsage;
 		}
 
@@ -454,6 +476,14 @@ int scenario_main(int argc, char *argv[])
 		if (name == "collided") { return m.collided() ? 1.0 : 0.0; }
 
 		if (name == "failures") { return static_cast<double>(m.failures().size()); }
+
+		if (name == "fdd_time_s") { return m.fdd_time_s(); }
+
+		if (name == "detected_rotor") { return m.detections().empty() ? -1.0 : m.detections().front().rotor; }
+
+		if (name == "detected_state") { return m.detections().empty() ? 0.0 : m.detections().front().state; }
+
+		if (name == "false_alarms") { return static_cast<double>(m.false_alarms()); }
 
 		return m.max_error_after_settle_m();
 	};
@@ -490,17 +520,37 @@ int scenario_main(int argc, char *argv[])
 		windows += text;
 	}
 
+	std::string fdd = "null";
+
+	if (!m.detections().empty()) {
+		const scenario::DetectionRecord &d = m.detections().front();
+		const char *states[] = {"ok", "motor", "propeller", "degraded", "esc_offline"};
+		const char *detectors[] = {"none", "motor_index", "propeller_observer", "takeoff", "oracle", "motor_response"};
+		char text[320];
+		std::snprintf(text, sizeof(text), "{\"detection_time_s\":%.3f,\"rotor\":%d,\"type\":\"%s\",\"detector\":\"%s\"}",
+			      d.time_s, d.rotor, states[std::min<int>(d.state, 4)], detectors[std::min<int>(d.detector, 5)]);
+		fdd = text;
+	}
+
+	char fdd_time[32] = "null";
+
+	if (std::isfinite(m.fdd_time_s())) {
+		std::snprintf(fdd_time, sizeof(fdd_time), "%.3f", m.fdd_time_s());
+	}
+
 	char json[4096];
 	std::snprintf(json, sizeof(json),
 		      "{\"scenario\":\"%s\",\"seed\":%ld,\"result\":\"%s\",\"crashed\":%s,\"collided\":%s,\"min_altitude_m\":%.4f,"
 		      "\"max_spin_rad_s\":%.3f,\"rmse_m\":%.4f,\"max_error_m\":%.4f,\"max_error_after_failure_m\":%.4f,"
-		      "\"sim_time_s\":%.3f,\"wall_time_s\":%.3f,\"realtime_factor\":%.1f,\"failures\":[%s],\"windows\":{%s},"
+		      "\"sim_time_s\":%.3f,\"wall_time_s\":%.3f,\"realtime_factor\":%.1f,\"failures\":[%s],\"detection\":%s,"
+		      "\"fdd_time_s\":%s,\"false_alarms\":%d,\"windows\":{%s},"
 		      "\"unmet\":\"%s\"}",
 		      json_escape(std::filesystem::path(file).filename().string()).c_str(), seed,
 		      bad ? "bad_scenario" : (success ? "success" : "failure"), m.crashed() ? "true" : "false",
 		      m.collided() ? "true" : "false", std::isfinite(m.min_altitude_m()) ? m.min_altitude_m() : 0.0, m.max_spin_rad_s(),
 		      m.rmse_m(), m.max_error_m(), m.max_error_after_settle_m(), sim_time_s, wall_time_s,
-		      wall_time_s > 0 ? sim_time_s / wall_time_s : 0.0, failures.c_str(), windows.c_str(), json_escape(unmet).c_str());
+		      wall_time_s > 0 ? sim_time_s / wall_time_s : 0.0, failures.c_str(), fdd.c_str(), fdd_time, m.false_alarms(),
+		      windows.c_str(), json_escape(unmet).c_str());
 	std::printf("%s\n", json);
 
 	if (!json_path.empty()) {

@@ -1,0 +1,284 @@
+// SPDX-License-Identifier: MIT
+#include "FddModule.hpp"
+
+#include <cstdio>
+#include <cstring>
+
+#include <module/ModuleRegistry.hpp>
+#include <param/param.hpp>
+#include <time/hrt.hpp>
+#include <VehicleModel.hpp>
+
+namespace rfa::fdd
+{
+
+namespace
+{
+
+constexpr uint32_t kInterval_us = 5000;  // 200 Hz
+constexpr double kRate_hz = 1e6 / kInterval_us;
+constexpr uint64_t kStale_us = 50000;    // inputs older than this are not used
+
+uint8_t message_state(RotorState state)
+{
+	switch (state) {
+	case RotorState::ok: return rotor_failure_status_s::STATE_OK;
+
+	case RotorState::motor_failed: return rotor_failure_status_s::STATE_MOTOR_FAILED;
+
+	case RotorState::propeller_failed: return rotor_failure_status_s::STATE_PROPELLER_FAILED;
+
+	case RotorState::degraded: return rotor_failure_status_s::STATE_DEGRADED;
+
+	case RotorState::esc_offline: return rotor_failure_status_s::STATE_ESC_OFFLINE;
+	}
+
+	return rotor_failure_status_s::STATE_OK;
+}
+
+FlightPhase phase_of(uint8_t phase)
+{
+	switch (phase) {
+	case vehicle_status_s::PHASE_TAKEOFF: return FlightPhase::takeoff;
+
+	case vehicle_status_s::PHASE_FLYING: return FlightPhase::flying;
+
+	case vehicle_status_s::PHASE_LANDING: return FlightPhase::landing;
+
+	default: return FlightPhase::landed;
+	}
+}
+
+}  // namespace
+
+FddModule::FddModule() : ScheduledWorkItem("fdd", wq_configurations::rate_ctrl) {}
+
+FddModule::~FddModule()
+{
+	stop();
+}
+
+int FddModule::start(const CommandArgs &args, Console &console)
+{
+	if (!args.empty()) {
+		console.error("[fdd] start takes no options");
+		return kCommandUsage;
+	}
+
+	using params::ParamId;
+	const VehicleModel vehicle = vehicle_model_from_params();
+	std::string reason;
+
+	if (!vehicle.valid(&reason)) {
+		console.error("[fdd] vehicle parameters: %s", reason.c_str());
+		return kCommandFailed;
+	}
+
+	ObserverModel model;
+	model.mass_kg = vehicle.mass_kg;
+	model.inertia_kg_m2 = {vehicle.inertia_xx_kg_m2, vehicle.inertia_yy_kg_m2, vehicle.inertia_zz_kg_m2};
+	model.drag_kg_s = {vehicle.drag_x_kg_s, vehicle.drag_y_kg_s, vehicle.drag_z_kg_s};
+	model.rotor_distance_m = vehicle.rotor_distance_m;
+	model.yaw_torque_coefficient_m = vehicle.yaw_torque_coefficient_m;
+	model.yaw_damping_n_m_s = vehicle.yaw_damping_n_m_s;
+	model.thrust_coefficient_n_rpm2 = vehicle.thrust_coefficient_n_rpm2;
+
+	DetectorSettings settings;
+	settings.motor_index_threshold = param_get<ParamId::FDD_GAMMA_M>();
+	settings.motor_min_command_rpm = param_get<ParamId::FDD_MOT_MINRPM>();
+	settings.motor_confirm_s = param_get<ParamId::FDD_MOT_CONF>();
+	settings.response_threshold = param_get<ParamId::FDD_RESP_GAMMA>();
+	settings.response_confirm_s = param_get<ParamId::FDD_RESP_CONF>();
+	settings.propeller_threshold = param_get<ParamId::FDD_GAMMA_P>();
+	settings.propeller_confirm_s = param_get<ParamId::FDD_PROP_CONF>();
+	settings.degraded_threshold = param_get<ParamId::FDD_DEGR_GAMMA>();
+	settings.degraded_confirm_s = param_get<ParamId::FDD_DEGR_CONF>();
+	settings.observer_cutoff_hz = param_get<ParamId::FDD_OBS_CUTOFF>();
+	settings.takeoff_angular_threshold_rad_s2 = param_get<ParamId::FDD_TKO_ALPHA>();
+	settings.takeoff_acceleration_threshold_m_s2 = param_get<ParamId::FDD_TKO_ACC>();
+	settings.takeoff_confirm_s = param_get<ParamId::FDD_TKO_CONF>();
+	settings.motor_time_constant_s = vehicle.motor_time_constant_s;
+	settings.rpm_max = vehicle.rpm_max;
+
+	if (!_detector.configure(settings, model, kRate_hz)) {
+		console.error("[fdd] inconsistent FDD_* parameters (FDD_DEGR_GAMMA must stay below FDD_GAMMA_P, "
+			      "FDD_OBS_CUTOFF below %.0f Hz)", kRate_hz / 2);
+		return kCommandFailed;
+	}
+
+	_failure_pub.advertise();
+	_log_pub.advertise();
+	ScheduleOnInterval(kInterval_us);
+	return kCommandOk;
+}
+
+void FddModule::stop()
+{
+	ScheduleClear();
+	deinit();
+}
+
+int FddModule::status(Console &console)
+{
+	rotor_failure_status_s s{};
+
+	if (!_published_sub.copy(s)) {
+		console.print("method: composite, no status published yet\n");
+		return kCommandOk;
+	}
+
+	const char *states[] = {"ok", "motor failed", "propeller failed", "degraded", "esc offline"};
+	const char *detectors[] = {"-", "motor index", "propeller observer", "takeoff", "oracle", "motor response"};
+	console.print("method: composite (motor index, motor response, propeller observer, takeoff index)\n");
+	console.print("rotor  state              M_i     P_i     loss   detector             time [s]\n");
+
+	for (int i = 0; i < 4; i++) {
+		char time[24] = "-";
+
+		if (s.detection_time_us[i] > 0) {
+			std::snprintf(time, sizeof(time), "%.3f", s.detection_time_us[i] * 1e-6);
+		}
+
+		console.print("%-6d %-18s %6.3f  %6.3f  %5.2f   %-20s %s\n", i, states[std::min<int>(s.state[i], 4)],
+			      static_cast<double>(s.motor_index[i]), static_cast<double>(s.propeller_index[i]),
+			      static_cast<double>(s.thrust_loss_estimate[i]), detectors[std::min<int>(s.detector[i], 5)], time);
+	}
+
+	return kCommandOk;
+}
+
+int FddModule::custom_command(const CommandArgs &args, Console &console)
+{
+	if (args.size() == 1 && args[0] == "reset") {
+		_reset_requested.store(true);  // taken by Run() on its own thread
+		console.print("fdd: detections cleared\n");
+		return kCommandOk;
+	}
+
+	console.error("[fdd] unknown command '%s' (fdd start|stop|status|reset)", args.empty() ? "" : args[0].c_str());
+	return kCommandUsage;
+}
+
+bool FddModule::gather(DetectorInput &in)
+{
+	const uint64_t now = in.time_us;
+	vehicle_imu_s imu{};
+	vehicle_angular_acceleration_s angular{};
+	esc_status_s esc{};
+	vehicle_odometry_s odometry{};
+	actuator_motors_s motors{};
+	vehicle_status_s status{};
+	_status_sub.copy(status);
+	in.armed = status.arming_state == vehicle_status_s::ARMING_STATE_ARMED;
+	in.phase = phase_of(status.flight_phase);
+
+	auto fresh = [now](uint64_t stamp) { return stamp > 0 && stamp + kStale_us >= now; };
+
+	if (!_imu_sub.copy(imu) || !_angular_acceleration_sub.copy(angular) || !_esc_sub.copy(esc) || !_odometry_sub.copy(odometry)
+	    || !_motors_sub.copy(motors) || !fresh(imu.timestamp) || !fresh(esc.timestamp) || !fresh(odometry.timestamp)
+	    || !odometry.valid) {
+		return false;
+	}
+
+	for (int i = 0; i < 4; i++) {
+		in.command_rpm[i] = motors.rpm_setpoint[i];
+		in.measured_rpm[i] = esc.rpm[i];
+		in.attitude[i] = odometry.q[i];
+	}
+
+	for (int i = 0; i < 3; i++) {
+		in.specific_force_m_s2[i] = imu.accel_m_s2[i];
+		in.angular_acceleration_rad_s2[i] = angular.xyz_rad_s2[i];
+		in.angular_velocity_rad_s[i] = imu.gyro_rad_s[i];
+		in.velocity_m_s[i] = odometry.velocity_m_s[i];
+	}
+
+	in.esc_online_mask = esc.online_mask;
+	return true;
+}
+
+void FddModule::publish(uint64_t now_us)
+{
+	rotor_failure_status_s s{};
+	s.timestamp = now_us;
+	s.method = rotor_failure_status_s::METHOD_COMPOSITE;
+	s.failed_rotor = _detector.failed_rotor() >= 0 ? static_cast<uint8_t>(_detector.failed_rotor()) : rotor_failure_status_s::NO_ROTOR;
+
+	for (int i = 0; i < 4; i++) {
+		const RotorReport &r = _detector.rotors()[i];
+		s.state[i] = message_state(r.state);
+		s.detector[i] = static_cast<uint8_t>(r.detector);
+		s.detection_time_us[i] = r.detection_time_us;
+		s.motor_index[i] = static_cast<float>(r.motor_index);
+		s.propeller_index[i] = static_cast<float>(r.propeller_index);
+		s.thrust_loss_estimate[i] = static_cast<float>(r.thrust_loss);
+	}
+
+	_failure_pub.publish(s);
+}
+
+void FddModule::announce(uint64_t now_us)
+{
+	for (int i = 0; i < 4; i++) {
+		const RotorReport &r = _detector.rotors()[i];
+
+		if (r.state == _announced[i]) {
+			continue;
+		}
+
+		_announced[i] = r.state;
+
+		if (r.state == RotorState::ok) {
+			continue;
+		}
+
+		log_message_s message{};
+		message.timestamp = now_us;
+		message.severity = r.state == RotorState::degraded || r.state == RotorState::esc_offline ? log_message_s::LEVEL_WARNING
+				   : log_message_s::LEVEL_ERROR;
+		std::snprintf(message.text, sizeof(message.text), "fdd: rotor %d %s (%s, M %.2f, P %.2f) at %.3f s", i,
+			      to_string(r.state), to_string(r.detector), r.motor_index, r.propeller_index, r.detection_time_us * 1e-6);
+		_log_pub.publish(message);
+	}
+}
+
+void FddModule::Run()
+{
+	DetectorInput input;
+	input.time_us = hrt_absolute_time();
+	const bool complete = gather(input);
+
+	// Latched until disarm or `fdd reset`.
+	if (_reset_requested.exchange(false) || (_was_armed && !input.armed)) {
+		_detector.reset();
+		_announced = {};
+	}
+
+	_was_armed = input.armed;
+
+	if (complete) {
+		_detector.update(input);
+	}
+
+	publish(input.time_us);
+
+	if (_detector.take_new_detection()) {
+		announce(input.time_us);
+	}
+}
+
+}  // namespace rfa::fdd
+
+namespace rfa
+{
+
+void rfa_register_fdd(ModuleRegistry &registry)
+{
+	static constexpr UsageLine kUsage[] = {
+		{"reset", "", "clear the latched detections"},
+	};
+	registry.add(ModuleDescriptor{"fdd", "rotor failure detection (motor index, propeller observer, takeoff index)", kUsage,
+		[]() -> std::unique_ptr<ModuleBase> { return std::make_unique<fdd::FddModule>(); }});
+}
+
+}  // namespace rfa

@@ -1,0 +1,95 @@
+# SPDX-License-Identifier: MIT
+# Failure detection (paper Section IV-B); thresholds default to the paper's.
+group: Failure detection
+parameters:
+  FDD_GAMMA_M:
+    type: float
+    default: 0.2
+    min: 0.01
+    max: 1.0
+    unit: ''
+    description: Motor index threshold gamma_M; a motor whose measured over commanded speed stays at or below it has failed.
+  FDD_MOT_MINRPM:
+    type: float
+    default: 3000.0
+    min: 0.0
+    max: 30000.0
+    unit: rpm
+    description: The motor index is evaluated only above this commanded speed.
+  FDD_MOT_CONF:
+    type: float
+    default: 0.01
+    min: 0.0
+    max: 1.0
+    unit: s
+    description: How long the motor index must stay below FDD_GAMMA_M.
+  FDD_RESP_GAMMA:
+    type: float
+    default: 0.8
+    min: 0.01
+    max: 1.0
+    unit: ''
+    description: Motor response threshold; measured speed over the speed a healthy motor would have reached from the same commands (finds a coasting motor).
+  FDD_RESP_CONF:
+    type: float
+    default: 0.02
+    min: 0.0
+    max: 1.0
+    unit: s
+    description: How long the motor response must stay below FDD_RESP_GAMMA.
+  FDD_GAMMA_P:
+    type: float
+    default: 0.8
+    min: 0.05
+    max: 1.0
+    unit: ''
+    description: Propeller index threshold gamma_P; P_i is the lost fraction of the thrust rotor i should make at its measured speed.
+  FDD_PROP_CONF:
+    type: float
+    default: 0.02
+    min: 0.0
+    max: 1.0
+    unit: s
+    description: How long P_i must stay above FDD_GAMMA_P.
+  FDD_DEGR_GAMMA:
+    type: float
+    default: 0.25
+    min: 0.01
+    max: 1.0
+    unit: ''
+    description: A rotor whose P_i stays above this (and below FDD_GAMMA_P) for FDD_DEGR_CONF is reported degraded.
+  FDD_DEGR_CONF:
+    type: float
+    default: 0.3
+    min: 0.0
+    max: 5.0
+    unit: s
+    description: How long P_i must stay above FDD_DEGR_GAMMA.
+  FDD_OBS_CUTOFF:
+    type: float
+    default: 15.0
+    min: 1.0
+    max: 90.0
+    unit: Hz
+    description: Low-pass cutoff of the thrust and torque residuals of the propeller observer.
+  FDD_TKO_ALPHA:
+    type: float
+    default: 12.0
+    min: 0.5
+    max: 500.0
+    unit: rad/s^2
+    description: Takeoff index threshold on the roll and pitch angular accelerations.
+  FDD_TKO_ACC:
+    type: float
+    default: 2.0
+    min: 0.1
+    max: 50.0
+    unit: m/s^2
+    description: Takeoff index threshold on the horizontal accelerations (heading frame).
+  FDD_TKO_CONF:
+    type: float
+    default: 0.004
+    min: 0.0
+    max: 1.0
+    unit: s
+    description: How long the takeoff index must name the same rotor.
