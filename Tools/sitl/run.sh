@@ -17,9 +17,16 @@ r = json.load(open(sys.argv[1]))
 w = r.get('windows', {})
 f = r['failures'][0] if r['failures'] else None
 print(f"result: {r['result']}   crashed: {r['crashed']}")
+d = r.get('detection')
 if f:
-    print(f"failure: {f['unit']} {f['type']} on rotor {f['rotor']} at {f['time_s']:.2f} s "
-          "(failure information: simulator oracle; the detector comes with fdd_monitor)")
+    print(f"failure: {f['unit']} {f['type']} on rotor {f['rotor']} at {f['time_s']:.2f} s")
+if d:
+    fdd = r.get('fdd_time_s')
+    fdd_text = f"{fdd * 1000:.0f} ms after the failure" if fdd is not None else "not the injected failure"
+    print(f"detected: rotor {d['rotor']} {d['type']} by the {d['detector'].replace('_', ' ')}, "
+          f"{fdd_text} (paper: 184 ms while tracking)")
+elif f:
+    print("detected: nothing")
 print(f"spin after the failure: max {r['max_spin_rad_s']:.1f} rad/s (paper: 11.0)")
 print(f"min altitude after the failure: {r['min_altitude_m']:.2f} m")
 for name in ('before_failure', 'after_failure'):

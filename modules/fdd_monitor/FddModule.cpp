@@ -193,6 +193,7 @@ bool FddModule::gather(DetectorInput &in)
 		in.velocity_m_s[i] = odometry.velocity_m_s[i];
 	}
 
+	in.position_z_m = odometry.position_m[2];
 	in.esc_online_mask = esc.online_mask;
 	return true;
 }

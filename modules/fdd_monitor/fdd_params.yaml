@@ -78,10 +78,10 @@ parameters:
     min: 0.5
     max: 500.0
     unit: rad/s^2
-    description: Takeoff index threshold on the roll and pitch angular accelerations.
+    description: Takeoff index threshold on the roll and pitch angular accelerations the measured rotor speeds do not explain.
   FDD_TKO_ACC:
     type: float
-    default: 2.0
+    default: 3.0
     min: 0.1
     max: 50.0
     unit: m/s^2

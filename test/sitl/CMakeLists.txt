@@ -20,6 +20,24 @@ foreach(rotor 0 1 2 3)
 	set_tests_properties(sitl_failure_lemniscate_rotor${rotor} PROPERTIES ENVIRONMENT "RFA_ROTOR=${rotor}")
 endforeach()
 
+# Failure detection (no oracle): each phase x failure, the composite detector's goals.
+function(rfa_add_fdd_scenario name file unit mode state max_s)
+	rfa_add_scenario(${name} ${file})
+	set_tests_properties(${name} PROPERTIES ENVIRONMENT
+		"RFA_UNIT=${unit};RFA_MODE=${mode};RFA_STATE=${state};RFA_FDD_MAX_S=${max_s};RFA_ROTOR=0")
+endfunction()
+
+foreach(phase hover tracking takeoff)
+	rfa_add_fdd_scenario(sitl_fdd_${phase}_motor fdd_${phase}.rfa motor off 1 0.03)
+	rfa_add_fdd_scenario(sitl_fdd_${phase}_freewheel fdd_${phase}.rfa motor freewheel 1 0.2)
+endforeach()
+
+rfa_add_fdd_scenario(sitl_fdd_hover_propeller fdd_hover.rfa propeller off 2 0.12)
+rfa_add_fdd_scenario(sitl_fdd_tracking_propeller fdd_tracking.rfa propeller off 2 0.18)
+rfa_add_fdd_scenario(sitl_fdd_takeoff_propeller fdd_takeoff.rfa propeller off 2 0.02)
+rfa_add_scenario(sitl_fdd_no_failure fdd_no_failure.rfa --seed 3)
+set_tests_properties(sitl_fdd_no_failure PROPERTIES ENVIRONMENT "RFA_SPEED=2.5")
+
 add_test(NAME sitl_determinism COMMAND ${RFA_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_determinism.py $<TARGET_FILE:rfa>
 	${scenarios}/failure_hover.rfa)
 set_tests_properties(sitl_determinism PROPERTIES LABELS sitl TIMEOUT 900)

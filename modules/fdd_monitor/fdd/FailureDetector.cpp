@@ -18,6 +18,8 @@ constexpr double kTakeoffMotorIndex = 0.5;
 /// ... or if it turns slower than a healthy motor would by this much: a braking motor falls
 /// behind its model within milliseconds, a motor without its propeller runs ahead of it.
 constexpr double kTakeoffMotorResponse = 0.9;
+constexpr double kClimbSpeed_m_s = 0.2;
+constexpr double kClearance_m = 0.05;
 
 Eigen::Matrix3d rotation_of(const Eigen::Vector4d &q)
 {
@@ -99,6 +101,8 @@ void FailureDetector::reset()
 	_propeller_timer_s = {};
 	_degraded_timer_s = {};
 	_takeoff_timer_s = {};
+	_climbing = false;
+	_takeoff_start_known = false;
 	_failed_rotor = -1;
 	_new_detection = false;
 }
@@ -133,7 +137,8 @@ bool FailureDetector::update(const DetectorInput &in)
 {
 	if (!in.command_rpm.allFinite() || !in.measured_rpm.allFinite() || !in.specific_force_m_s2.allFinite()
 	    || !in.angular_acceleration_rad_s2.allFinite() || !in.angular_velocity_rad_s.allFinite()
-	    || !in.attitude.allFinite() || !in.velocity_m_s.allFinite() || !(in.attitude.norm() > 0.5)) {
+	    || !in.attitude.allFinite() || !in.velocity_m_s.allFinite() || !std::isfinite(in.position_z_m)
+	    || !(in.attitude.norm() > 0.5)) {
 		_rejected++;
 		return false;
 	}
@@ -164,9 +169,10 @@ bool FailureDetector::update(const DetectorInput &in)
 	}
 
 	const bool airborne = in.armed && in.phase == FlightPhase::flying;
+	const bool taking_off = in.armed && in.phase == FlightPhase::takeoff;
 	const Eigen::Matrix3d R = rotation_of(in.attitude / in.attitude.norm());
 
-	if (airborne) {
+	if (airborne || taking_off) {
 		ObserverSample sample;
 		sample.dt_s = _dt_s;
 		sample.rotor_rpm = in.measured_rpm;
@@ -177,7 +183,7 @@ bool FailureDetector::update(const DetectorInput &in)
 		_observer.update(sample);
 
 		for (int i = 0; i < 4; i++) {
-			_rotors[i].propeller_index = _observer.propeller_index()[i];
+			_rotors[i].propeller_index = airborne ? _observer.propeller_index()[i] : 0.0;
 		}
 	} else {
 		_observer.reset();
@@ -226,13 +232,29 @@ bool FailureDetector::update(const DetectorInput &in)
 		}
 	}
 
-	if (in.phase == FlightPhase::takeoff) {
+	// The takeoff index needs the vehicle clear of the ground: a leg lifting first in a gust rocks
+	// the airframe by a torque no rotor explains.
+	if (in.phase != FlightPhase::takeoff) {
+		_takeoff_start_known = false;
+	} else if (!_takeoff_start_known) {
+		_takeoff_start_z_m = in.position_z_m;
+		_takeoff_start_known = true;
+	}
+
+	// Not latched: a vehicle that lifts in a gust may settle back on a leg.
+	_climbing = in.phase == FlightPhase::takeoff
+		    && (in.velocity_m_s.z() >= kClimbSpeed_m_s || in.position_z_m - _takeoff_start_z_m >= kClearance_m);
+
+	if (_climbing) {
 		// Horizontal acceleration in the heading frame (yaw removed): R f + g.
 		const Eigen::Vector3d acceleration = R * in.specific_force_m_s2 - Eigen::Vector3d(0.0, 0.0, kGravity_m_s2);
 		const double yaw = std::atan2(R(1, 0), R(0, 0));
 		const double c = std::cos(yaw), sn = std::sin(yaw);
 		const Eigen::Vector2d horizontal(c * acceleration.x() + sn * acceleration.y(), -sn * acceleration.x() + c * acceleration.y());
-		const int rotor = takeoff_rotor(in.angular_acceleration_rad_s2.head<2>(), horizontal, s.takeoff_angular_threshold_rad_s2,
+		// The angular acceleration the rotor speeds do not explain: the controller's own roll and
+		// pitch commands (gusts at liftoff) are explained, a lost rotor's torque is not.
+		const Eigen::Vector2d unexplained = _observer.unexplained_angular_acceleration().head<2>();
+		const int rotor = takeoff_rotor(unexplained, horizontal, s.takeoff_angular_threshold_rad_s2,
 						s.takeoff_acceleration_threshold_m_s2);
 
 		for (int i = 0; i < 4; i++) {

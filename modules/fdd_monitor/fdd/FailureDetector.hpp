@@ -33,7 +33,7 @@ struct DetectorSettings {
 	double degraded_confirm_s{0.3};
 	double observer_cutoff_hz{15.0};
 	double takeoff_angular_threshold_rad_s2{12.0};  ///< gamma_Q for alpha_x, alpha_y
-	double takeoff_acceleration_threshold_m_s2{2.0}; ///< gamma_Q for the horizontal acceleration
+	double takeoff_acceleration_threshold_m_s2{3.0}; ///< gamma_Q for the horizontal acceleration
 	double takeoff_confirm_s{0.004};
 	double motor_time_constant_s{0.030};
 	double rpm_max{25000.0};
@@ -54,6 +54,7 @@ struct DetectorInput {
 	Eigen::Vector3d angular_velocity_rad_s{Eigen::Vector3d::Zero()};
 	Eigen::Vector4d attitude{1.0, 0.0, 0.0, 0.0};  ///< body to world, w x y z
 	Eigen::Vector3d velocity_m_s{Eigen::Vector3d::Zero()};  ///< world frame
+	double position_z_m{0.0};  ///< world frame, up
 };
 
 struct RotorReport {
@@ -105,6 +106,9 @@ private:
 	Eigen::Vector4d _modelled_rpm{Eigen::Vector4d::Zero()};
 	std::array<double, 4> _motor_timer_s{}, _response_timer_s{}, _propeller_timer_s{}, _degraded_timer_s{};
 	std::array<double, 4> _takeoff_timer_s{};
+	bool _climbing{false};  ///< in the takeoff phase and clear of the ground
+	double _takeoff_start_z_m{0.0};
+	bool _takeoff_start_known{false};
 	int _failed_rotor{-1};
 	uint32_t _rejected{0};
 	bool _new_detection{false};

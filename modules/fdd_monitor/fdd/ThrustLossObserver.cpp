@@ -23,7 +23,8 @@ constexpr std::array<double, 4> kSpin{1.0, 1.0, -1.0, -1.0};  ///< rotor spin ab
 bool ThrustLossObserver::configure(const ObserverModel &model, double sample_hz, double cutoff_hz)
 {
 	if (!(model.mass_kg > 0.0) || !(model.inertia_kg_m2.minCoeff() > 0.0) || !(model.thrust_coefficient_n_rpm2 > 0.0)
-	    || !sensors::LowPassFilter2p::valid(sample_hz, cutoff_hz)) {
+	    || !sensors::LowPassFilter2p::valid(sample_hz, cutoff_hz)
+	    || !sensors::LowPassFilter2p::valid(sample_hz, model.angular_acceleration_cutoff_hz)) {
 		return false;
 	}
 
@@ -34,6 +35,7 @@ bool ThrustLossObserver::configure(const ObserverModel &model, double sample_hz,
 	_model = model;
 	_force_filter.configure(sample_hz, cutoff_hz);
 	_torque_filter.configure(sample_hz, cutoff_hz);
+	_expected_alpha_filter.configure(sample_hz, model.angular_acceleration_cutoff_hz);
 	reset();
 	return true;
 }
@@ -43,6 +45,7 @@ void ThrustLossObserver::reset()
 	_force_filter.reset(Eigen::Vector3d::Zero());
 	_torque_filter.reset(Eigen::Vector3d::Zero());
 	_started = false;
+	_unexplained_rad_s2.setZero();
 	_loss_n.setZero();
 	_index.setZero();
 	_expected_n.setZero();
@@ -59,6 +62,8 @@ bool ThrustLossObserver::update(const ObserverSample &s)
 	const ObserverModel &m = _model;
 	const Eigen::Vector4d thrust = m.thrust_coefficient_n_rpm2 * s.rotor_rpm.cwiseAbs2();
 
+	const bool first = !_started;
+
 	if (!_started) {
 		// Start from the first sample as steady: no filter transient, no speed derivative.
 		_previous_rpm = s.rotor_rpm;
@@ -67,6 +72,8 @@ bool ThrustLossObserver::update(const ObserverSample &s)
 
 	const Eigen::Vector4d rpm_rate = (s.rotor_rpm - _previous_rpm) / s.dt_s;
 	_previous_rpm = s.rotor_rpm;
+	const Eigen::Vector3d &w = s.angular_velocity_rad_s;
+	const Eigen::Vector3d inertia = m.inertia_kg_m2;
 
 	// Eq. 19 along z_B: expected force (thrusts less rotor drag) minus the measured m f.
 	const double force_loss = thrust.sum() - m.drag_kg_s.z() * s.body_velocity_m_s.z() - m.mass_kg * s.specific_force_m_s2.z();
@@ -76,7 +83,6 @@ bool ThrustLossObserver::update(const ObserverSample &s)
 	RotorGeometry geometry;
 	geometry.rotor_distance_m = m.rotor_distance_m;
 	geometry.yaw_torque_coefficient_m = m.yaw_torque_coefficient_m;
-	const Eigen::Vector3d &w = s.angular_velocity_rad_s;
 	double momentum_z = 0.0, reaction_z = 0.0;
 
 	for (int i = 0; i < 4; i++) {
@@ -94,8 +100,15 @@ bool ThrustLossObserver::update(const ObserverSample &s)
 
 	expected_torque.z() += -m.yaw_damping_n_m_s * w.z() + reaction_z;
 	expected_torque -= w.cross(Eigen::Vector3d(0.0, 0.0, momentum_z));
-	const Eigen::Vector3d inertia = m.inertia_kg_m2;
 	const Eigen::Vector3d measured_torque = inertia.cwiseProduct(s.angular_acceleration_rad_s2) + w.cross(inertia.cwiseProduct(w));
+
+	const Eigen::Vector3d expected_alpha = (expected_torque - w.cross(inertia.cwiseProduct(w))).cwiseQuotient(inertia);
+
+	if (first) {
+		_expected_alpha_filter.reset(expected_alpha);
+	}
+
+	_unexplained_rad_s2 = s.angular_acceleration_rad_s2 - _expected_alpha_filter.apply(expected_alpha);
 
 	const double force_filtered = _force_filter.apply(Eigen::Vector3d(force_loss, 0.0, 0.0)).x();
 	const Eigen::Vector3d torque_filtered = _torque_filter.apply(expected_torque - measured_torque);

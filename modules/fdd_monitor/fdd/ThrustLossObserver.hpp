@@ -20,6 +20,9 @@ struct ObserverModel {
 	double yaw_damping_n_m_s{0.011};
 	double thrust_coefficient_n_rpm2{1.41e-8};
 	double rotor_inertia_kg_m2{6.0e-6};  ///< for the spin-up reaction and the rotors' gyroscopic torque
+	/// Cutoff of the angular acceleration the sensors publish (SENS_AACC_CUTOFF): the expected
+	/// angular acceleration goes through the same filter before the two are compared.
+	double angular_acceleration_cutoff_hz{30.0};
 };
 
 /// One sample of what the observer compares: measured rotor speeds, the filtered IMU (specific force
@@ -58,11 +61,15 @@ public:
 	const Eigen::Vector4d &propeller_index() const { return _index; }
 	/// The thrust each rotor should make at its measured speed [N].
 	const Eigen::Vector4d &expected_thrust_n() const { return _expected_n; }
+	/// Measured angular acceleration less the one the measured rotor speeds explain (both through
+	/// the sensors' filter) [rad/s^2]: a manoeuvre leaves ~0, a lost rotor its own torque over I.
+	const Eigen::Vector3d &unexplained_angular_acceleration() const { return _unexplained_rad_s2; }
 
 private:
 	ObserverModel _model;
 	Eigen::Matrix4d _effectiveness_inverse{Eigen::Matrix4d::Identity()};
-	sensors::LowPassFilter2p _force_filter, _torque_filter;
+	sensors::LowPassFilter2p _force_filter, _torque_filter, _expected_alpha_filter;
+	Eigen::Vector3d _unexplained_rad_s2{Eigen::Vector3d::Zero()};
 	Eigen::Vector4d _previous_rpm{Eigen::Vector4d::Zero()};
 	bool _started{false};
 	Eigen::Vector4d _loss_n{Eigen::Vector4d::Zero()};

@@ -94,7 +94,7 @@ double ScenarioMetrics::fdd_time_s() const
 
 	for (const DetectionRecord &d : _detections) {
 		if (d.rotor == _failures.front().rotor && d.time_s >= _failures.front().time_s) {
-			return d.time_s - _failures.front().time_s;
+			return std::round((d.time_s - _failures.front().time_s) * 1e6) * 1e-6;  // whole microseconds
 		}
 	}
 

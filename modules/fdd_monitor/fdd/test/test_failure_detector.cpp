@@ -69,6 +69,7 @@ public:
 		in.angular_velocity_rad_s = s.angular_velocity_rad_s;
 		in.attitude << s.attitude.w(), s.attitude.x(), s.attitude.y(), s.attitude.z();
 		in.velocity_m_s = s.velocity_m_s;
+		in.position_z_m = s.position_m.z();
 		return in;
 	}
 
@@ -250,8 +251,8 @@ TEST(FailureDetector, TakeoffIndexNamesEachRotorWithin20ms)
 	for (int rotor = 0; rotor < 4; rotor++) {
 		for (bool motor : {false, true}) {
 			PlantFeed feed(FlightPhase::takeoff);
-			feed.command().fill(15500.0);  // climbing out
-			feed.run_until_detection(0.1);
+			feed.command().fill(15500.0);  // climbing out at 2 m/s^2
+			feed.run_until_detection(0.2);
 
 			if (motor) {
 				feed.plant().motor(rotor).fail_motor(rfa::sim::MotorFailure::stop);
@@ -266,6 +267,15 @@ TEST(FailureDetector, TakeoffIndexNamesEachRotorWithin20ms)
 			EXPECT_EQ(feed.detector.rotors()[rotor].state, motor ? RotorState::motor_failed : RotorState::propeller_failed);
 		}
 	}
+}
+
+TEST(FailureDetector, TakeoffIndexWaitsUntilClearOfTheGround)
+{
+	// Not climbing yet (a leg may still touch the ground, whose torque no rotor explains).
+	PlantFeed feed(FlightPhase::takeoff);
+	feed.run_until_detection(0.1);
+	feed.plant().motor(0).remove_propeller();
+	EXPECT_LT(feed.run_until_detection(0.05), 0.0);
 }
 
 TEST(FailureDetector, NotFiniteInputIsIgnoredAndCounted)
