@@ -36,7 +36,7 @@ struct NmpcSolver::Workspace {
 	std::array<StateVector, kMaxHorizon + 1> qt;  ///< C' W r per node
 	/// gamma[k] = [d x_k / d u_0 ... d x_k / d u_{k-1}] (condensing sensitivities, 4k columns used).
 	std::array<Sensitivities, kMaxHorizon + 1> gamma;
-	Sensitivities V, carried;  ///< backward-sweep products of the condensing
+	Sensitivities V;  ///< backward-sweep products of the condensing
 	Eigen::Matrix<double, kNz, kNz> H;
 	Eigen::Matrix<double, kNz, 1> g, lb, ub, z;
 	std::array<StateVector, kMaxHorizon + 1> e;
@@ -262,47 +262,61 @@ void NmpcSolver::prepare()
 	ws.gamma[1].leftCols<kNu>() = ws.B[0];
 
 	for (int k = 1; k < n; k++) {
-		const int c = kNu * k;
 		const StateMatrix &A = ws.A[k];
-		const auto G = ws.gamma[k].leftCols(c);
-		auto next = ws.gamma[k + 1].leftCols(c);
-		next.topRows<idx::t>().noalias() = A.block<idx::t, kRest>(0, 3).lazyProduct(G.bottomRows<kRest>());
-		next.topRows<3>() += G.topRows<3>();
-		next.bottomRows<4>() = A.block<4, 4>(idx::t, idx::t).diagonal().asDiagonal() * G.bottomRows<4>();
-		ws.gamma[k + 1].middleCols<kNu>(c) = ws.B[k];
+		const Eigen::Vector4d thrust_decay = A.block<4, 4>(idx::t, idx::t).diagonal();
+
+		for (int j = 0; j < k; j++) {
+			// Fixed-size blocks, zero blocks of A left out: q and w do not depend on v, w not on q.
+			const auto G = ws.gamma[k].middleCols<kNu>(kNu * j);
+			auto next = ws.gamma[k + 1].middleCols<kNu>(kNu * j);
+			const auto G_rest = G.bottomRows<kRest>();
+			const auto G_wt = G.bottomRows<7>();  // w and t
+			next.middleRows<3>(idx::p) = G.middleRows<3>(idx::p) + A.block<3, kRest>(idx::p, 3).lazyProduct(G_rest);
+			next.middleRows<4>(idx::q) = A.block<4, 4>(idx::q, idx::q).lazyProduct(G.middleRows<4>(idx::q))
+						     + A.block<4, 7>(idx::q, idx::w).lazyProduct(G_wt);
+			next.middleRows<3>(idx::v) = A.block<3, kRest>(idx::v, 3).lazyProduct(G_rest);
+			next.middleRows<3>(idx::w) = A.block<3, 7>(idx::w, idx::w).lazyProduct(G_wt);
+			next.middleRows<4>(idx::t) = thrust_decay.asDiagonal() * G.middleRows<4>(idx::t);
+		}
+
+		ws.gamma[k + 1].middleCols<kNu>(kNu * k) = ws.B[k];
 	}
 
 	// H_ij (i >= j) = B_i' V_{i+1,j} with V_kj = Qt_k gamma_kj + A_k' V_{k+1,j} from V_Nj = Qt_N gamma_Nj:
-	// one backward sweep over all input columns at once, Qt and A taken by their structure.
-	auto weighted = [&ws](int k, int columns, Sensitivities & out) {
-		const auto G = ws.gamma[k].leftCols(columns);
-		out.leftCols(columns) = ws.Qt[k].diagonal().asDiagonal() * G;
-		out.middleRows<4>(idx::q).leftCols(columns).noalias() =
-			ws.Qt[k].block<4, 4>(idx::q, idx::q).lazyProduct(G.middleRows<4>(idx::q));
+	// one backward sweep, a fixed-size 17 x 4 block per input column, Qt and A by their structure.
+	auto weighted = [&ws](int k, int j) -> InputMatrix {
+		const auto G = ws.gamma[k].middleCols<kNu>(kNu * j);
+		InputMatrix out = ws.Qt[k].diagonal().asDiagonal() * G;
+		out.middleRows<4>(idx::q).noalias() = ws.Qt[k].block<4, 4>(idx::q, idx::q).lazyProduct(G.middleRows<4>(idx::q));
+		return out;
 	};
 	Sensitivities &V = ws.V;
-	weighted(n, kNu * n, V);
+
+	for (int j = 0; j < n; j++) {
+		V.middleCols<kNu>(kNu * j) = weighted(n, j);
+	}
 
 	for (int k = n; k >= 1; k--) {
 		const int c = kNu * k;
 		auto row = ws.H.block(kNu * (k - 1), 0, kNu, c);
 		row.noalias() = ws.B[k - 1].transpose().lazyProduct(V.leftCols(c));
-		ws.H.block(0, kNu * (k - 1), c, kNu) = row.transpose();
+		// The mirror image above the diagonal; the diagonal block itself stays as computed.
+		ws.H.block(0, kNu * (k - 1), c - kNu, kNu) = row.leftCols(c - kNu).transpose();
 
-		if (k == 1) {
-			break;
-		}
-
-		// V_{k-1} = Qt_{k-1} gamma_{k-1} + A_{k-1}' V_k over the columns j < k - 1.
-		const int c_prev = c - kNu;
+		// V_{k-1,j} = Qt_{k-1} gamma_{k-1,j} + A_{k-1}' V_{k,j} for j < k - 1. A' by blocks: p feeds
+		// only p; q and v feed p, q, v; w and t feed p, q, v, w (and t its own decay).
 		const StateMatrix &A = ws.A[k - 1];
-		auto carried = ws.carried.leftCols(c_prev);
-		const auto Vk = V.leftCols(c_prev);
-		carried.topRows<3>() = Vk.topRows<3>();
-		carried.bottomRows<kRest>().noalias() = A.block<idx::t, kRest>(0, 3).transpose().lazyProduct(Vk.topRows<idx::t>());
-		carried.bottomRows<4>() += A.block<4, 4>(idx::t, idx::t).diagonal().asDiagonal() * Vk.bottomRows<4>();
-		weighted(k - 1, c_prev, V);
-		V.leftCols(c_prev) += carried;
+		const Eigen::Vector4d thrust_decay = A.block<4, 4>(idx::t, idx::t).diagonal();
+
+		for (int j = 0; j + 1 < k; j++) {
+			auto Vj = V.middleCols<kNu>(kNu * j);
+			InputMatrix carried;
+			carried.middleRows<3>(idx::p) = Vj.middleRows<3>(idx::p);
+			carried.middleRows<7>(idx::q).noalias() = A.block<10, 7>(0, idx::q).transpose().lazyProduct(Vj.topRows<10>());
+			carried.middleRows<7>(idx::w).noalias() = A.block<13, 7>(0, idx::w).transpose().lazyProduct(Vj.topRows<13>());
+			carried.middleRows<4>(idx::t) += thrust_decay.asDiagonal() * Vj.middleRows<4>(idx::t);
+			Vj = weighted(k - 1, j) + carried;
+		}
 	}
 
 	for (int j = 0; j < n; j++) {
