@@ -3,7 +3,7 @@
 # index, motor response) and the fdd module that runs it on the bus.
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 
-add_library(fdd STATIC fdd/FailureDetector.cpp fdd/ThrustLossObserver.cpp)
+add_library(fdd STATIC fdd/FailureDetector.cpp fdd/FixedTimeDetector.cpp fdd/ThrustLossObserver.cpp)
 target_include_directories(fdd PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(fdd PUBLIC vehicle_model sensors_processing Eigen3::Eigen)
 

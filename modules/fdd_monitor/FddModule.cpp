@@ -100,11 +100,27 @@ int FddModule::start(const CommandArgs &args, Console &console)
 	settings.motor_time_constant_s = vehicle.motor_time_constant_s;
 	settings.rpm_max = vehicle.rpm_max;
 
-	if (!_detector.configure(settings, model, kRate_hz)) {
+	if (!_composite.configure(settings, model, kRate_hz)) {
 		console.error("[fdd] inconsistent FDD_* parameters (FDD_DEGR_GAMMA must stay below FDD_GAMMA_P, "
 			      "FDD_OBS_CUTOFF below %.0f Hz)", kRate_hz / 2);
 		return kCommandFailed;
 	}
+
+	FixedTimeSettings fixed_time;
+	fixed_time.bandwidth_rad_s = param_get<ParamId::FDD_FXT_BW>();
+	fixed_time.loss_threshold = settings.propeller_threshold;
+	fixed_time.confirm_s = settings.propeller_confirm_s;
+	fixed_time.force_cutoff_hz = settings.observer_cutoff_hz;
+	fixed_time.motor_time_constant_s = vehicle.motor_time_constant_s;
+
+	if (!_fixed_time.configure(fixed_time, model, kRate_hz)) {
+		console.error("[fdd] invalid FDD_FXT_BW");
+		return kCommandFailed;
+	}
+
+	const int method = param_get<ParamId::FDD_METHOD>();
+	_method = method == 1 ? rotor_failure_status_s::METHOD_FIXED_TIME_OBSERVER : rotor_failure_status_s::METHOD_COMPOSITE;
+	_detector = method == 1 ? static_cast<RotorFailureDetector *>(&_fixed_time) : &_composite;
 
 	_failure_pub.advertise();
 	_log_pub.advertise();
@@ -128,8 +144,11 @@ int FddModule::status(Console &console)
 	}
 
 	const char *states[] = {"ok", "motor failed", "propeller failed", "degraded", "esc offline"};
-	const char *detectors[] = {"-", "motor index", "propeller observer", "takeoff", "oracle", "motor response"};
-	console.print("method: composite (motor index, motor response, propeller observer, takeoff index)\n");
+	const char *detectors[] = {"-", "motor index", "propeller observer", "takeoff", "oracle", "motor response",
+				   "fixed-time observer"};
+	console.print("method: %s\n", s.method == rotor_failure_status_s::METHOD_FIXED_TIME_OBSERVER
+		      ? "FixedA baseline (fixed-time fault observer on the commanded thrusts)"
+		      : "composite (motor index, motor response, propeller observer, takeoff index)");
 	console.print("rotor  state              M_i     P_i     loss   detector             time [s]\n");
 
 	for (int i = 0; i < 4; i++) {
@@ -141,7 +160,7 @@ int FddModule::status(Console &console)
 
 		console.print("%-6d %-18s %6.3f  %6.3f  %5.2f   %-20s %s\n", i, states[std::min<int>(s.state[i], 4)],
 			      static_cast<double>(s.motor_index[i]), static_cast<double>(s.propeller_index[i]),
-			      static_cast<double>(s.thrust_loss_estimate[i]), detectors[std::min<int>(s.detector[i], 5)], time);
+			      static_cast<double>(s.thrust_loss_estimate[i]), detectors[std::min<int>(s.detector[i], 6)], time);
 	}
 
 	return kCommandOk;
@@ -182,6 +201,7 @@ bool FddModule::gather(DetectorInput &in)
 
 	for (int i = 0; i < 4; i++) {
 		in.command_rpm[i] = motors.rpm_setpoint[i];
+		in.command_thrust_n[i] = motors.thrust_setpoint_n[i];
 		in.measured_rpm[i] = esc.rpm[i];
 		in.attitude[i] = odometry.q[i];
 	}
@@ -202,11 +222,11 @@ void FddModule::publish(uint64_t now_us)
 {
 	rotor_failure_status_s s{};
 	s.timestamp = now_us;
-	s.method = rotor_failure_status_s::METHOD_COMPOSITE;
-	s.failed_rotor = _detector.failed_rotor() >= 0 ? static_cast<uint8_t>(_detector.failed_rotor()) : rotor_failure_status_s::NO_ROTOR;
+	s.method = _method;
+	s.failed_rotor = _detector->failed_rotor() >= 0 ? static_cast<uint8_t>(_detector->failed_rotor()) : rotor_failure_status_s::NO_ROTOR;
 
 	for (int i = 0; i < 4; i++) {
-		const RotorReport &r = _detector.rotors()[i];
+		const RotorReport &r = _detector->rotors()[i];
 		s.state[i] = message_state(r.state);
 		s.detector[i] = static_cast<uint8_t>(r.detector);
 		s.detection_time_us[i] = r.detection_time_us;
@@ -221,7 +241,7 @@ void FddModule::publish(uint64_t now_us)
 void FddModule::announce(uint64_t now_us)
 {
 	for (int i = 0; i < 4; i++) {
-		const RotorReport &r = _detector.rotors()[i];
+		const RotorReport &r = _detector->rotors()[i];
 
 		if (r.state == _announced[i]) {
 			continue;
@@ -251,19 +271,19 @@ void FddModule::Run()
 
 	// Latched until disarm or `fdd reset`.
 	if (_reset_requested.exchange(false) || (_was_armed && !input.armed)) {
-		_detector.reset();
+		_detector->reset();
 		_announced = {};
 	}
 
 	_was_armed = input.armed;
 
 	if (complete) {
-		_detector.update(input);
+		_detector->update(input);
 	}
 
 	publish(input.time_us);
 
-	if (_detector.take_new_detection()) {
+	if (_detector->take_new_detection()) {
 		announce(input.time_us);
 	}
 }

@@ -17,6 +17,7 @@
 #include <work_queue/ScheduledWorkItem.hpp>
 
 #include <fdd/FailureDetector.hpp>
+#include <fdd/FixedTimeDetector.hpp>
 
 namespace rfa::fdd
 {
@@ -41,7 +42,10 @@ private:
 	void publish(uint64_t now_us);
 	void announce(uint64_t now_us);
 
-	FailureDetector _detector;
+	FailureDetector _composite;
+	FixedTimeDetector _fixed_time;      ///< the FixedA baseline (FDD_METHOD 1), for benchmarks
+	RotorFailureDetector *_detector{&_composite};
+	uint8_t _method{0};                 ///< rotor_failure_status METHOD_*
 	std::atomic<bool> _reset_requested{false};
 	bool _was_armed{false};
 	std::array<RotorState, 4> _announced{};

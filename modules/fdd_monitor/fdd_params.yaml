@@ -93,3 +93,18 @@ parameters:
     max: 1.0
     unit: s
     description: How long the takeoff index must name the same rotor.
+  FDD_METHOD:
+    type: int32
+    default: 0
+    min: 0
+    max: 1
+    unit: ''
+    description: "Detection method: 0 composite (motor index, motor response, propeller observer, takeoff index), 1 FixedA baseline (fixed-time fault observer on commanded thrusts; benchmarking only)."
+    reboot_required: true
+  FDD_FXT_BW:
+    type: float
+    default: 25.0
+    min: 1.0
+    max: 80.0
+    unit: rad/s
+    description: FixedA baseline only; bandwidth of the fixed-time observer.

@@ -64,6 +64,8 @@ const char *to_string(Detector detector)
 	case Detector::oracle: return "oracle";
 
 	case Detector::motor_response: return "motor response";
+
+	case Detector::fixed_time_observer: return "fixed-time observer";
 	}
 
 	return "?";

@@ -6,17 +6,11 @@
 
 #include <Eigen/Core>
 
+#include "DetectionTypes.hpp"
 #include "ThrustLossObserver.hpp"
 
 namespace rfa::fdd
 {
-
-enum class RotorState : uint8_t { ok, motor_failed, propeller_failed, degraded, esc_offline };
-enum class Detector : uint8_t { none, motor_index, propeller_observer, takeoff, oracle, motor_response };
-enum class FlightPhase : uint8_t { landed, takeoff, flying, landing };
-
-const char *to_string(RotorState state);
-const char *to_string(Detector detector);
 
 /// Thresholds and windows (FDD_* parameters; defaults from the paper where it gives them).
 struct DetectorSettings {
@@ -41,54 +35,23 @@ struct DetectorSettings {
 	bool valid() const;
 };
 
-/// What the detector reads at each update (all from the bus; body frame FLU, world ENU).
-struct DetectorInput {
-	uint64_t time_us{0};
-	bool armed{false};
-	FlightPhase phase{FlightPhase::landed};
-	Eigen::Vector4d command_rpm{Eigen::Vector4d::Zero()};
-	Eigen::Vector4d measured_rpm{Eigen::Vector4d::Zero()};  ///< "stopped" telemetry arrives as 0
-	uint8_t esc_online_mask{0x0F};
-	Eigen::Vector3d specific_force_m_s2{Eigen::Vector3d::Zero()};
-	Eigen::Vector3d angular_acceleration_rad_s2{Eigen::Vector3d::Zero()};
-	Eigen::Vector3d angular_velocity_rad_s{Eigen::Vector3d::Zero()};
-	Eigen::Vector4d attitude{1.0, 0.0, 0.0, 0.0};  ///< body to world, w x y z
-	Eigen::Vector3d velocity_m_s{Eigen::Vector3d::Zero()};  ///< world frame
-	double position_z_m{0.0};  ///< world frame, up
-};
-
-struct RotorReport {
-	RotorState state{RotorState::ok};
-	Detector detector{Detector::none};
-	uint64_t detection_time_us{0};
-	double motor_index{1.0};     ///< M_i
-	double response_index{1.0};  ///< measured over modelled speed
-	double propeller_index{0.0}; ///< P_i
-	double thrust_loss{0.0};     ///< estimated lost fraction, 0..1
-};
-
 /// The composite detector of the paper (Section IV-B): the motor index for motor failures, the
 /// thrust/torque observer for propeller failures and partial losses, and the takeoff index while
 /// taking off; plus the motor response for motors that coast instead of stopping. A detection is
 /// latched until reset() (the module resets on disarm and on `fdd reset`). After the first failed
 /// rotor nothing more is diagnosed: the airframe then spins on purpose, where the observer's
 /// assumptions stop holding, and the controller flies on three rotors whatever else happens.
-class FailureDetector
+class FailureDetector final : public RotorFailureDetector
 {
 public:
 	bool configure(const DetectorSettings &settings, const ObserverModel &model, double sample_hz);
-	void reset();
+	void reset() override;
+	bool update(const DetectorInput &input) override;
 
-	/// One sample at the configured rate. Returns false, counts it and changes nothing if an input
-	/// is not finite.
-	bool update(const DetectorInput &input);
-
-	const std::array<RotorReport, 4> &rotors() const { return _rotors; }
-	/// The first rotor found failed (motor or propeller), -1 for none.
-	int failed_rotor() const { return _failed_rotor; }
-	uint32_t rejected_samples() const { return _rejected; }
-	/// True once after an update that latched a new detection.
-	bool take_new_detection()
+	const std::array<RotorReport, 4> &rotors() const override { return _rotors; }
+	int failed_rotor() const override { return _failed_rotor; }
+	uint32_t rejected_samples() const override { return _rejected; }
+	bool take_new_detection() override
 	{
 		const bool fresh = _new_detection;
 		_new_detection = false;

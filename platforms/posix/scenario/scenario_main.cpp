@@ -525,10 +525,11 @@ int scenario_main(int argc, char *argv[])
 	if (!m.detections().empty()) {
 		const scenario::DetectionRecord &d = m.detections().front();
 		const char *states[] = {"ok", "motor", "propeller", "degraded", "esc_offline"};
-		const char *detectors[] = {"none", "motor_index", "propeller_observer", "takeoff", "oracle", "motor_response"};
+		const char *detectors[] = {"none", "motor_index", "propeller_observer", "takeoff", "oracle", "motor_response",
+					   "fixed_time_observer"};
 		char text[320];
 		std::snprintf(text, sizeof(text), "{\"detection_time_s\":%.3f,\"rotor\":%d,\"type\":\"%s\",\"detector\":\"%s\"}",
-			      d.time_s, d.rotor, states[std::min<int>(d.state, 4)], detectors[std::min<int>(d.detector, 5)]);
+			      d.time_s, d.rotor, states[std::min<int>(d.state, 4)], detectors[std::min<int>(d.detector, 6)]);
 		fdd = text;
 	}
 

@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include <fdd/FailureDetector.hpp>
+#include <fdd/FixedTimeDetector.hpp>
 #include <fdd/TakeoffDetector.hpp>
 #include <plant/QuadrotorPlant.hpp>
 
@@ -38,6 +39,7 @@ public:
 		_command.fill(kHoverRpm);
 		ObserverModel model;
 		EXPECT_TRUE(detector.configure(DetectorSettings{}, model, kRate_hz));
+		EXPECT_TRUE(fixed_time.configure(FixedTimeSettings{}, model, kRate_hz));
 	}
 
 	/// Advances 5 ms with the current commands and updates the detector.
@@ -48,6 +50,7 @@ public:
 		}
 
 		detector.update(input());
+		fixed_time.update(input());
 	}
 
 	DetectorInput input() const
@@ -60,6 +63,7 @@ public:
 
 		for (int i = 0; i < 4; i++) {
 			in.command_rpm[i] = _command[i];
+			in.command_thrust_n[i] = 1.41e-8 * _command[i] * _command[i];
 			in.measured_rpm[i] = _plant.motor(i).speed_rpm();
 		}
 
@@ -93,6 +97,7 @@ public:
 	std::array<double, 4> &command() { return _command; }
 
 	FailureDetector detector;
+	FixedTimeDetector fixed_time;  ///< the FixedA baseline, fed the same samples
 
 private:
 	rfa::sim::QuadrotorPlant _plant;
@@ -321,6 +326,45 @@ TEST(FailureDetector, LargeHealthyManoeuvreDetectsNothing)
 	for (const RotorReport &r : feed.detector.rotors()) {
 		EXPECT_EQ(r.state, RotorState::ok);
 	}
+}
+
+TEST(FixedTimeDetector, FindsALostPropellerFromCommandsAlone)
+{
+	for (int rotor = 0; rotor < 4; rotor++) {
+		PlantFeed feed;
+
+		for (int k = 0; k < 40; k++) {
+			feed.tick();
+		}
+
+		EXPECT_EQ(feed.fixed_time.failed_rotor(), -1);
+		feed.plant().motor(rotor).remove_propeller();
+		int ticks = 0;
+
+		while (feed.fixed_time.failed_rotor() < 0 && ticks < 60) {
+			feed.tick();
+			ticks++;
+		}
+
+		EXPECT_EQ(feed.fixed_time.failed_rotor(), rotor);
+		EXPECT_LE(ticks * 0.005, 0.3) << "rotor " << rotor;
+		EXPECT_GT(ticks * 0.005, 0.02) << "slower than the composite detector's observer";
+	}
+}
+
+TEST(FixedTimeDetector, LargeHealthyManoeuvreDetectsNothing)
+{
+	PlantFeed feed;
+
+	for (int k = 0; k < 120; k++) {
+		const double t = k * 0.005;
+		const double roll = 0.25 * std::sin(2 * M_PI * 3.0 * t), pitch = 0.25 * std::cos(2 * M_PI * 2.0 * t);
+		feed.command() = {kHoverRpm * (1 - roll - pitch), kHoverRpm * (1 + roll + pitch), kHoverRpm * (1 + roll - pitch),
+				  kHoverRpm * (1 - roll + pitch)};
+		feed.tick();
+	}
+
+	EXPECT_EQ(feed.fixed_time.failed_rotor(), -1);
 }
 
 }  // namespace
