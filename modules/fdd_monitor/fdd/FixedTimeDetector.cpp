@@ -5,7 +5,6 @@
 #include <cmath>
 
 #include <Eigen/Geometry>
-#include <Eigen/LU>
 
 #include <RotorGeometry.hpp>
 
@@ -31,10 +30,6 @@ bool FixedTimeDetector::configure(const FixedTimeSettings &settings, const Obser
 		return false;
 	}
 
-	RotorGeometry geometry;
-	geometry.rotor_distance_m = model.rotor_distance_m;
-	geometry.yaw_torque_coefficient_m = model.yaw_torque_coefficient_m;
-	_effectiveness_inverse = effectiveness_matrix(geometry).inverse();
 	_settings = settings;
 	_model = model;
 	_dt_s = 1.0 / sample_hz;
@@ -112,9 +107,19 @@ bool FixedTimeDetector::update(const DetectorInput &in)
 	const double force_loss = _lagged_thrust_n.sum() - m.drag_kg_s.z() * body_vz - m.mass_kg * in.specific_force_m_s2.z();
 	const double force_filtered = _force_filter.apply(Eigen::Vector3d(force_loss, 0.0, 0.0)).x();
 
-	// Expected minus actual torque is -I d_hat.
+	// Expected minus actual torque is -I d_hat. The yaw channel is left out of the isolation: a
+	// braking or coasting rotor's reaction torque (I_r w') dwarfs the yaw torque of its thrust and is
+	// invisible without speed telemetry. The thrust, roll and pitch rows of M_t are orthogonal for an
+	// X quadrotor, so their minimum-norm solution is t_i = T/4 + roll_i tau_x/(4a) + pitch_i tau_y/(4a):
+	// a lost rotor gets 3/4 of its loss and the other three +-1/4, hence the 4/3 below.
 	const Eigen::Vector3d torque_loss = -inertia.cwiseProduct(_d_hat);
-	const Eigen::Vector4d loss = _effectiveness_inverse * Eigen::Vector4d(force_filtered, torque_loss.x(), torque_loss.y(), torque_loss.z());
+	Eigen::Vector4d loss;
+
+	for (int i = 0; i < 4; i++) {
+		const auto &sign = RotorGeometry::kPositionSign[i];
+		const double share = force_filtered / 4.0 + sign[1] * torque_loss.x() / (4.0 * a) - sign[0] * torque_loss.y() / (4.0 * a);
+		loss[i] = share * 4.0 / 3.0;
+	}
 
 	for (int i = 0; i < 4; i++) {
 		RotorReport &r = _rotors[i];

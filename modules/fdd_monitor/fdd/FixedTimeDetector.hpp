@@ -32,9 +32,10 @@ struct FixedTimeSettings {
 ///   d_hat' = k3 sig^(2a-1)(e) + k4 sig^(2b-1)(e),   sig^p(e) = |e|^p sign(e), a < 1 < b = 2 - a,
 /// whose two power terms give convergence within a time bounded independently of the initial error
 /// (the fixed-time property). The force channel compares the commanded collective thrust with the
-/// measured specific force. [force loss; I d_hat] = M_t t* gives each rotor's loss t*_i, and a rotor
-/// whose t*_i exceeds loss_threshold of its commanded thrust for confirm_s has failed. It reads no
-/// rotor-speed telemetry, so it cannot tell a motor from a propeller: it reports "motor failed".
+/// measured specific force. The thrust, roll and pitch rows of M_t then give each rotor's loss t*_i
+/// (yaw left out, see update()), and a rotor whose t*_i exceeds loss_threshold of its commanded
+/// thrust for confirm_s has failed. It reads no rotor-speed telemetry, so it cannot tell a motor
+/// from a propeller: it reports "motor failed".
 class FixedTimeDetector final : public RotorFailureDetector
 {
 public:
@@ -59,7 +60,6 @@ private:
 	FixedTimeSettings _settings;
 	ObserverModel _model;
 	double _dt_s{0.005};
-	Eigen::Matrix4d _effectiveness_inverse{Eigen::Matrix4d::Identity()};
 	sensors::LowPassFilter2p _force_filter;
 	bool _started{false};
 	Eigen::Vector3d _w_hat{Eigen::Vector3d::Zero()};

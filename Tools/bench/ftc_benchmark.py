@@ -1,0 +1,190 @@
+#!/usr/bin/python3
+# SPDX-License-Identifier: MIT
+"""The paper's FTC benchmark (Tests #1-#4) plus coasting motors and a no-failure campaign.
+
+Every run is one `rfa scenario` in lockstep (deterministic for its seed); runs go in parallel on
+the cores available. The failure instant of each run is drawn uniformly from the row's window,
+from a generator seeded by row and seed, so that a table is reproducible. Writes a Markdown table
+in the paper's layout and two CSV files (one line per run, one per row and method).
+
+Usage: ftc_benchmark.py BUILD_DIR [--seeds N] [--no-failure-runs N] [--jobs N]
+                        [--methods composite,fixeda] [--out DIR]
+"""
+import argparse
+import concurrent.futures
+import csv
+import json
+import os
+import random
+import statistics
+import subprocess
+import sys
+import time
+
+SCENARIOS = os.path.join(os.path.dirname(os.path.abspath(__file__)), '..', '..', 'test', 'sitl', 'scenarios')
+
+# name, scenario, unit, mode, failure window [s], the goal on the FDD time of the composite method [s]
+ROWS = [
+    ('Test #1 hovering, propeller failure', 'fdd_hover.rfa', 'propeller', 'off', (9.5, 10.5), 0.12),
+    ('Test #2 hovering, motor failure', 'fdd_hover.rfa', 'motor', 'off', (9.5, 10.5), 0.03),
+    ('Test #1 tracking 2.0 m/s, propeller failure', 'fdd_tracking.rfa', 'propeller', 'off', (12.0, 16.0), 0.18),
+    ('Test #2 tracking 2.0 m/s, motor failure', 'fdd_tracking.rfa', 'motor', 'off', (12.0, 16.0), 0.03),
+    ('Test #3 takeoff, propeller failure', 'fdd_takeoff.rfa', 'propeller', 'off', (3.2, 3.8), 0.02),
+    ('Test #4 takeoff, motor failure', 'fdd_takeoff.rfa', 'motor', 'off', (3.2, 3.8), 0.03),
+    ('hovering, motor freewheel', 'fdd_hover.rfa', 'motor', 'freewheel', (9.5, 10.5), 0.2),
+    ('tracking 2.0 m/s, motor freewheel', 'fdd_tracking.rfa', 'motor', 'freewheel', (12.0, 16.0), 0.2),
+    ('takeoff, motor freewheel', 'fdd_takeoff.rfa', 'motor', 'freewheel', (3.2, 3.8), 0.2),
+]
+
+METHODS = {'composite': 0, 'fixeda': 1}
+METHOD_TITLES = {'composite': 'Our method (composite)', 'fixeda': 'FixedA (reconstructed)'}
+
+
+def run_scenario(rfa, scenario, seed, env_vars, method):
+    env = dict(os.environ)
+    env.update({f'RFA_{k}': str(v) for k, v in env_vars.items()})
+    command = [rfa, 'scenario', os.path.join(SCENARIOS, scenario), '--seed', str(seed), '--set',
+               f'FDD_METHOD={METHODS[method]}']
+    proc = subprocess.run(command, env=env, stdout=subprocess.PIPE, stderr=subprocess.DEVNULL, text=True)
+    lines = [line for line in proc.stdout.splitlines() if line.startswith('{')]
+    if proc.returncode == 2 or not lines:
+        raise RuntimeError(f'{scenario} seed {seed}: bad scenario or no summary (exit {proc.returncode})')
+    return json.loads(lines[-1])
+
+
+def failure_job(row, method, seed):
+    name, scenario, unit, mode, (start, end), _ = row
+    rng = random.Random(f'{name}/{seed}')
+    failure_time = round(rng.uniform(start, end), 3)
+    env = {'UNIT': unit, 'MODE': mode, 'ROTOR': 0, 'FAILURE_TIME_S': failure_time, 'FDD_MAX_S': 1e9,
+           'STATE': 1 if unit == 'motor' else 2, 'SPEED': 2.0}
+    return ('failure', name, method, seed, scenario, env)
+
+
+def no_failure_job(method, seed):
+    env = {'SPEED': 2.0 if seed % 2 else 2.5, 'WIND_M_S': 1.0 + seed % 4, 'GUST_M_S': 0.5 + 0.5 * (seed % 3)}
+    return ('no_failure', 'no failure: 2.0-2.5 m/s figure-eight, takeoffs and landings, gusts', method, seed,
+            'fdd_no_failure.rfa', env)
+
+
+def evaluate(kind, result):
+    detection = result.get('detection')
+    fdd_time = result.get('fdd_time_s')
+    after = result.get('windows', {}).get('after_failure', {})
+    success = not result['crashed'] and result['max_error_after_failure_m'] <= 1.0
+    return {
+        'detected': fdd_time is not None,
+        'fdd_time_s': fdd_time,
+        'detected_type': detection['type'] if detection else '',
+        'false_alarm': result['false_alarms'] > 0 or (kind == 'no_failure' and detection is not None),
+        'success': success if kind == 'failure' else not result['crashed'],
+        'crashed': result['crashed'],
+        'min_altitude_m': result['min_altitude_m'],
+        'max_spin_rad_s': result['max_spin_rad_s'],
+        'rmse_after_m': after.get('rmse_m'),
+    }
+
+
+def summarise(records):
+    times = [r['fdd_time_s'] for r in records if r['fdd_time_s'] is not None]
+    rmses = [r['rmse_after_m'] for r in records if r['success'] and r['rmse_after_m'] is not None]
+    n = len(records)
+    return {
+        'runs': n,
+        'fdd_mean_s': statistics.mean(times) if times else None,
+        'fdd_max_s': max(times) if times else None,
+        'sucr': 100.0 * sum(r['success'] for r in records) / n,
+        'mdr': 100.0 * sum(not r['detected'] for r in records) / n,
+        'far': 100.0 * sum(r['false_alarm'] for r in records) / n,
+        'min_altitude_m': min(r['min_altitude_m'] for r in records),
+        'max_spin_rad_s': max(r['max_spin_rad_s'] for r in records),
+        'rmse_after_m': statistics.mean(rmses) if rmses else None,
+    }
+
+
+def fmt(value, digits=3, suffix=''):
+    return '/' if value is None else f'{value:.{digits}f}{suffix}'
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument('build')
+    parser.add_argument('--seeds', type=int, default=20)
+    parser.add_argument('--no-failure-runs', type=int, default=50)
+    parser.add_argument('--jobs', type=int, default=os.cpu_count() or 1)
+    parser.add_argument('--methods', default='composite,fixeda')
+    parser.add_argument('--out', default=None)
+    args = parser.parse_args()
+
+    methods = [m for m in args.methods.split(',') if m]
+    unknown = [m for m in methods if m not in METHODS]
+    if unknown or not methods or args.seeds < 1 or args.no_failure_runs < 0 or args.jobs < 1:
+        parser.error(f'methods are {", ".join(METHODS)}; seeds >= 1, jobs >= 1 (got {args.methods})')
+    rfa = os.path.join(args.build, 'bin', 'rfa')
+    if not os.access(rfa, os.X_OK):
+        parser.error(f'{rfa} not found: build first')
+    out = args.out or os.path.join(args.build, 'bench', 'ftc')
+    os.makedirs(out, exist_ok=True)
+
+    jobs = [failure_job(row, m, s) for row in ROWS for m in methods for s in range(1, args.seeds + 1)]
+    jobs += [no_failure_job(m, s) for m in methods for s in range(1, args.no_failure_runs + 1)]
+    print(f'FTC benchmark: {len(jobs)} scenario runs on {args.jobs} cores', flush=True)
+    started = time.monotonic()
+    records = []
+    with concurrent.futures.ThreadPoolExecutor(max_workers=args.jobs) as pool:
+        futures = {pool.submit(run_scenario, rfa, job[4], job[3], job[5], job[2]): job for job in jobs}
+        for done, future in enumerate(concurrent.futures.as_completed(futures), 1):
+            kind, name, method, seed, scenario, env = futures[future]
+            record = evaluate(kind, future.result())
+            record.update({'row': name, 'method': method, 'seed': seed,
+                           'failure_time_s': env.get('FAILURE_TIME_S', '')})
+            records.append(record)
+            if done % 10 == 0 or done == len(jobs):
+                elapsed = time.monotonic() - started
+                print(f'  {done}/{len(jobs)} runs, {elapsed:.0f} s, about {elapsed / done * (len(jobs) - done):.0f} s left',
+                      flush=True)
+
+    records.sort(key=lambda r: (r['row'], r['method'], r['seed']))
+    with open(os.path.join(out, 'ftc_runs.csv'), 'w', newline='') as f:
+        writer = csv.DictWriter(f, fieldnames=list(records[0].keys()))
+        writer.writeheader()
+        writer.writerows(records)
+
+    row_names = [row[0] for row in ROWS] + ([no_failure_job(methods[0], 1)[1]] if args.no_failure_runs else [])
+    goals = {row[0]: row[5] for row in ROWS}
+    summary = {(name, m): summarise([r for r in records if r['row'] == name and r['method'] == m])
+               for name in row_names for m in methods}
+    with open(os.path.join(out, 'ftc_summary.csv'), 'w', newline='') as f:
+        writer = csv.writer(f)
+        fields = list(next(iter(summary.values())).keys())
+        writer.writerow(['row', 'method'] + fields)
+        for (name, m), s in summary.items():
+            writer.writerow([name, m] + [s[k] for k in fields])
+
+    lines = [f'| | metric | ' + ' | '.join(METHOD_TITLES[m] for m in methods) + ' |',
+             '|---|---|' + '---|' * len(methods)]
+    metrics = [('FDD time mean (s)', lambda s: fmt(s['fdd_mean_s'])), ('FDD time max (s)', lambda s: fmt(s['fdd_max_s'])),
+               ('SucR (%)', lambda s: fmt(s['sucr'], 1)), ('MDR (%)', lambda s: fmt(s['mdr'], 1)),
+               ('FAR (%)', lambda s: fmt(s['far'], 1)), ('MiniA (m)', lambda s: fmt(s['min_altitude_m'])),
+               ('max spin (rad/s)', lambda s: fmt(s['max_spin_rad_s'], 1)),
+               ('RMSE after failure (m)', lambda s: fmt(s['rmse_after_m']))]
+    for name in row_names:
+        no_failure = name not in goals
+        title = f'**{name}** ({summary[(name, methods[0])]["runs"]} runs each)'
+        if not no_failure:
+            title += f', goal FDD <= {goals[name]:.2f} s'
+        shown = [metrics[4]] + [metrics[2]] if no_failure else metrics
+        for i, (label, value) in enumerate(shown):
+            lines.append(f'| {title if i == 0 else ""} | {label} | ' + ' | '.join(value(summary[(name, m)]) for m in methods) + ' |')
+    table = '\n'.join(lines)
+    with open(os.path.join(out, 'ftc_table.md'), 'w') as f:
+        f.write(table + '\n')
+    print()
+    print(table)
+    print(f'\nper run: {os.path.join(out, "ftc_runs.csv")}\nper row: {os.path.join(out, "ftc_summary.csv")}\n'
+          f'table: {os.path.join(out, "ftc_table.md")} ({time.monotonic() - started:.0f} s)')
+    return 0
+
+
+if __name__ == '__main__':
+    sys.exit(main())
