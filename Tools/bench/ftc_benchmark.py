@@ -36,15 +36,20 @@ ROWS = [
     ('takeoff, motor freewheel', 'fdd_takeoff.rfa', 'motor', 'freewheel', (3.2, 3.8), 0.2),
 ]
 
-METHODS = {'composite': 0, 'fixeda': 1}
-METHOD_TITLES = {'composite': 'Our method (composite)', 'fixeda': 'FixedA (reconstructed)'}
+# method: (FDD_METHOD, controller started in place of nmpc)
+METHODS = {'composite': (0, 'nmpc'), 'fixeda': (1, 'nmpc'), 'unifp': (0, 'passive_ftc')}
+METHOD_TITLES = {'composite': 'Our method (composite)', 'fixeda': 'FixedA (reconstructed)',
+                 'unifp': 'UnifP (reconstructed)'}
+PASSIVE = {'unifp'}  # no failure information: FDD metrics do not apply
 
 
 def run_scenario(rfa, scenario, seed, env_vars, method):
     env = dict(os.environ)
     env.update({f'RFA_{k}': str(v) for k, v in env_vars.items()})
+    fdd_method, controller = METHODS[method]
+    env['RFA_CONTROLLER'] = controller
     command = [rfa, 'scenario', os.path.join(SCENARIOS, scenario), '--seed', str(seed), '--set',
-               f'FDD_METHOD={METHODS[method]}']
+               f'FDD_METHOD={fdd_method}']
     proc = subprocess.run(command, env=env, stdout=subprocess.PIPE, stderr=subprocess.DEVNULL, text=True)
     lines = [line for line in proc.stdout.splitlines() if line.startswith('{')]
     if proc.returncode == 2 or not lines:
@@ -85,17 +90,17 @@ def evaluate(kind, result):
     }
 
 
-def summarise(records):
+def summarise(records, passive=False):
     times = [r['fdd_time_s'] for r in records if r['fdd_time_s'] is not None]
     rmses = [r['rmse_after_m'] for r in records if r['success'] and r['rmse_after_m'] is not None]
     n = len(records)
     return {
         'runs': n,
-        'fdd_mean_s': statistics.mean(times) if times else None,
-        'fdd_max_s': max(times) if times else None,
+        'fdd_mean_s': statistics.mean(times) if times and not passive else None,
+        'fdd_max_s': max(times) if times and not passive else None,
         'sucr': 100.0 * sum(r['success'] for r in records) / n,
-        'mdr': 100.0 * sum(not r['detected'] for r in records) / n,
-        'far': 100.0 * sum(r['false_alarm'] for r in records) / n,
+        'mdr': None if passive else 100.0 * sum(not r['detected'] for r in records) / n,
+        'far': None if passive else 100.0 * sum(r['false_alarm'] for r in records) / n,
         'min_altitude_m': min(r['min_altitude_m'] for r in records),
         'max_spin_rad_s': max(r['max_spin_rad_s'] for r in records),
         'rmse_after_m': statistics.mean(rmses) if rmses else None,
@@ -112,7 +117,7 @@ def main():
     parser.add_argument('--seeds', type=int, default=20)
     parser.add_argument('--no-failure-runs', type=int, default=50)
     parser.add_argument('--jobs', type=int, default=os.cpu_count() or 1)
-    parser.add_argument('--methods', default='composite,fixeda')
+    parser.add_argument('--methods', default='composite,fixeda,unifp')
     parser.add_argument('--out', default=None)
     args = parser.parse_args()
 
@@ -152,7 +157,7 @@ def main():
 
     row_names = [row[0] for row in ROWS] + ([no_failure_job(methods[0], 1)[1]] if args.no_failure_runs else [])
     goals = {row[0]: row[5] for row in ROWS}
-    summary = {(name, m): summarise([r for r in records if r['row'] == name and r['method'] == m])
+    summary = {(name, m): summarise([r for r in records if r['row'] == name and r['method'] == m], m in PASSIVE)
                for name in row_names for m in methods}
     with open(os.path.join(out, 'ftc_summary.csv'), 'w', newline='') as f:
         writer = csv.writer(f)

@@ -74,7 +74,7 @@ parameters:
     description: Low-pass cutoff of the thrust and torque residuals of the propeller observer.
   FDD_TKO_ALPHA:
     type: float
-    default: 12.0
+    default: 9.0
     min: 0.5
     max: 500.0
     unit: rad/s^2

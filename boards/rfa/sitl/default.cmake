@@ -10,5 +10,6 @@ set(RFA_MODULES
 	simulator
 	fdd_monitor
 	nmpc_controller
+	passive_ftc
 	commander
 )

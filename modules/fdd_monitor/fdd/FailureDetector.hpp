@@ -26,7 +26,7 @@ struct DetectorSettings {
 	double degraded_threshold{0.25};       ///< a partial loss: P_i above this for degraded_confirm_s
 	double degraded_confirm_s{0.3};
 	double observer_cutoff_hz{15.0};
-	double takeoff_angular_threshold_rad_s2{12.0};  ///< gamma_Q for alpha_x, alpha_y
+	double takeoff_angular_threshold_rad_s2{9.0};  ///< gamma_Q for alpha_x, alpha_y
 	double takeoff_acceleration_threshold_m_s2{3.0}; ///< gamma_Q for the horizontal acceleration
 	double takeoff_confirm_s{0.004};
 	double motor_time_constant_s{0.030};
