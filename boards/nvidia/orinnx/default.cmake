@@ -10,4 +10,5 @@ set(RFA_MODULES
 	fdd_monitor
 	nmpc_controller
 	commander
+	logger
 )

@@ -11,5 +11,6 @@ set(RFA_MODULES
 	fdd_monitor
 	nmpc_controller
 	passive_ftc
+	logger
 	commander
 )

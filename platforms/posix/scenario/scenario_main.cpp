@@ -30,6 +30,7 @@
 #include <time/perf_counter.hpp>
 #include <trajectory_message.hpp>
 #include <uORB/Subscription.hpp>
+#include <uORB/topics/logger_status.hpp>
 #include <uORB/topics/rotor_failure_status.hpp>
 #include <uORB/topics/simulator_status.hpp>
 #include <uORB/topics/trajectory.hpp>
@@ -131,6 +132,13 @@ public:
 			}
 		}
 
+		logger_status_s logger{};
+
+		if (_logger_sub.update(logger)) {
+			logger.file[sizeof(logger.file) - 1] = '\0';
+			log_file = logger.file;
+		}
+
 		rotor_failure_status_s detection{};
 
 		while (_failure_sub.update(detection)) {
@@ -203,6 +211,7 @@ public:
 	}
 
 	scenario::ScenarioMetrics metrics;
+	std::string log_file;
 
 private:
 	uORB::Subscription<trajectory_s> _trajectory_sub{topic::trajectory};
@@ -210,6 +219,7 @@ private:
 	uORB::Subscription<simulator_status_s> _simulator_sub{topic::simulator_status};
 	uORB::Subscription<vehicle_odometry_s> _truth_sub{topic::vehicle_odometry_groundtruth};
 	uORB::Subscription<rotor_failure_status_s> _failure_sub{topic::rotor_failure_status};
+	uORB::Subscription<logger_status_s> _logger_sub{topic::logger_status};
 	std::array<uint8_t, 4> _detected_state{};
 	trajectory::PolynomialTrajectory _trajectory{};
 	bool _have_trajectory{false};
@@ -221,7 +231,7 @@ private:
 
 int usage()
 {
-	std::fprintf(stderr, "Usage: rfa scenario FILE [--seed N] [--set NAME=VALUE]... [--json OUT]\n");
+	std::fprintf(stderr, "Usage: rfa scenario FILE [--seed N] [--set NAME=VALUE]... [--json OUT] [--log-dir DIR]\n");
 	return kBadScenario;
 }
 
@@ -229,7 +239,7 @@ int usage()
 
 int scenario_main(int argc, char *argv[])
 {
-	std::string file, json_path;
+	std::string file, json_path, log_dir;
 	long seed = 1;
 	std::vector<std::pair<std::string, std::string>> settings;
 
@@ -259,6 +269,9 @@ int scenario_main(int argc, char *argv[])
 		} else if (arg == "--json" && i + 1 < argc) {
 			json_path = argv[++i];
 
+		} else if (arg == "--log-dir" && i + 1 < argc) {
+			log_dir = argv[++i];
+
 		} else if (!arg.empty() && arg[0] != '-' && file.empty()) {
 			file = arg;
 
@@ -282,6 +295,10 @@ int scenario_main(int argc, char *argv[])
 		json_path = std::filesystem::absolute(json_path).string();
 	}
 
+	if (!log_dir.empty()) {
+		log_dir = std::filesystem::absolute(log_dir).string();  // the ULog goes there, not into the private directory
+	}
+
 	// A private working directory: nothing of an earlier run (saved parameters, logs) leaks in.
 	char workdir[] = "/tmp/rfa-scenario-XXXXXX";
 
@@ -297,6 +314,10 @@ int scenario_main(int argc, char *argv[])
 	ScriptInterpreter &interpreter = shell.interpreter();
 	interpreter.set_variable("SIM_OPTIONS", "--driven");
 	interpreter.set_variable("SIM_SPEED", "0");
+
+	if (!log_dir.empty()) {
+		interpreter.set_variable("LOG_ROOT", log_dir);
+	}
 
 	ParamResult seeded = param_store().set("SIM_SEED", std::to_string(seed));
 
@@ -539,19 +560,21 @@ int scenario_main(int argc, char *argv[])
 		std::snprintf(fdd_time, sizeof(fdd_time), "%.3f", m.fdd_time_s());
 	}
 
+	// The ULog path only when it outlives the run (the private working directory goes).
+	const std::string log_path = !log_dir.empty() && !observer.log_file.empty() ? "\"" + json_escape(observer.log_file) + "\"" : "null";
 	char json[4096];
 	std::snprintf(json, sizeof(json),
 		      "{\"scenario\":\"%s\",\"seed\":%ld,\"result\":\"%s\",\"crashed\":%s,\"collided\":%s,\"min_altitude_m\":%.4f,"
 		      "\"max_spin_rad_s\":%.3f,\"rmse_m\":%.4f,\"max_error_m\":%.4f,\"max_error_after_failure_m\":%.4f,"
 		      "\"sim_time_s\":%.3f,\"wall_time_s\":%.3f,\"realtime_factor\":%.1f,\"failures\":[%s],\"detection\":%s,"
-		      "\"fdd_time_s\":%s,\"false_alarms\":%d,\"windows\":{%s},"
+		      "\"fdd_time_s\":%s,\"false_alarms\":%d,\"log\":%s,\"windows\":{%s},"
 		      "\"unmet\":\"%s\"}",
 		      json_escape(std::filesystem::path(file).filename().string()).c_str(), seed,
 		      bad ? "bad_scenario" : (success ? "success" : "failure"), m.crashed() ? "true" : "false",
 		      m.collided() ? "true" : "false", std::isfinite(m.min_altitude_m()) ? m.min_altitude_m() : 0.0, m.max_spin_rad_s(),
 		      m.rmse_m(), m.max_error_m(), m.max_error_after_settle_m(), sim_time_s, wall_time_s,
 		      wall_time_s > 0 ? sim_time_s / wall_time_s : 0.0, failures.c_str(), fdd.c_str(), fdd_time, m.false_alarms(),
-		      windows.c_str(), json_escape(unmet).c_str());
+		      log_path.c_str(), windows.c_str(), json_escape(unmet).c_str());
 	std::printf("%s\n", json);
 
 	if (!json_path.empty()) {
