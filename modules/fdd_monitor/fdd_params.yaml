@@ -8,7 +8,7 @@ parameters:
     min: 0.01
     max: 1.0
     unit: ''
-    description: Motor index threshold gamma_M; a motor whose measured over commanded speed stays at or below it has failed.
+    description: Motor index threshold gamma_M; a motor whose measured speed over the speed it should have reached (the command through the motor lag) stays at or below it has failed.
   FDD_MOT_MINRPM:
     type: float
     default: 3000.0
@@ -29,7 +29,7 @@ parameters:
     min: 0.01
     max: 1.0
     unit: ''
-    description: Motor response threshold; measured speed over the speed a healthy motor would have reached from the same commands (finds a coasting motor).
+    description: Motor response threshold; a motor index at or below it for FDD_RESP_CONF also means a failed motor (finds a coasting motor long before it reaches FDD_GAMMA_M).
   FDD_RESP_CONF:
     type: float
     default: 0.02

@@ -6,14 +6,11 @@
 #include <cstring>
 #include <ctime>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 
 #include <build_info.hpp>
 #include <module/ModuleRegistry.hpp>
 #include <param/param.hpp>
 #include <time/hrt.hpp>
-#include <uORB/topics/all_topics.hpp>
 
 namespace rfa::logger
 {
@@ -22,8 +19,7 @@ namespace
 {
 
 constexpr uint32_t kInterval_us = 5000;          // 200 Hz collection
-constexpr size_t kBufferBytes = 8 * 1024 * 1024;  // ~10 s of every profile topic
-constexpr uint8_t kMaxInstances = 4;
+constexpr size_t kBufferBytes = 8 * 1024 * 1024;  // ~40 s of the default profile
 
 }  // namespace
 
@@ -56,56 +52,15 @@ int LoggerModule::start(const CommandArgs &args, Console &console)
 		return kCommandUsage;
 	}
 
-	// The profile: "topic interval_ms" per line, '#' comments; every instance of a topic is logged.
-	std::ifstream in(profile);
+	std::vector<ulog::ProfileEntry> entries;
+	std::string error;
 
-	if (!in) {
-		console.error("[logger] cannot read profile %s", profile.c_str());
+	if (!ulog::read_profile(profile, entries, error)) {
+		console.error("[logger] %s", error.c_str());
 		return kCommandFailed;
 	}
 
-	std::string line;
-	int number = 0;
-	size_t largest = 0;
-
-	while (std::getline(in, line)) {
-		number++;
-		line = line.substr(0, line.find('#'));
-		std::istringstream words(line);
-		std::string name, extra;
-		double interval_ms = 0.0;
-
-		if (!(words >> name)) {
-			continue;
-		}
-
-		const orb_metadata *meta = uORB::find_topic(name);
-
-		if (meta == nullptr || !(words >> interval_ms) || interval_ms < 0.0 || (words >> extra)) {
-			console.error("[logger] %s:%d: %s", profile.c_str(), number,
-				      meta == nullptr ? ("unknown topic '" + name + "'").c_str() : "expected: TOPIC INTERVAL_MS");
-			_topics.clear();
-			_formats.clear();
-			return kCommandFailed;
-		}
-
-		for (uint8_t instance = 0; instance < kMaxInstances; instance++) {
-			LoggedTopic t;
-			t.subscription = std::make_unique<uORB::SubscriptionBase>(meta, instance);
-			t.interval_us = static_cast<uint32_t>(interval_ms * 1000.0);
-			_topics.push_back(std::move(t));
-		}
-
-		if (std::find(_formats.begin(), _formats.end(), meta) == _formats.end()) {
-			_formats.push_back(meta);
-		}
-
-		largest = std::max<size_t>(largest, meta->o_size);
-	}
-
-	// Logged strings and the logger's own status are always in.
-	_sample = std::make_unique<uint8_t[]>(std::max<size_t>(largest, sizeof(log_message_s)));
-	_logged_param_bits.assign(param_store().size(), 0);
+	_collector.configure(entries, param_store());
 	_mode = param_get<params::ParamId::SDLOG_MODE>();
 	_logger_status_pub.advertise();
 	ScheduleOnInterval(kInterval_us);
@@ -179,15 +134,11 @@ bool LoggerModule::open_log(uint64_t now_us)
 		_file = std::filesystem::absolute(path).lexically_normal().string();
 	}
 	_opened_us = now_us;
-	_next_msg_id = 0;
-
-	for (LoggedTopic &t : _topics) {
-		t.msg_id = -1;
-		t.next_due_us = 0;
-	}
-
-	write_definitions(now_us);
-	_next_sync_us = now_us;
+	_collector.begin(*_writer, now_us, {
+		{"sys_name", "rfa"}, {"ver_sw", build_info::kGitRevision}, {"ver_sw_release", build_info::kVersion},
+		{"ver_hw", build_info::kBoard}, {"sys_os_name", "Linux"}, {"sys_toolchain", build_info::kCompiler},
+		{"sys_build_type", build_info::kBuildType},
+	});
 	_next_status_us = 0;
 	return true;
 }
@@ -202,105 +153,6 @@ void LoggerModule::close_log()
 	publish_status(hrt_absolute_time());
 	_writer.reset();
 	_sink.reset();
-}
-
-void LoggerModule::write_definitions(uint64_t now_us)
-{
-	ulog::Message flags = ulog::flag_bits();
-	_writer->add(flags, now_us);
-	const std::pair<const char *, std::string> infos[] = {
-		{"sys_name", "rfa"}, {"ver_sw", build_info::kGitRevision}, {"ver_sw_release", build_info::kVersion},
-		{"ver_hw", build_info::kBoard}, {"sys_os_name", "Linux"}, {"sys_toolchain", build_info::kCompiler},
-		{"sys_build_type", build_info::kBuildType},
-	};
-
-	for (const auto &[key, value] : infos) {
-		ulog::Message m = ulog::info(key, value);
-		_writer->add(m, now_us);
-	}
-
-	for (const orb_metadata *meta : _formats) {
-		// One format per topic name (vehicle_odometry and vehicle_odometry_groundtruth share a type
-		// but are told apart by name, as in PX4's logs).
-		ulog::Message m = ulog::format(meta->o_name, meta->o_fields);
-		_writer->add(m, now_us);
-	}
-
-	write_parameters(now_us, false);
-}
-
-void LoggerModule::write_parameters(uint64_t now_us, bool changed_only)
-{
-	ParamStore &store = param_store();
-
-	for (size_t i = 0; i < store.size(); i++) {
-		const uint32_t bits = store.value(i).bits;
-
-		if (changed_only && bits == _logged_param_bits[i]) {
-			continue;
-		}
-
-		_logged_param_bits[i] = bits;
-		ulog::Message m = ulog::parameter(store.info(i).name, store.info(i).type == ParamType::float32, bits);
-		_writer->add(m, now_us);
-	}
-}
-
-void LoggerModule::collect(uint64_t now_us)
-{
-	for (LoggedTopic &t : _topics) {
-		const orb_metadata *meta = t.subscription->meta();
-
-		for (;;) {
-			bool got = false;
-
-			if (t.interval_us == 0) {
-				got = t.subscription->update_raw(_sample.get());
-
-			} else if (now_us >= t.next_due_us) {
-				got = t.subscription->updated() && t.subscription->copy_raw(_sample.get());  // the latest
-				t.next_due_us = got ? now_us + t.interval_us : t.next_due_us;
-			}
-
-			if (!got) {
-				break;
-			}
-
-			if (t.msg_id < 0) {
-				t.msg_id = _next_msg_id++;
-				ulog::Message a = ulog::subscription(t.subscription->instance(), static_cast<uint16_t>(t.msg_id), meta->o_name);
-				_writer->add(a, now_us);
-			}
-
-			// Without the tail padding, as PX4 writes it (readers accept both).
-			ulog::Message d = ulog::data(static_cast<uint16_t>(t.msg_id), _sample.get(), meta->o_size_no_padding);
-			_writer->add(d, now_us);
-
-			if (t.interval_us != 0) {
-				break;
-			}
-		}
-	}
-
-	log_message_s message{};
-
-	while (_log_message_sub.update(message)) {
-		message.text[sizeof(message.text) - 1] = '\0';
-		ulog::Message l = ulog::logged_string(message.severity, message.timestamp, message.text);
-		_writer->add(l, now_us);
-	}
-
-	parameter_update_s update{};
-
-	if (_parameter_update_sub.update(update)) {
-		write_parameters(now_us, true);
-	}
-
-	if (now_us >= _next_sync_us) {
-		ulog::Message s = ulog::sync();
-		_writer->add(s, now_us);
-		_next_sync_us = now_us + 1000000;
-	}
 }
 
 void LoggerModule::publish_status(uint64_t now_us)
@@ -337,7 +189,7 @@ void LoggerModule::Run()
 	}
 
 	if (_writer) {
-		collect(now);
+		_collector.collect(*_writer, now);
 
 		if (now >= _next_status_us) {
 			publish_status(now);

@@ -10,24 +10,15 @@
 #include <module/ModuleBase.hpp>
 #include <uORB/Publication.hpp>
 #include <uORB/Subscription.hpp>
-#include <uORB/topics/log_message.hpp>
 #include <uORB/topics/logger_status.hpp>
-#include <uORB/topics/parameter_update.hpp>
 #include <uORB/topics/vehicle_status.hpp>
 #include <work_queue/ScheduledWorkItem.hpp>
 
+#include <collect/UlogCollector.hpp>
 #include <ulog/LogWriter.hpp>
 
 namespace rfa::logger
 {
-
-/// One logged (topic, instance) and its rate from the profile.
-struct LoggedTopic {
-	std::unique_ptr<uORB::SubscriptionBase> subscription;
-	uint32_t interval_us{0};     ///< 0: every message
-	uint64_t next_due_us{0};
-	int msg_id{-1};              ///< assigned when its first sample is logged ('A')
-};
 
 /// `logger`: writes the ULog file (log/YYYY-MM-DD/HH_MM_SS.ulg under the log root) from the bus.
 /// A work item on the logger queue collects the profile's topics at their rates, every parameter at
@@ -48,30 +39,20 @@ private:
 	void Run() override;
 	bool open_log(uint64_t now_us);
 	void close_log();
-	void write_definitions(uint64_t now_us);
-	void write_parameters(uint64_t now_us, bool changed_only);
-	void collect(uint64_t now_us);
 	void publish_status(uint64_t now_us);
 
 	std::string _root{"."};
-	std::vector<LoggedTopic> _topics;
-	std::vector<const orb_metadata *> _formats;  ///< message types of the profile, one 'F' each
-	std::vector<uint32_t> _logged_param_bits;
-	std::unique_ptr<uint8_t[]> _sample;          ///< one message's bytes (largest topic)
+	ulog::UlogCollector _collector;
 	int _mode{1};                                ///< SDLOG_MODE
 	std::unique_ptr<ulog::FileSink> _sink;
 	std::unique_ptr<ulog::LogWriter> _writer;
-	uint64_t _next_sync_us{0};
 	uint64_t _opened_us{0};
-	int _next_msg_id{0};
 	std::atomic<int> _request{0};                ///< 1 on, -1 off (from the shell)
 	bool _manual_off{false};
 	mutable std::mutex _file_mutex;              ///< guards _file for the shell thread only
 	std::string _file;
 	std::atomic<uint64_t> _dropped_total{0};
 
-	uORB::Subscription<log_message_s> _log_message_sub{topic::log_message};
-	uORB::Subscription<parameter_update_s> _parameter_update_sub{topic::parameter_update};
 	uORB::Subscription<vehicle_status_s> _status_sub{topic::vehicle_status};
 	uORB::Publication<logger_status_s> _logger_status_pub{topic::logger_status};
 	uint64_t _next_status_us{0};

@@ -37,8 +37,7 @@ struct RotorReport {
 	RotorState state{RotorState::ok};
 	Detector detector{Detector::none};
 	uint64_t detection_time_us{0};
-	double motor_index{1.0};     ///< M_i
-	double response_index{1.0};  ///< measured over modelled speed
+	double motor_index{1.0};     ///< M_i: measured over expected speed (the command through the motor lag)
 	double propeller_index{0.0}; ///< P_i
 	double thrust_loss{0.0};     ///< estimated lost fraction, 0..1
 };

@@ -13,10 +13,9 @@ namespace
 {
 
 constexpr double kGravity_m_s2 = 9.80665;
-/// A rotor the takeoff index names is a motor failure if its speed has left the command this far.
-constexpr double kTakeoffMotorIndex = 0.5;
-/// ... or if it turns slower than a healthy motor would by this much: a braking motor falls
-/// behind its model within milliseconds, a motor without its propeller runs ahead of it.
+/// A rotor the takeoff index names is a motor failure if it turns slower than a healthy motor
+/// would by this much: a braking motor falls behind within milliseconds, a motor without its
+/// propeller runs ahead.
 constexpr double kTakeoffMotorResponse = 0.9;
 constexpr double kClimbSpeed_m_s = 0.2;
 constexpr double kClearance_m = 0.05;
@@ -157,10 +156,11 @@ bool FailureDetector::update(const DetectorInput &in)
 
 	for (int i = 0; i < 4; i++) {
 		RotorReport &r = _rotors[i];
-		r.motor_index = command[i] >= s.motor_min_command_rpm ? in.measured_rpm[i] / command[i] : 1.0;
-		// Only while the motor is asked to turn: a motor commanded down is not coasting.
-		r.response_index = _modelled_rpm[i] >= s.motor_min_command_rpm && command[i] >= s.motor_min_command_rpm
-				   ? in.measured_rpm[i] / _modelled_rpm[i] : 1.0;
+		// M_i against the speed the motor should have reached by now (the command through the motor
+		// lag), not the raw command: a step of the command (spin-up at takeoff) is no failure. Only
+		// while the motor is asked to turn.
+		r.motor_index = _modelled_rpm[i] >= s.motor_min_command_rpm && command[i] >= s.motor_min_command_rpm
+				? in.measured_rpm[i] / _modelled_rpm[i] : 1.0;
 		const bool online = (in.esc_online_mask >> i) & 1;
 
 		if (!online && r.state == RotorState::ok) {
@@ -210,13 +210,13 @@ bool FailureDetector::update(const DetectorInput &in)
 		}
 
 		if (online && confirmed(_response_timer_s[i], _modelled_rpm[i] >= s.motor_min_command_rpm
-					&& r.response_index <= s.response_threshold, s.response_confirm_s)) {
+					&& r.motor_index <= s.response_threshold, s.response_confirm_s)) {
 			latch(i, RotorState::motor_failed, Detector::motor_response, in.time_us);
 			return true;
 		}
 
 		// The propeller observer: a rotor that turns as commanded but lifts (almost) nothing.
-		const bool turning = r.motor_index > kTakeoffMotorIndex && r.response_index > s.response_threshold;
+		const bool turning = r.motor_index > s.response_threshold;
 
 		if (airborne && confirmed(_propeller_timer_s[i], turning && r.propeller_index > s.propeller_threshold,
 					  s.propeller_confirm_s)) {
@@ -262,7 +262,7 @@ bool FailureDetector::update(const DetectorInput &in)
 		for (int i = 0; i < 4; i++) {
 			if (confirmed(_takeoff_timer_s[i], rotor == i, s.takeoff_confirm_s)) {
 				const RotorReport &r = _rotors[i];
-				const bool motor = r.motor_index <= kTakeoffMotorIndex || r.response_index <= kTakeoffMotorResponse;
+				const bool motor = r.motor_index <= kTakeoffMotorResponse;
 				latch(i, motor ? RotorState::motor_failed : RotorState::propeller_failed, Detector::takeoff, in.time_us);
 				return true;
 			}

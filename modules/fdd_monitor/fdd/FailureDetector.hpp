@@ -14,11 +14,11 @@ namespace rfa::fdd
 
 /// Thresholds and windows (FDD_* parameters; defaults from the paper where it gives them).
 struct DetectorSettings {
-	double motor_index_threshold{0.2};     ///< gamma_M: M_i = w_meas / w_cmd at or below this
+	double motor_index_threshold{0.2};     ///< gamma_M: M_i = measured / expected speed at or below this
 	double motor_min_command_rpm{3000.0};  ///< M_i is evaluated only above this command
 	double motor_confirm_s{0.004};
-	/// Measured speed over the speed a healthy motor would have reached (first-order lag of the
-	/// commands): a freewheeling motor coasts down slowly while its command rises.
+	/// M_i at or below this for response_confirm_s: a freewheeling motor coasts down slowly while
+	/// its command rises, long before it reaches gamma_M.
 	double response_threshold{0.8};
 	double response_confirm_s{0.02};
 	double propeller_threshold{0.8};       ///< gamma_P

@@ -1,0 +1,298 @@
+#!/usr/bin/python3
+# SPDX-License-Identifier: MIT
+"""flight_report.py LOG.ulg -o DIR: the figures that matter after a rotor failure, and index.html.
+
+Figures: top view and 3D trajectory (reference and flown; failure and detection marked), position
+error, rotor rpm commanded vs measured, rotor thrusts, FDD indices M_i and P_i with their
+thresholds, attitude and body rates (the spin), altitude, NMPC solve-time histogram.
+"""
+import argparse
+import html
+import os
+import sys
+
+import matplotlib
+matplotlib.use('Agg')
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), '..', 'ulog'))
+from ulog import ULog, ULogError  # noqa: E402
+
+ROTOR_COLOURS = ['tab:red', 'tab:blue', 'tab:green', 'tab:orange']
+
+
+def seconds(columns):
+    return columns['timestamp'] * 1e-6
+
+
+def reference_positions(log, times_s):
+    """The trajectory topic's piecewise polynomials evaluated at `times_s` (NaN before the first)."""
+    traj = log.topic('trajectory')
+    out = np.full((len(times_s), 3), np.nan)
+    if traj is None:
+        return out
+    stamps = traj['timestamp'] * 1e-6
+    for row, t in enumerate(times_s):
+        k = np.searchsorted(stamps, t, side='right') - 1
+        if k < 0:
+            continue
+        count = int(traj['piece_count'][k])
+        if count < 1:
+            continue
+        local = max(0.0, t - traj['start_time_us'][k] * 1e-6)
+        piece = 0
+        while piece < count - 1 and local > traj[f'duration_s[{piece}]'][k]:
+            local -= traj[f'duration_s[{piece}]'][k]
+            piece += 1
+        local = min(local, traj[f'duration_s[{piece}]'][k])
+        for axis in range(3):
+            c = [traj[f'coefficients[{(piece * 3 + axis) * 8 + n}]'][k] for n in range(8)]
+            out[row, axis] = np.polyval(c[::-1], local)
+    return out
+
+
+def euler_deg(q):
+    w, x, y, z = q
+    roll = np.degrees(np.arctan2(2 * (w * x + y * z), 1 - 2 * (x * x + y * y)))
+    pitch = np.degrees(np.arcsin(np.clip(2 * (w * y - z * x), -1, 1)))
+    yaw = np.degrees(np.arctan2(2 * (w * z + x * y), 1 - 2 * (y * y + z * z)))
+    return roll, pitch, yaw
+
+
+class Report:
+    def __init__(self, log, out):
+        self.log = log
+        self.out = out
+        self.figures = []
+        self.failure_s, self.detection_s, self.failure_text = self._events()
+
+    def _events(self):
+        failure_s = detection_s = None
+        text = ''
+        sim = self.log.topic('simulator_status')
+        if sim is not None:
+            times = sim['last_failure_time_s']
+            hit = np.nonzero(times >= 0)[0]
+            if len(hit):
+                failure_s = float(times[hit[0]])
+                text = f"failure of rotor {int(sim['last_failure_rotor'][hit[0]])} at {failure_s:.3f} s"
+        fdd = self.log.topic('rotor_failure_status')
+        if fdd is not None:
+            detected = np.nonzero(fdd['failed_rotor'] != 255)[0]
+            if len(detected):
+                rotor = int(fdd['failed_rotor'][detected[0]])
+                detection_s = fdd[f'detection_time_us[{rotor}]'][detected[0]] * 1e-6
+                text += f"; detected rotor {rotor} at {detection_s:.3f} s"
+        return failure_s, detection_s, text
+
+    def mark(self, ax):
+        if self.failure_s is not None:
+            ax.axvline(self.failure_s, color='k', linestyle='--', linewidth=1, label='failure')
+        if self.detection_s is not None:
+            ax.axvline(self.detection_s, color='m', linestyle=':', linewidth=1.5, label='detection')
+
+    def save(self, fig, name, title):
+        path = os.path.join(self.out, name)
+        fig.tight_layout()
+        fig.savefig(path, dpi=110)
+        plt.close(fig)
+        self.figures.append((name, title))
+
+    def flown(self):
+        truth = self.log.topic('vehicle_odometry_groundtruth') or self.log.topic('vehicle_odometry')
+        if truth is None:
+            raise ULogError('the log has neither vehicle_odometry_groundtruth nor vehicle_odometry')
+        t = seconds(truth)
+        p = np.stack([truth[f'position_m[{i}]'] for i in range(3)], axis=1)
+        return truth, t, p
+
+    def trajectory(self):
+        _, t, p = self.flown()
+        ref = reference_positions(self.log, t)
+
+        def marker(ax, time_s, style, label, three_d=False):
+            if time_s is None:
+                return
+            k = min(np.searchsorted(t, time_s), len(t) - 1)
+            if three_d:
+                ax.scatter(p[k, 0], p[k, 1], p[k, 2], marker=style, s=80, color='k', label=label)
+            else:
+                ax.plot(p[k, 0], p[k, 1], style, markersize=10, color='k', label=label)
+
+        fig, ax = plt.subplots(figsize=(7, 6))
+        ax.plot(ref[:, 0], ref[:, 1], 'k--', linewidth=1, label='reference')
+        ax.plot(p[:, 0], p[:, 1], color='tab:blue', linewidth=1.2, label='flown')
+        marker(ax, self.failure_s, 'x', 'failure')
+        marker(ax, self.detection_s, 'o', 'detection')
+        ax.set_xlabel('x [m]')
+        ax.set_ylabel('y [m]')
+        ax.set_aspect('equal', adjustable='datalim')
+        ax.set_title('Top view')
+        ax.legend()
+        self.save(fig, 'top_view.png', 'Top view: reference and flown')
+
+        fig = plt.figure(figsize=(8, 6))
+        ax = fig.add_subplot(projection='3d')
+        ax.plot(ref[:, 0], ref[:, 1], ref[:, 2], 'k--', linewidth=1, label='reference')
+        ax.plot(p[:, 0], p[:, 1], p[:, 2], color='tab:blue', linewidth=1.2, label='flown')
+        marker(ax, self.failure_s, 'x', 'failure', True)
+        marker(ax, self.detection_s, 'o', 'detection', True)
+        ax.set_xlabel('x [m]')
+        ax.set_ylabel('y [m]')
+        ax.set_zlabel('z [m]')
+        ax.set_title('3D trajectory')
+        ax.legend()
+        self.save(fig, 'trajectory_3d.png', '3D trajectory')
+
+        fig, ax = plt.subplots(figsize=(9, 4))
+        error = np.linalg.norm(p - ref, axis=1)
+        ax.plot(t, error, color='tab:blue', label='|flown - reference|')
+        self.mark(ax)
+        ax.set_xlabel('time [s]')
+        ax.set_ylabel('position error [m]')
+        ax.set_title('Position error')
+        ax.legend()
+        self.save(fig, 'position_error.png', 'Position error')
+
+        fig, ax = plt.subplots(figsize=(9, 4))
+        ax.plot(t, ref[:, 2], 'k--', linewidth=1, label='reference')
+        ax.plot(t, p[:, 2], color='tab:blue', label='flown')
+        self.mark(ax)
+        ax.set_xlabel('time [s]')
+        ax.set_ylabel('altitude [m]')
+        ax.set_title('Altitude')
+        ax.legend()
+        self.save(fig, 'altitude.png', 'Altitude')
+
+    def rotors(self):
+        motors = self.log.topic('actuator_motors')
+        esc = self.log.topic('esc_status')
+        if motors is None or esc is None:
+            return
+        kn = self.log.params.get('VEH_KN', 1.41e-8)
+        fig, axes = plt.subplots(4, 1, figsize=(9, 9), sharex=True)
+        for i, ax in enumerate(axes):
+            ax.plot(seconds(motors), motors[f'rpm_setpoint[{i}]'], color='k', linewidth=1, label='commanded')
+            ax.plot(seconds(esc), esc[f'rpm[{i}]'], color=ROTOR_COLOURS[i], linewidth=1, label='measured')
+            self.mark(ax)
+            ax.set_ylabel(f'rotor {i} [rpm]')
+            ax.legend(loc='upper right', fontsize=7)
+        axes[0].set_title('Rotor speeds, commanded and measured (ESC telemetry)')
+        axes[-1].set_xlabel('time [s]')
+        self.save(fig, 'rotor_rpm.png', 'Rotor speeds: commanded vs measured')
+
+        fig, axes = plt.subplots(4, 1, figsize=(9, 9), sharex=True)
+        for i, ax in enumerate(axes):
+            ax.plot(seconds(motors), motors[f'thrust_setpoint_n[{i}]'], color='k', linewidth=1, label='commanded')
+            ax.plot(seconds(esc), kn * esc[f'rpm[{i}]'] ** 2, color=ROTOR_COLOURS[i], linewidth=1,
+                    label='k_n w^2 (measured speed)')
+            self.mark(ax)
+            ax.set_ylabel(f'rotor {i} [N]')
+            ax.legend(loc='upper right', fontsize=7)
+        axes[0].set_title('Rotor thrusts')
+        axes[-1].set_xlabel('time [s]')
+        self.save(fig, 'rotor_thrust.png', 'Rotor thrusts')
+
+    def fdd(self):
+        fdd = self.log.topic('rotor_failure_status')
+        if fdd is None:
+            return
+        t = seconds(fdd)
+        gamma_m = self.log.params.get('FDD_GAMMA_M', 0.2)
+        gamma_p = self.log.params.get('FDD_GAMMA_P', 0.8)
+        fig, (top, bottom) = plt.subplots(2, 1, figsize=(9, 7), sharex=True)
+        for i in range(4):
+            top.plot(t, fdd[f'motor_index[{i}]'], color=ROTOR_COLOURS[i], linewidth=1, label=f'M_{i}')
+            bottom.plot(t, fdd[f'propeller_index[{i}]'], color=ROTOR_COLOURS[i], linewidth=1, label=f'P_{i}')
+        top.axhline(gamma_m, color='k', linestyle='-.', linewidth=1, label=f'gamma_M = {gamma_m:g}')
+        bottom.axhline(gamma_p, color='k', linestyle='-.', linewidth=1, label=f'gamma_P = {gamma_p:g}')
+        for ax in (top, bottom):
+            self.mark(ax)
+            ax.legend(loc='upper right', fontsize=7, ncol=2)
+        # After a detection the failed rotor is commanded down and its indices stop meaning anything.
+        top.set_ylim(-0.05, 1.5)
+        bottom.set_ylim(-0.5, 1.5)
+        top.set_ylabel('M_i = w_meas / w_expected [-]')
+        bottom.set_ylabel('P_i = lost / expected thrust [-]')
+        bottom.set_xlabel('time [s]')
+        top.set_title('Failure detection indices')
+        self.save(fig, 'fdd_indices.png', 'FDD indices M_i and P_i with thresholds')
+
+    def attitude(self):
+        truth, t, _ = self.flown()
+        roll, pitch, yaw = euler_deg([truth[f'q[{i}]'] for i in range(4)])
+        fig, (top, bottom) = plt.subplots(2, 1, figsize=(9, 7), sharex=True)
+        top.plot(t, roll, label='roll')
+        top.plot(t, pitch, label='pitch')
+        top.plot(t, yaw, label='yaw', linewidth=0.8)
+        top.set_ylabel('attitude [deg]')
+        top.set_title('Attitude and body rates')
+        for i, axis in enumerate('xyz'):
+            bottom.plot(t, truth[f'angular_velocity_rad_s[{i}]'], label=f'w_{axis}' + (' (spin)' if axis == 'z' else ''))
+        bottom.set_ylabel('body rate [rad/s]')
+        bottom.set_xlabel('time [s]')
+        for ax in (top, bottom):
+            self.mark(ax)
+            ax.legend(loc='upper right', fontsize=7)
+        self.save(fig, 'attitude_rates.png', 'Attitude and body rates (the spin)')
+
+    def solve_time(self):
+        status = self.log.topic('nmpc_status')
+        if status is None:
+            return
+        times = status['solve_time_us'][status['solve_time_us'] > 0] * 1e-3
+        fig, ax = plt.subplots(figsize=(8, 4))
+        if len(times):
+            ax.hist(times, bins=60, color='tab:blue', label=f'{len(times)} solves, mean {times.mean():.3f} ms, '
+                    f'p99 {np.percentile(times, 99):.3f} ms')
+        ax.set_xlabel('solve time [ms]')
+        ax.set_ylabel('ticks [-]')
+        ax.set_title('NMPC solve time (host)')
+        ax.legend()
+        self.save(fig, 'nmpc_solve_time.png', 'NMPC solve-time histogram')
+
+    def index(self):
+        rows = '\n'.join(f'<h2>{html.escape(title)}</h2>\n<img src="{name}" alt="{html.escape(title)}">'
+                         for name, title in self.figures)
+        info = ', '.join(f'{html.escape(k)}: {html.escape(str(v))}' for k, v in sorted(self.log.info.items()))
+        messages = '\n'.join(f'<li>{t * 1e-6:.3f} s: {html.escape(text)}</li>' for _, t, text in self.log.logged_messages)
+        page = (f'<!DOCTYPE html>\n<html><head><meta charset="utf-8"><title>rfa flight report</title>\n'
+                f'<style>body{{font-family:sans-serif;max-width:1000px;margin:auto}}img{{max-width:100%}}</style>'
+                f'</head><body>\n<h1>Flight report: {html.escape(os.path.basename(self.log.path))}</h1>\n'
+                f'<p>{html.escape(self.failure_text or "no failure in this log")}</p>\n<p>{info}</p>\n'
+                f'<ul>{messages}</ul>\n{rows}\n</body></html>\n')
+        with open(os.path.join(self.out, 'index.html'), 'w') as f:
+            f.write(page)
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument('log')
+    parser.add_argument('-o', '--out', required=True)
+    args = parser.parse_args()
+    try:
+        log = ULog(args.log)
+    except (OSError, ULogError) as e:
+        print(f'flight_report: {e}', file=sys.stderr)
+        return 1
+    os.makedirs(args.out, exist_ok=True)
+    report = Report(log, args.out)
+    try:
+        report.trajectory()
+    except ULogError as e:
+        print(f'flight_report: {e}', file=sys.stderr)
+        return 1
+    report.rotors()
+    report.fdd()
+    report.attitude()
+    report.solve_time()
+    report.index()
+    print(f'{len(report.figures)} figures and index.html in {args.out}')
+    for offset, what in log.errors:
+        print(f'warning: corrupt message at byte {offset}: {what}', file=sys.stderr)
+    return 0
+
+
+if __name__ == '__main__':
+    sys.exit(main())
