@@ -9,7 +9,7 @@ out="$build/rootfs/run"
 mkdir -p "$out"
 json="$out/headline.json"
 echo "Flying test/sitl/scenarios/headline.rfa (lockstep, as fast as the CPU allows) ..."
-"$build/bin/rfa" scenario "$src/test/sitl/scenarios/headline.rfa" --json "$json" > "$out/headline.log" 2>&1
+"$build/bin/rfa" scenario "$src/test/sitl/scenarios/headline.rfa" --json "$json" --log-dir "$out" > "$out/headline.log" 2>&1
 status=$?
 /usr/bin/python3 - "$json" <<'PY'
 import json, sys
@@ -36,5 +36,14 @@ print(f"simulated {r['sim_time_s']:.1f} s in {r['wall_time_s']:.1f} s ({r['realt
 PY
 echo "summary: $json"
 echo "console output: $out/headline.log"
-echo "flight log: none yet (the ULog logger is not part of this build)"
+log=$(/usr/bin/python3 -c 'import json, sys; print(json.load(open(sys.argv[1])).get("log") or "")' "$json")
+if [ -n "$log" ]; then
+	echo "flight log (ULog): $log"
+	if /usr/bin/python3 "$src/Tools/plot/flight_report.py" "$log" -o "$out/report" > /dev/null; then
+		echo "flight report: $out/report/index.html"
+	else
+		echo "flight report: failed (see above)"
+		status=1
+	fi
+fi
 exit $status

@@ -84,7 +84,7 @@ int LoggerModule::status(Console &console)
 		return kCommandOk;
 	}
 
-	const double seconds = std::max(1e-6, (s.timestamp - _opened_us) * 1e-6);
+	const double seconds = std::max(1e-6, (s.timestamp - _opened_us.load()) * 1e-6);
 	console.print("%s %s\n  %.1f KiB written, %.1f KiB/s, %u dropouts (%u messages dropped), mode: %s\n",
 		      s.logging ? "logging to" : "last file", s.file, s.bytes_written / 1024.0, s.bytes_written / 1024.0 / seconds,
 		      s.dropouts, s.dropped_messages, _mode == 0 ? "while armed" : "from boot");

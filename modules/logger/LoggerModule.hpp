@@ -46,7 +46,7 @@ private:
 	int _mode{1};                                ///< SDLOG_MODE
 	std::unique_ptr<ulog::FileSink> _sink;
 	std::unique_ptr<ulog::LogWriter> _writer;
-	uint64_t _opened_us{0};
+	std::atomic<uint64_t> _opened_us{0};  // read by `logger status` on the shell thread
 	std::atomic<int> _request{0};                ///< 1 on, -1 off (from the shell)
 	bool _manual_off{false};
 	mutable std::mutex _file_mutex;              ///< guards _file for the shell thread only

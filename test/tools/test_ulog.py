@@ -1,0 +1,241 @@
+#!/usr/bin/python3
+# SPDX-License-Identifier: MIT
+"""ULog: what the logger writes read back field by field, PX4's own logs, cut and corrupt files,
+a SITL flight's log, and the flight report's figures.
+
+Usage: test_ulog.py SOURCE_DIR BUILD_DIR
+"""
+import json
+import os
+import random
+import shutil
+import struct
+import subprocess
+import sys
+import tempfile
+import unittest
+
+ROOT = BUILD = None
+ULog = ULogError = None
+
+
+def load_reader():
+    global ULog, ULogError
+    sys.path.insert(0, os.path.join(ROOT, 'Tools', 'ulog'))
+    from ulog import ULog as reader, ULogError as error
+    ULog, ULogError = reader, error
+
+
+def read(path, mode='rb'):
+    with open(path, mode) as f:
+        return f.read()
+
+
+def message_offsets(data):
+    """Offsets of every message after the 16-byte header."""
+    offsets, offset = [], 16
+    while offset + 3 <= len(data):
+        offsets.append(offset)
+        offset += 3 + struct.unpack_from('<H', data, offset)[0]
+    return offsets
+
+
+class RoundTrip(unittest.TestCase):
+    """Known values published on the bus, logged through the logger's collector, read back."""
+
+    @classmethod
+    def setUpClass(cls):
+        cls.tmp = tempfile.mkdtemp()
+        cls.path = os.path.join(cls.tmp, 'roundtrip.ulg')
+        expected = os.path.join(cls.tmp, 'expected.json')
+        writer = os.path.join(BUILD, 'modules', 'logger', 'ulog_roundtrip_writer')
+        subprocess.run([writer, cls.path, expected], check=True)
+        with open(expected) as f:
+            cls.expected = json.load(f)
+        cls.log = ULog(cls.path)
+
+    @classmethod
+    def tearDownClass(cls):
+        shutil.rmtree(cls.tmp)
+
+    def test_every_field_of_both_instances(self):
+        for instance in (0, 1):
+            got = self.log.topic('orb_test', instance)
+            rows = self.expected[f'orb_test{instance}']
+            self.assertEqual(len(got['timestamp']), len(rows))
+            for k, row in enumerate(rows):
+                values = [got['timestamp'][k], got['sequence'][k], got['checksum'][k]] + [got[f'payload[{j}]'][k] for j in range(5)]
+                self.assertEqual([int(v) for v in values], row, f'instance {instance}, sample {k}')
+
+    def test_large_and_small_messages(self):
+        large = self.log.topic('orb_test_large')
+        self.assertEqual([[int(large['timestamp'][k]), int(large['sequence'][k]), int(large['payload[0]'][k]),
+                           int(large['payload[124]'][k])] for k in range(len(large['timestamp']))], self.expected['large'])
+        status = self.log.topic('vehicle_status')
+        self.assertEqual([[int(status['timestamp'][k]), int(status['arming_state'][k]), int(status['nav_state'][k]),
+                           int(status['flight_phase'][k]), int(status['failsafe'][k])] for k in range(len(status['timestamp']))],
+                         self.expected['status'])
+        self.assertTrue(all(status['armed_time_us'] == 500))
+
+    def test_timestamps_monotonic_and_no_padding_columns(self):
+        for name, instance in self.log.topic_names():
+            columns = self.log.topic(name, instance)
+            self.assertTrue((columns['timestamp'][1:] >= columns['timestamp'][:-1]).all(), name)
+            self.assertFalse(any(c.startswith('_padding') for c in columns), name)
+
+    def test_info_parameters_strings(self):
+        self.assertEqual(self.log.info['sys_name'], 'rfa')
+        self.assertEqual(self.log.info['ver_hw'], 'roundtrip')
+        self.assertGreater(len(self.log.params), 50)
+        self.assertAlmostEqual(self.log.params['MPC_Q_XY'], 100.0)
+        self.assertEqual([(name, value) for _, name, value in self.log.param_changes], [('MPC_Q_XY', 123.5)])
+        self.assertEqual([text for _, _, text in self.log.logged_messages], self.expected['strings'])
+        self.assertTrue(all(level == 4 for level, _, _ in self.log.logged_messages))
+        self.assertEqual(self.log.errors, [])
+
+    def test_format_rules_other_readers_need(self):
+        data = read(self.path)
+        offsets = message_offsets(data)
+        self.assertEqual(chr(data[offsets[0] + 2]), 'B', "'B' first")
+        for offset in offsets:
+            if chr(data[offset + 2]) == 'F':
+                size = struct.unpack_from('<H', data, offset)[0]
+                text = data[offset + 3:offset + 3 + size].decode()
+                fields = text.split(':', 1)[1].rstrip(';').split(';')
+                self.assertEqual(fields[0], 'uint64_t timestamp', text)
+                for field in fields:
+                    self.assertRegex(field, r'^(u?int(8|16|32|64)_t|float|double|bool|char)(\[\d+\])? \w+$')
+
+
+class DamagedFiles(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        cls.tmp = tempfile.mkdtemp()
+        path = os.path.join(cls.tmp, 'whole.ulg')
+        subprocess.run([os.path.join(BUILD, 'modules', 'logger', 'ulog_roundtrip_writer'), path,
+                        os.path.join(cls.tmp, 'expected.json')], check=True)
+        cls.data = read(path)
+        cls.whole = ULog(path)
+
+    @classmethod
+    def tearDownClass(cls):
+        shutil.rmtree(cls.tmp)
+
+    def write(self, data):
+        path = os.path.join(self.tmp, 'damaged.ulg')
+        with open(path, 'wb') as f:
+            f.write(data)
+        return path
+
+    def test_cut_anywhere_reads_up_to_the_last_complete_message(self):
+        offsets = message_offsets(self.data)
+        rng = random.Random(7)
+        for cut in sorted(rng.sample(range(offsets[1], len(self.data)), 40)) + [len(self.data) - 1]:
+            log = ULog(self.write(self.data[:cut]))
+            complete = [o for o in offsets if o + 3 + struct.unpack_from('<H', self.data, o)[0] <= cut]
+            data_messages = sum(1 for o in complete if chr(self.data[o + 2]) == 'D')
+            read = sum(len(log.topic(n, i)['timestamp']) for n, i in log.topic_names())
+            self.assertEqual(read, data_messages, f'cut at {cut}')
+            self.assertEqual(log.errors, [], f'cut at {cut}')
+            self.assertEqual(log.truncated, cut not in offsets, f'cut at {cut}')
+
+    def test_corrupt_message_is_reported_with_its_offset(self):
+        offsets = message_offsets(self.data)
+        data_offsets = [o for o in offsets if chr(self.data[o + 2]) == 'D']
+        victim = data_offsets[len(data_offsets) // 2]
+        damaged = bytearray(self.data)
+        damaged[victim + 2] = 0x7E  # no such message type
+        log = ULog(self.write(bytes(damaged)))
+        self.assertEqual(log.errors[0][0], victim)
+        self.assertIn('unknown message type', log.errors[0][1])
+        read = sum(len(log.topic(n, i)['timestamp']) for n, i in log.topic_names())
+        total = sum(len(self.whole.topic(n, i)['timestamp']) for n, i in self.whole.topic_names())
+        self.assertLess(read, total)
+        self.assertGreater(read, total // 3, 'resumes at the next sync message')
+
+    def test_not_a_ulog(self):
+        with self.assertRaises(ULogError):
+            ULog(self.write(b'not a log at all'))
+
+
+class Px4Logs(unittest.TestCase):
+    """Files PX4 wrote: nested formats, multi info, appended data, tail padding left out."""
+
+    def test_reads_every_message(self):
+        candidates = [os.environ.get('RFA_PX4_ULOG_DIR', ''), os.path.join(ROOT, '..', 'shared', 'data', 'ulog'),
+                      '/work/shared/data/ulog']
+        data = next((c for c in candidates if c and os.path.isdir(c)), None)
+        if data is None:
+            self.skipTest('PX4 sample logs not found (set RFA_PX4_ULOG_DIR)')
+        for name, topics in (('sample_log_small.ulg', 60), ('sample_appended_multiple.ulg', 15)):
+            log = ULog(os.path.join(data, name))
+            self.assertEqual(log.errors, [], name)
+            self.assertGreater(len(log.topic_names()), topics, name)
+            self.assertGreater(len(log.params), 500, name)
+            for topic, instance in log.topic_names():
+                stamps = log.topic(topic, instance)['timestamp']
+                self.assertTrue((stamps[1:] >= stamps[:-1]).all(), f'{name}: {topic}')
+
+
+class SitlFlight(unittest.TestCase):
+    """The logger module in a SITL flight with a detected propeller loss, and its report."""
+
+    @classmethod
+    def setUpClass(cls):
+        cls.tmp = tempfile.mkdtemp()
+        scenario = os.path.join(ROOT, 'test', 'sitl', 'scenarios', 'fdd_hover.rfa')
+        result = subprocess.run([os.path.join(BUILD, 'bin', 'rfa'), 'scenario', scenario, '--log-dir', cls.tmp],
+                                capture_output=True, text=True)
+        cls.summary = json.loads([line for line in result.stdout.splitlines() if line.startswith('{')][-1])
+        cls.log = ULog(cls.summary['log'])
+
+    @classmethod
+    def tearDownClass(cls):
+        shutil.rmtree(cls.tmp)
+
+    def test_log_path_layout(self):
+        path = os.path.relpath(self.summary['log'], self.tmp)
+        self.assertRegex(path, r'^log/\d{4}-\d{2}-\d{2}/\d{2}_\d{2}_\d{2}(_\d+)?\.ulg$')
+
+    def test_profile_topics_parameters_info_strings(self):
+        names = {name for name, _ in self.log.topic_names()}
+        with open(os.path.join(ROOT, 'ROMFS', 'logging', 'default.txt')) as f:
+            profile = {line.split()[0] for line in f if line.strip() and not line.startswith('#')}
+        self.assertLessEqual(profile, names, 'every topic of the profile is in the log')
+        for key in ('sys_name', 'ver_sw', 'ver_hw', 'sys_os_name'):
+            self.assertIn(key, self.log.info)
+        self.assertEqual(self.log.info['ver_hw'], 'rfa_sitl_default')
+        self.assertIn('FDD_GAMMA_P', self.log.params)
+        self.assertTrue(any('rotor 0 propeller failed' in text for _, _, text in self.log.logged_messages),
+                        self.log.logged_messages)
+        self.assertEqual(self.log.errors, [])
+        self.assertEqual(self.log.dropouts, [])
+
+    def test_truth_and_odometry_are_separate_topics(self):
+        truth = self.log.topic('vehicle_odometry_groundtruth')
+        odometry = self.log.topic('vehicle_odometry')
+        self.assertIsNotNone(truth)
+        self.assertIsNotNone(odometry)
+        self.assertAlmostEqual(float(truth['position_m[2]'][len(truth['timestamp']) // 2]), 1.0, delta=0.1)
+
+    def test_flight_report_renders_every_figure(self):
+        out = os.path.join(self.tmp, 'report')
+        result = subprocess.run(['/usr/bin/python3', os.path.join(ROOT, 'Tools', 'plot', 'flight_report.py'),
+                                 self.summary['log'], '-o', out], capture_output=True, text=True)
+        self.assertEqual(result.returncode, 0, result.stderr)
+        figures = ['top_view.png', 'trajectory_3d.png', 'position_error.png', 'rotor_rpm.png', 'rotor_thrust.png',
+                   'fdd_indices.png', 'attitude_rates.png', 'altitude.png', 'nmpc_solve_time.png']
+        index = read(os.path.join(out, 'index.html'), 'r')
+        for figure in figures:
+            path = os.path.join(out, figure)
+            self.assertGreater(os.path.getsize(path), 10000, figure)
+            with open(path, 'rb') as f:
+                self.assertEqual(f.read(8), b'\x89PNG\r\n\x1a\n', figure)
+            self.assertIn(f'src="{figure}"', index)
+        self.assertIn('detected rotor 0', index)
+
+
+if __name__ == '__main__':
+    ROOT, BUILD = os.path.abspath(sys.argv[1]), os.path.abspath(sys.argv[2])
+    load_reader()
+    unittest.main(argv=sys.argv[:1], verbosity=2)
