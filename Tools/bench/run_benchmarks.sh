@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: MIT
-# `make bench`: every benchmark of a build tree, one after the other.
+# `make bench`: every benchmark of a build tree, one after the other, then the FTC benchmark.
 # Usage: Tools/bench/run_benchmarks.sh BUILD_DIR
 set -eu
 build=${1:?usage: run_benchmarks.sh BUILD_DIR}
@@ -13,3 +13,5 @@ for bench in "$build"/bench/bench_*; do
 		"$bench"                             # table runner
 	fi
 done
+echo "== ftc_benchmark"
+/usr/bin/python3 "$(dirname "$0")/ftc_benchmark.py" "$build"
