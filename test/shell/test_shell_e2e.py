@@ -15,7 +15,9 @@ HANG_LIMIT_S = 120  # only catches a hang; nothing waits for a fixed time
 
 def start_daemon(workdir, *extra):
     """Starts the daemon and returns once it printed its ready line (or exited)."""
-    env = dict(os.environ, RFA_SIM_SPEED='0')
+    # Four times real time, not as fast as possible: a free-running simulator can outrun the
+    # controller threads on a loaded machine, and the flight in these tests must stay a flight.
+    env = dict(os.environ, RFA_SIM_SPEED='4')
     proc = subprocess.Popen([os.path.join(BIN, 'rfa'), '-d', '-i', INSTANCE, '-w', workdir, *extra],
                             stdout=subprocess.PIPE, stderr=subprocess.STDOUT, bufsize=0, env=env)
     selector = selectors.DefaultSelector()
@@ -109,11 +111,18 @@ class DaemonTest(unittest.TestCase):
         self.assertEqual(client('commander', 'takeoff', '1.0')[0], 0)
         self.assertEqual(client('sleep', '6')[0], 0)  # a 1 m climb at 0.5 m/s peak takes 4.4 s
         for command in (['sensors', 'status'], ['nmpc', 'status'], ['commander', 'status'], ['sim', 'status'],
-                        ['uorb', 'top'], ['listener', 'vehicle_status']):
+                        ['fdd', 'status'], ['logger', 'status'], ['uorb', 'top'], ['listener', 'vehicle_status']):
             status, out = client(*command)
             self.assertEqual(status, 0, (command, out))
         self.assertIn('phase flying', client('commander', 'status')[1])
         self.assertIn('solve time', client('nmpc', 'status')[1])
+        status, out = client('fdd', 'status')
+        self.assertIn('method: composite', out)
+        self.assertEqual(len([line for line in out.splitlines() if line[:1].isdigit()]), 4, out)
+        self.assertRegex(client('logger', 'status')[1], r'logging to .*/log/\d{4}-\d{2}-\d{2}/\d{2}_\d{2}_\d{2}(_\d+)?\.ulg')
+        self.assertNotEqual(client('logger', 'bogus')[0], 0)
+        self.assertNotEqual(client('fdd', 'bogus')[0], 0)
+        self.assertEqual(client('fdd', 'reset')[0], 0)
         status, out = client('commander', 'goto', 'x', '1', '1')
         self.assertNotEqual(status, 0)
 
