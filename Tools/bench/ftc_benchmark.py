@@ -8,7 +8,7 @@ from a generator seeded by row and seed, so that a table is reproducible. Writes
 in the paper's layout and two CSV files (one line per run, one per row and method).
 
 Usage: ftc_benchmark.py BUILD_DIR [--seeds N] [--no-failure-runs N] [--jobs N]
-                        [--methods composite,fixeda] [--out DIR]
+                        [--methods composite,fixeda,unifp] [--out DIR]
 """
 import argparse
 import concurrent.futures

@@ -16,7 +16,7 @@ namespace rfa::fdd
 struct DetectorSettings {
 	double motor_index_threshold{0.2};     ///< gamma_M: M_i = measured / expected speed at or below this
 	double motor_min_command_rpm{3000.0};  ///< M_i is evaluated only above this command
-	double motor_confirm_s{0.004};
+	double motor_confirm_s{0.01};
 	/// M_i at or below this for response_confirm_s: a freewheeling motor coasts down slowly while
 	/// its command rises, long before it reaches gamma_M.
 	double response_threshold{0.8};
