@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdio>
 #include <cstring>
 #include <ctime>
 #include <filesystem>
@@ -79,6 +80,14 @@ int LoggerModule::status(Console &console)
 	logger_status_s s{};
 	uORB::Subscription<logger_status_s> sub{topic::logger_status};
 
+	{
+		std::lock_guard<std::mutex> lock(_file_mutex);
+
+		if (!_error.empty()) {
+			console.print("%s\n", _error.c_str());
+		}
+	}
+
 	if (!sub.copy(s) || s.file[0] == '\0') {
 		console.print("not logging (mode: %s)\n", _mode == 0 ? "while armed" : "from boot");
 		return kCommandOk;
@@ -126,6 +135,10 @@ bool LoggerModule::open_log(uint64_t now_us)
 		return false;
 	}
 
+	{
+		std::lock_guard<std::mutex> lock(_file_mutex);
+		_error.clear();
+	}
 	_sink = std::move(sink);
 	_writer = std::make_unique<ulog::LogWriter>(*_sink, kBufferBytes);
 	_writer->start(now_us);
@@ -147,7 +160,6 @@ void LoggerModule::close_log()
 {
 	if (_writer) {
 		_writer->stop();
-		_dropped_total.fetch_add(_writer->dropped_messages());
 	}
 
 	publish_status(hrt_absolute_time());
@@ -182,8 +194,18 @@ void LoggerModule::Run()
 	_manual_off = request == -1 ? true : (request == 1 ? false : _manual_off);
 	const bool wanted = request == 1 || (!_manual_off && (_mode == 1 || armed));
 
-	if (wanted && !_writer) {
-		open_log(now);
+	if (wanted && !_writer && !open_log(now)) {
+		// Said once, and no retry every tick: `logger on` tries again.
+		log_message_s message{};
+		message.timestamp = now;
+		message.severity = log_message_s::LEVEL_ERROR;
+		std::snprintf(message.text, sizeof(message.text), "logger: cannot create a log file under %s/log", _root.c_str());
+		_log_pub.publish(message);
+		{
+			std::lock_guard<std::mutex> lock(_file_mutex);
+			_error = message.text;
+		}
+		_manual_off = true;
 	} else if (!wanted && _writer) {
 		close_log();
 	}

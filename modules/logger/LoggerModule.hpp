@@ -10,6 +10,7 @@
 #include <module/ModuleBase.hpp>
 #include <uORB/Publication.hpp>
 #include <uORB/Subscription.hpp>
+#include <uORB/topics/log_message.hpp>
 #include <uORB/topics/logger_status.hpp>
 #include <uORB/topics/vehicle_status.hpp>
 #include <work_queue/ScheduledWorkItem.hpp>
@@ -51,10 +52,11 @@ private:
 	bool _manual_off{false};
 	mutable std::mutex _file_mutex;              ///< guards _file for the shell thread only
 	std::string _file;
-	std::atomic<uint64_t> _dropped_total{0};
+	std::string _error;                          ///< why the last file could not be opened
 
 	uORB::Subscription<vehicle_status_s> _status_sub{topic::vehicle_status};
 	uORB::Publication<logger_status_s> _logger_status_pub{topic::logger_status};
+	uORB::Publication<log_message_s> _log_pub{topic::log_message};
 	uint64_t _next_status_us{0};
 };
 

@@ -56,8 +56,17 @@ public:
 	/// The first rotor found failed (motor or propeller), -1 for none.
 	virtual int failed_rotor() const = 0;
 	virtual uint32_t rejected_samples() const = 0;
+
 	/// True once after an update that latched a new detection.
-	virtual bool take_new_detection() = 0;
+	bool take_new_detection()
+	{
+		const bool fresh = _new_detection;
+		_new_detection = false;
+		return fresh;
+	}
+
+protected:
+	bool _new_detection{false};
 };
 
 }  // namespace rfa::fdd

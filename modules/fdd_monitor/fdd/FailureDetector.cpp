@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include <Eigen/Geometry>
+
 #include "TakeoffDetector.hpp"
 
 namespace rfa::fdd
@@ -20,14 +22,10 @@ constexpr double kTakeoffMotorResponse = 0.9;
 constexpr double kClimbSpeed_m_s = 0.2;
 constexpr double kClearance_m = 0.05;
 
+/// Body-to-world rotation of a [w x y z] quaternion (normalised here).
 Eigen::Matrix3d rotation_of(const Eigen::Vector4d &q)
 {
-	const double w = q[0], x = q[1], y = q[2], z = q[3];
-	Eigen::Matrix3d R;
-	R << 1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y),
-	2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x),
-	2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y);
-	return R;
+	return Eigen::Quaterniond(q[0], q[1], q[2], q[3]).normalized().toRotationMatrix();
 }
 
 }  // namespace
@@ -172,7 +170,7 @@ bool FailureDetector::update(const DetectorInput &in)
 
 	const bool airborne = in.armed && in.phase == FlightPhase::flying;
 	const bool taking_off = in.armed && in.phase == FlightPhase::takeoff;
-	const Eigen::Matrix3d R = rotation_of(in.attitude / in.attitude.norm());
+	const Eigen::Matrix3d R = rotation_of(in.attitude);
 
 	if (airborne || taking_off) {
 		ObserverSample sample;

@@ -51,12 +51,6 @@ public:
 	const std::array<RotorReport, 4> &rotors() const override { return _rotors; }
 	int failed_rotor() const override { return _failed_rotor; }
 	uint32_t rejected_samples() const override { return _rejected; }
-	bool take_new_detection() override
-	{
-		const bool fresh = _new_detection;
-		_new_detection = false;
-		return fresh;
-	}
 
 private:
 	void latch(int rotor, RotorState state, Detector detector, uint64_t time_us);
@@ -74,7 +68,6 @@ private:
 	bool _takeoff_start_known{false};
 	int _failed_rotor{-1};
 	uint32_t _rejected{0};
-	bool _new_detection{false};
 };
 
 }  // namespace rfa::fdd

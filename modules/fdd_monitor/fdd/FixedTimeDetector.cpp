@@ -101,9 +101,8 @@ bool FixedTimeDetector::update(const DetectorInput &in)
 	}
 
 	// Force channel: commanded collective thrust less rotor drag against the measured m f_z.
-	const double w_q = in.attitude[0], x = in.attitude[1], y = in.attitude[2], z = in.attitude[3];
-	const Eigen::Vector3d body_z_world(2 * (x * z + w_q * y), 2 * (y * z - w_q * x), 1 - 2 * (x * x + y * y));
-	const double body_vz = body_z_world.dot(in.velocity_m_s);
+	const Eigen::Quaterniond attitude = Eigen::Quaterniond(in.attitude[0], in.attitude[1], in.attitude[2], in.attitude[3]).normalized();
+	const double body_vz = (attitude.conjugate() * in.velocity_m_s).z();
 	const double force_loss = _lagged_thrust_n.sum() - m.drag_kg_s.z() * body_vz - m.mass_kg * in.specific_force_m_s2.z();
 	const double force_filtered = _force_filter.apply(Eigen::Vector3d(force_loss, 0.0, 0.0)).x();
 

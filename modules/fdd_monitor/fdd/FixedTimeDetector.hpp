@@ -46,12 +46,6 @@ public:
 	const std::array<RotorReport, 4> &rotors() const override { return _rotors; }
 	int failed_rotor() const override { return _failed_rotor; }
 	uint32_t rejected_samples() const override { return _rejected; }
-	bool take_new_detection() override
-	{
-		const bool fresh = _new_detection;
-		_new_detection = false;
-		return fresh;
-	}
 
 	/// Estimated fault angular acceleration [rad/s^2] (for tests).
 	const Eigen::Vector3d &fault_estimate() const { return _d_hat; }
@@ -69,7 +63,6 @@ private:
 	std::array<double, 4> _timer_s{};
 	int _failed_rotor{-1};
 	uint32_t _rejected{0};
-	bool _new_detection{false};
 };
 
 }  // namespace rfa::fdd

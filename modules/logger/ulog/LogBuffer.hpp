@@ -1,9 +1,11 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
+#include <algorithm>
 #include <atomic>
 #include <cstddef>
 #include <cstdint>
+#include <cstring>
 #include <memory>
 
 namespace rfa::ulog
@@ -26,9 +28,7 @@ public:
 			return false;
 		}
 
-		for (size_t i = 0; i < size; i++) {
-			_bytes[(head + i) % _capacity] = data[i];
-		}
+		copy_in(static_cast<size_t>(head % _capacity), data, size);
 
 		_head.store(head + size, std::memory_order_release);
 		return true;
@@ -41,9 +41,10 @@ public:
 		const uint64_t head = _head.load(std::memory_order_acquire);
 		const size_t count = static_cast<size_t>(head - tail) < max ? static_cast<size_t>(head - tail) : max;
 
-		for (size_t i = 0; i < count; i++) {
-			out[i] = _bytes[(tail + i) % _capacity];
-		}
+		const size_t start = static_cast<size_t>(tail % _capacity);
+		const size_t first = std::min(count, _capacity - start);  // up to the end of the storage, then from 0
+		std::memcpy(out, &_bytes[start], first);
+		std::memcpy(out + first, &_bytes[0], count - first);
 
 		_tail.store(tail + count, std::memory_order_release);
 		return count;
@@ -53,6 +54,13 @@ public:
 	size_t capacity() const { return _capacity; }
 
 private:
+	void copy_in(size_t start, const uint8_t *data, size_t size)
+	{
+		const size_t first = std::min(size, _capacity - start);
+		std::memcpy(&_bytes[start], data, first);
+		std::memcpy(&_bytes[0], data + first, size - first);
+	}
+
 	const size_t _capacity;
 	std::unique_ptr<uint8_t[]> _bytes;
 	std::atomic<uint64_t> _head{0};  ///< bytes pushed since start

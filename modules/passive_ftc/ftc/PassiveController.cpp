@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include <Eigen/Geometry>
+
 namespace rfa::ftc
 {
 
@@ -14,14 +16,10 @@ namespace
 constexpr double kSx[4] = {1, -1, 1, -1};
 constexpr double kSy[4] = {-1, 1, 1, -1};
 
+/// Body-to-world rotation of a [w x y z] quaternion (normalised here).
 Eigen::Matrix3d rotation_of(const Eigen::Vector4d &q)
 {
-	const double w = q[0], x = q[1], y = q[2], z = q[3];
-	Eigen::Matrix3d R;
-	R << 1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y),
-	2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x),
-	2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y);
-	return R;
+	return Eigen::Quaterniond(q[0], q[1], q[2], q[3]).normalized().toRotationMatrix();
 }
 
 }  // namespace
@@ -58,7 +56,7 @@ Eigen::Vector4d PassiveController::update(const PassiveInput &in)
 
 	const PassiveParams &p = _params;
 	const double a = p.rotor_distance_m * 0.70710678118654752;
-	const Eigen::Matrix3d R = rotation_of(in.attitude / in.attitude.norm());
+	const Eigen::Matrix3d R = rotation_of(in.attitude);
 	const Eigen::Vector4d &T = in.measured_thrust_n;
 
 	// What the measured rotor speeds produce, through the filter the IMU signals went through.

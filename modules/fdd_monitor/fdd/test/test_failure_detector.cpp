@@ -105,6 +105,18 @@ private:
 	FlightPhase _phase;
 };
 
+/// A hover sample as the bus would give it, without the plant.
+DetectorInput steady_hover()
+{
+	DetectorInput in;
+	in.armed = true;
+	in.phase = FlightPhase::flying;
+	in.command_rpm.setConstant(kHoverRpm);
+	in.measured_rpm.setConstant(kHoverRpm);
+	in.specific_force_m_s2 = {0, 0, 9.80665};
+	return in;
+}
+
 TEST(FailureDetector, HealthyHoverDetectsNothing)
 {
 	PlantFeed feed;
@@ -136,12 +148,7 @@ TEST(FailureDetector, StoppedTelemetryValueReadsAsZeroRpm)
 {
 	FailureDetector detector;
 	ASSERT_TRUE(detector.configure(DetectorSettings{}, ObserverModel{}, kRate_hz));
-	DetectorInput in;
-	in.armed = true;
-	in.phase = FlightPhase::flying;
-	in.command_rpm.setConstant(kHoverRpm);
-	in.measured_rpm.setConstant(kHoverRpm);
-	in.specific_force_m_s2 = {0, 0, 9.80665};
+	DetectorInput in = steady_hover();
 	detector.update(in);
 	in.measured_rpm[2] = 0.0;  // the decoder's reading of the 0xFFF "stopped" frame
 
@@ -159,14 +166,9 @@ TEST(FailureDetector, OfflineEscIsReportedNotFailed)
 {
 	FailureDetector detector;
 	ASSERT_TRUE(detector.configure(DetectorSettings{}, ObserverModel{}, kRate_hz));
-	DetectorInput in;
-	in.armed = true;
-	in.phase = FlightPhase::flying;
-	in.command_rpm.setConstant(kHoverRpm);
-	in.measured_rpm.setConstant(kHoverRpm);
+	DetectorInput in = steady_hover();
 	in.measured_rpm[1] = 0.0;  // no telemetry at all from ESC 1
 	in.esc_online_mask = 0x0D;
-	in.specific_force_m_s2 = {0, 0, 9.80665};
 
 	for (int k = 0; k < 10; k++) {
 		detector.update(in);
