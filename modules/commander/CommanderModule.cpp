@@ -9,7 +9,7 @@
 #include <shell/VehicleCommandClient.hpp>
 #include <time/hrt.hpp>
 
-#include "trajectory_message.hpp"
+#include <trajectory/TrajectoryMessage.hpp>
 
 namespace rfa::commander
 {

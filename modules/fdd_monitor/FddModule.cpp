@@ -7,7 +7,7 @@
 #include <module/ModuleRegistry.hpp>
 #include <param/param.hpp>
 #include <time/hrt.hpp>
-#include <VehicleModel.hpp>
+#include <vehicle_model/params/VehicleParams.hpp>
 
 namespace rfa::fdd
 {

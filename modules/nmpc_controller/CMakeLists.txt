@@ -16,7 +16,7 @@ rfa_add_params(nmpc_params.yaml)
 target_sources(nmpc_solver PRIVATE nmpc/FlatReference.cpp)
 target_link_libraries(nmpc_solver PUBLIC trajectory)
 rfa_add_module(NAME nmpc_controller COMMAND nmpc REGISTER rfa_register_nmpc
-	SRCS NmpcModule.cpp DEPENDS nmpc_solver vehicle_model trajectory_message)
+	SRCS NmpcModule.cpp DEPENDS nmpc_solver vehicle_model_params trajectory_message)
 
 if(BUILD_TESTING AND NOT CMAKE_CROSSCOMPILING)
 	add_executable(bench_nmpc bench/bench_nmpc.cpp)

@@ -9,8 +9,8 @@
 #include <param/param.hpp>
 #include <time/hrt.hpp>
 #include <time/perf_counter.hpp>
-#include <trajectory_message.hpp>
-#include <VehicleModel.hpp>
+#include <trajectory/TrajectoryMessage.hpp>
+#include <vehicle_model/params/VehicleParams.hpp>
 
 #include <nmpc/FlatReference.hpp>
 

@@ -5,11 +5,11 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 
 add_library(passive_ftc_control STATIC ftc/PassiveController.cpp)
 target_include_directories(passive_ftc_control PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(passive_ftc_control PUBLIC sensors_processing Eigen3::Eigen)
+target_link_libraries(passive_ftc_control PUBLIC filters Eigen3::Eigen)
 
 if(BUILD_TESTING AND NOT CMAKE_CROSSCOMPILING)
 	rfa_add_test(NAME test_passive_ftc SRCS ftc/test/test_passive_controller.cpp LIBS passive_ftc_control sim_plant)
 endif()
 
 rfa_add_module(NAME passive_ftc COMMAND passive_ftc REGISTER rfa_register_passive_ftc
-	SRCS PassiveFtcModule.cpp DEPENDS passive_ftc_control vehicle_model trajectory_message)
+	SRCS PassiveFtcModule.cpp DEPENDS passive_ftc_control vehicle_model_params trajectory_message)

@@ -6,8 +6,8 @@
 
 #include <module/ModuleRegistry.hpp>
 #include <time/hrt.hpp>
-#include <trajectory_message.hpp>
-#include <VehicleModel.hpp>
+#include <trajectory/TrajectoryMessage.hpp>
+#include <vehicle_model/params/VehicleParams.hpp>
 
 namespace rfa::ftc
 {

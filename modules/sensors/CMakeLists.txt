@@ -6,10 +6,9 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 add_library(sensors_processing STATIC
 	processing/EscTelemetryDecoder.cpp
 	processing/ImuProcessor.cpp
-	processing/LowPassFilter2p.cpp
 )
 target_include_directories(sensors_processing PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(sensors_processing PUBLIC dshot Eigen3::Eigen)
+target_link_libraries(sensors_processing PUBLIC dshot filters Eigen3::Eigen)
 
 rfa_add_module(NAME sensors COMMAND sensors REGISTER rfa_register_sensors
 	SRCS SensorsModule.cpp DEPENDS sensors_processing)

@@ -19,7 +19,7 @@ target_link_libraries(sim_plant PUBLIC vehicle_model dshot)
 
 rfa_add_module(NAME simulator COMMAND sim REGISTER rfa_register_simulator
 	SRCS SimulatorModule.cpp failure_command.cpp simulator_main.cpp simulator_params.cpp
-	DEPENDS sim_plant)
+	DEPENDS sim_plant vehicle_model_params)
 set_property(GLOBAL APPEND PROPERTY RFA_SHELL_COMMANDS failure)
 
 if(BUILD_TESTING AND NOT CMAKE_CROSSCOMPILING)
@@ -30,7 +30,7 @@ endif()
 
 # System identification and model checks: the plant alone from a CSV of rpm setpoints.
 add_executable(rfa_plant_replay tools/plant_replay.cpp simulator_params.cpp)
-target_link_libraries(rfa_plant_replay PRIVATE sim_plant rfa_params)
+target_link_libraries(rfa_plant_replay PRIVATE sim_plant vehicle_model_params)
 set_target_properties(rfa_plant_replay PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 
 if(BUILD_TESTING AND NOT CMAKE_CROSSCOMPILING)

@@ -3,6 +3,8 @@
 
 #include "simulator_params.hpp"
 
+#include <vehicle_model/params/VehicleParams.hpp>
+
 namespace rfa::sim
 {
 

@@ -4,7 +4,7 @@
 
 #include <type_traits>
 
-#include <VehicleModel.hpp>
+#include <vehicle_model/params/VehicleParams.hpp>
 #include <param/param.hpp>
 #include <uORB/Subscription.hpp>
 #include <uORB/topics/parameter_update.hpp>

@@ -4,8 +4,6 @@ set(RFA_PLATFORM posix)
 set(RFA_TOOLCHAIN aarch64-linux-gnu)
 set(RFA_LOCKSTEP OFF)            # real-time threads on the monotonic clock
 set(RFA_MODULES
-	vehicle_model
-	dshot_output
 	sensors
 	fdd_monitor
 	nmpc_controller

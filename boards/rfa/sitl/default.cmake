@@ -4,8 +4,6 @@ set(RFA_PLATFORM posix)
 set(RFA_TOOLCHAIN "")            # host compiler
 set(RFA_LOCKSTEP ON)             # the simulator owns time
 set(RFA_MODULES
-	vehicle_model
-	dshot_output
 	sensors
 	simulator
 	fdd_monitor

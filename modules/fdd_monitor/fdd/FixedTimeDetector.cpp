@@ -6,7 +6,7 @@
 
 #include <Eigen/Geometry>
 
-#include <RotorGeometry.hpp>
+#include <vehicle_model/RotorGeometry.hpp>
 
 namespace rfa::fdd
 {
@@ -26,7 +26,7 @@ double sig(double e, double power)
 bool FixedTimeDetector::configure(const FixedTimeSettings &settings, const ObserverModel &model, double sample_hz)
 {
 	if (!settings.valid() || !(sample_hz > 0.0) || !(model.inertia_kg_m2.minCoeff() > 0.0) || !(model.mass_kg > 0.0)
-	    || !sensors::LowPassFilter2p::valid(sample_hz, settings.force_cutoff_hz)) {
+	    || !filters::LowPassFilter2p::valid(sample_hz, settings.force_cutoff_hz)) {
 		return false;
 	}
 

@@ -54,7 +54,7 @@ private:
 	FixedTimeSettings _settings;
 	ObserverModel _model;
 	double _dt_s{0.005};
-	sensors::LowPassFilter2p _force_filter;
+	filters::LowPassFilter2p _force_filter;
 	bool _started{false};
 	Eigen::Vector3d _w_hat{Eigen::Vector3d::Zero()};
 	Eigen::Vector3d _d_hat{Eigen::Vector3d::Zero()};

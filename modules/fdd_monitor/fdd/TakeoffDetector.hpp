@@ -5,7 +5,7 @@
 
 #include <Eigen/Core>
 
-#include <RotorGeometry.hpp>
+#include <vehicle_model/RotorGeometry.hpp>
 
 namespace rfa::fdd
 {

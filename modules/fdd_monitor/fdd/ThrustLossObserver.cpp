@@ -6,7 +6,7 @@
 #include <Eigen/Geometry>
 #include <Eigen/LU>
 
-#include <RotorGeometry.hpp>
+#include <vehicle_model/RotorGeometry.hpp>
 
 namespace rfa::fdd
 {
@@ -23,8 +23,8 @@ constexpr std::array<double, 4> kSpin{1.0, 1.0, -1.0, -1.0};  ///< rotor spin ab
 bool ThrustLossObserver::configure(const ObserverModel &model, double sample_hz, double cutoff_hz)
 {
 	if (!(model.mass_kg > 0.0) || !(model.inertia_kg_m2.minCoeff() > 0.0) || !(model.thrust_coefficient_n_rpm2 > 0.0)
-	    || !sensors::LowPassFilter2p::valid(sample_hz, cutoff_hz)
-	    || !sensors::LowPassFilter2p::valid(sample_hz, model.angular_acceleration_cutoff_hz)) {
+	    || !filters::LowPassFilter2p::valid(sample_hz, cutoff_hz)
+	    || !filters::LowPassFilter2p::valid(sample_hz, model.angular_acceleration_cutoff_hz)) {
 		return false;
 	}
 

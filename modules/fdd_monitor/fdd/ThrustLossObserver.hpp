@@ -5,7 +5,7 @@
 
 #include <Eigen/Core>
 
-#include <processing/LowPassFilter2p.hpp>
+#include <filters/LowPassFilter2p.hpp>
 
 namespace rfa::fdd
 {
@@ -68,7 +68,7 @@ public:
 private:
 	ObserverModel _model;
 	Eigen::Matrix4d _effectiveness_inverse{Eigen::Matrix4d::Identity()};
-	sensors::LowPassFilter2p _force_filter, _torque_filter, _expected_alpha_filter;
+	filters::LowPassFilter2p _force_filter, _torque_filter, _expected_alpha_filter;
 	Eigen::Vector3d _unexplained_rad_s2{Eigen::Vector3d::Zero()};
 	Eigen::Vector4d _previous_rpm{Eigen::Vector4d::Zero()};
 	bool _started{false};

@@ -26,7 +26,7 @@ Eigen::Matrix3d rotation_of(const Eigen::Vector4d &q)
 
 bool PassiveController::configure(const PassiveParams &params, double sample_hz)
 {
-	if (!params.valid() || !sensors::LowPassFilter2p::valid(sample_hz, params.filter_cutoff_hz)) {
+	if (!params.valid() || !filters::LowPassFilter2p::valid(sample_hz, params.filter_cutoff_hz)) {
 		return false;
 	}
 

@@ -3,7 +3,7 @@
 
 #include <Eigen/Core>
 
-#include <processing/LowPassFilter2p.hpp>
+#include <filters/LowPassFilter2p.hpp>
 
 namespace rfa::ftc
 {
@@ -65,7 +65,7 @@ public:
 
 private:
 	PassiveParams _params;
-	sensors::LowPassFilter2p _torque_filter, _force_filter;
+	filters::LowPassFilter2p _torque_filter, _force_filter;
 	bool _started{false};
 	double _dt_s{0.005};
 	Eigen::Vector3d _integral_m_s2{Eigen::Vector3d::Zero()};

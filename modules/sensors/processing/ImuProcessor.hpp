@@ -5,10 +5,12 @@
 
 #include <Eigen/Core>
 
-#include "LowPassFilter2p.hpp"
+#include <filters/LowPassFilter2p.hpp>
 
 namespace rfa::sensors
 {
+
+using filters::LowPassFilter2p;
 
 struct ImuProcessorParams {
 	double sample_rate_hz{333.333};

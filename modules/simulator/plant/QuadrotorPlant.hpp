@@ -7,8 +7,8 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
-#include <RotorGeometry.hpp>
-#include <VehicleModel.hpp>
+#include <vehicle_model/RotorGeometry.hpp>
+#include <vehicle_model/VehicleModel.hpp>
 
 #include "Motor.hpp"
 #include "Wind.hpp"

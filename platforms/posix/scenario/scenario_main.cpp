@@ -28,7 +28,7 @@
 #include <shell/Shell.hpp>
 #include <time/TimePump.hpp>
 #include <time/perf_counter.hpp>
-#include <trajectory_message.hpp>
+#include <trajectory/TrajectoryMessage.hpp>
 #include <uORB/Subscription.hpp>
 #include <uORB/topics/logger_status.hpp>
 #include <uORB/topics/rotor_failure_status.hpp>

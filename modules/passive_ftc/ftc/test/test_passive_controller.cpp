@@ -76,7 +76,7 @@ struct Flight {
 
 	rfa::sim::QuadrotorPlant plant;
 	PassiveController controller;
-	rfa::sensors::LowPassFilter2p alpha_filter, force_filter;
+	rfa::filters::LowPassFilter2p alpha_filter, force_filter;
 };
 
 TEST(PassiveController, HoldsAHover)

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include <gtest/gtest.h>
 
-#include <RotorGeometry.hpp>
+#include <vehicle_model/RotorGeometry.hpp>
 
 namespace
 {

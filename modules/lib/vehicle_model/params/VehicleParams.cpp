@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include <param/param.hpp>
 
-#include "VehicleModel.hpp"
+#include "VehicleParams.hpp"
 
 namespace rfa
 {

@@ -5,7 +5,7 @@
 
 #include <Eigen/Core>
 
-namespace rfa::sensors
+namespace rfa::filters
 {
 
 /// Second-order Butterworth low-pass (bilinear transform, direct form II), per axis.
@@ -27,4 +27,4 @@ private:
 	Eigen::Vector3d _delay2{Eigen::Vector3d::Zero()};
 };
 
-}  // namespace rfa::sensors
+}  // namespace rfa::filters

@@ -32,7 +32,4 @@ struct VehicleModel {
 	bool valid(std::string *reason = nullptr) const;
 };
 
-/// The model from the current `VEH_*` parameters.
-VehicleModel vehicle_model_from_params();
-
 }  // namespace rfa

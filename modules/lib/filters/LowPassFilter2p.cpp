@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "LowPassFilter2p.hpp"
 
-namespace rfa::sensors
+namespace rfa::filters
 {
 
 void LowPassFilter2p::configure(double sample_hz, double cutoff_hz)
@@ -33,4 +33,4 @@ Eigen::Vector3d LowPassFilter2p::apply(const Eigen::Vector3d &sample)
 	return output;
 }
 
-}  // namespace rfa::sensors
+}  // namespace rfa::filters
