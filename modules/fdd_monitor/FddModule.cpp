@@ -74,14 +74,7 @@ int FddModule::start(const CommandArgs &args, Console &console)
 		return kCommandFailed;
 	}
 
-	ObserverModel model;
-	model.mass_kg = vehicle.mass_kg;
-	model.inertia_kg_m2 = {vehicle.inertia_xx_kg_m2, vehicle.inertia_yy_kg_m2, vehicle.inertia_zz_kg_m2};
-	model.drag_kg_s = {vehicle.drag_x_kg_s, vehicle.drag_y_kg_s, vehicle.drag_z_kg_s};
-	model.rotor_distance_m = vehicle.rotor_distance_m;
-	model.yaw_torque_coefficient_m = vehicle.yaw_torque_coefficient_m;
-	model.yaw_damping_n_m_s = vehicle.yaw_damping_n_m_s;
-	model.thrust_coefficient_n_rpm2 = vehicle.thrust_coefficient_n_rpm2;
+	const ObserverModel model{rigid_body_params(vehicle)};
 
 	DetectorSettings settings;
 	settings.motor_index_threshold = param_get<ParamId::FDD_GAMMA_M>();

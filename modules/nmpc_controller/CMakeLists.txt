@@ -4,7 +4,7 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 
 add_library(nmpc_solver STATIC nmpc/NmpcSolver.cpp nmpc/QuadrotorModel.cpp nmpc/QuadrotorLinearisation.cpp)
 target_include_directories(nmpc_solver PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(nmpc_solver PUBLIC Eigen3::Eigen)
+target_link_libraries(nmpc_solver PUBLIC vehicle_model Eigen3::Eigen)
 target_compile_options(nmpc_solver PRIVATE -O3)
 
 if(BUILD_TESTING AND NOT CMAKE_CROSSCOMPILING)

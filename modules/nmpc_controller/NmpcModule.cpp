@@ -52,14 +52,7 @@ int NmpcModule::start(const CommandArgs &args, Console &console)
 		return kCommandFailed;
 	}
 
-	_model.mass_kg = vehicle.mass_kg;
-	_model.inertia_kg_m2 = {vehicle.inertia_xx_kg_m2, vehicle.inertia_yy_kg_m2, vehicle.inertia_zz_kg_m2};
-	_model.rotor_distance_m = vehicle.rotor_distance_m;
-	_model.yaw_torque_coefficient_m = vehicle.yaw_torque_coefficient_m;
-	_model.yaw_damping_n_m_s = vehicle.yaw_damping_n_m_s;
-	_model.drag_kg_s = {vehicle.drag_x_kg_s, vehicle.drag_y_kg_s, vehicle.drag_z_kg_s};
-	_model.motor_time_constant_s = vehicle.motor_time_constant_s;
-	_model.thrust_coefficient_n_rpm2 = vehicle.thrust_coefficient_n_rpm2;
+	_model = rigid_body_params(vehicle);
 	_thrust_coefficient = vehicle.thrust_coefficient_n_rpm2;
 	_rpm_idle = vehicle.rpm_idle;
 	_rpm_max = vehicle.rpm_max;

@@ -41,11 +41,7 @@ int PassiveFtcModule::start(const CommandArgs &args, Console &console)
 		return kCommandFailed;
 	}
 
-	PassiveParams params;
-	params.mass_kg = vehicle.mass_kg;
-	params.inertia_kg_m2 = {vehicle.inertia_xx_kg_m2, vehicle.inertia_yy_kg_m2, vehicle.inertia_zz_kg_m2};
-	params.rotor_distance_m = vehicle.rotor_distance_m;
-	params.thrust_max_n = vehicle.max_rotor_thrust_n();
+	const PassiveParams params{rigid_body_params(vehicle)};
 
 	if (!_controller.configure(params, 1e6 / kInterval_us)) {
 		console.error("[passive_ftc] invalid controller parameters");

@@ -6,20 +6,14 @@
 #include <Eigen/Core>
 
 #include <filters/LowPassFilter2p.hpp>
+#include <vehicle_model/RigidBodyParams.hpp>
 
 namespace rfa::fdd
 {
 
-/// Vehicle constants the observer needs (VEH_* parameters).
-struct ObserverModel {
-	double mass_kg{1.15};
-	Eigen::Vector3d inertia_kg_m2{6.862e-3, 6.992e-3, 8.650e-3};
-	Eigen::Vector3d drag_kg_s{0.48, 0.50, 0.65};
-	double rotor_distance_m{0.063};
-	double yaw_torque_coefficient_m{0.0107};
-	double yaw_damping_n_m_s{0.011};
-	double thrust_coefficient_n_rpm2{1.41e-8};
-	double rotor_inertia_kg_m2{6.0e-6};  ///< for the spin-up reaction and the rotors' gyroscopic torque
+/// The vehicle as the observer models it (rotor inertia: the spin-up reaction and the rotors'
+/// gyroscopic torque) and the filter it shares with the sensors.
+struct ObserverModel : RigidBodyParams {
 	/// Cutoff of the angular acceleration the sensors publish (SENS_AACC_CUTOFF): the expected
 	/// angular acceleration goes through the same filter before the two are compared.
 	double angular_acceleration_cutoff_hz{30.0};

@@ -10,5 +10,5 @@ add_library(vehicle_model_params STATIC params/VehicleParams.cpp)
 target_link_libraries(vehicle_model_params PUBLIC vehicle_model rfa_params)
 
 if(BUILD_TESTING AND NOT CMAKE_CROSSCOMPILING)
-	rfa_add_test(NAME test_vehicle_model SRCS test/test_rotor_geometry.cpp LIBS vehicle_model)
+	rfa_add_test(NAME test_vehicle_model SRCS test/test_vehicle_model.cpp LIBS vehicle_model)
 endif()

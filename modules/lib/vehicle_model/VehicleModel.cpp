@@ -37,6 +37,10 @@ bool VehicleModel::valid(std::string *reason) const
 		return fail("inertia violates the triangle inequality");
 	}
 
+	if (!std::isfinite(rotor_inertia_kg_m2) || rotor_inertia_kg_m2 < 0.0) {
+		return fail("rotor inertia must be finite and not negative");
+	}
+
 	if (rpm_idle >= rpm_max) {
 		return fail("idle rpm must be below max rpm");
 	}

@@ -21,6 +21,9 @@ struct VehicleModel {
 	float drag_y_kg_s{0.50f};
 	float drag_z_kg_s{0.65f};
 	float motor_time_constant_s{0.030f};       ///< sigma
+	/// Propeller and bell, for the gyroscopic torques the controller and detector model. Not a VEH_*
+	/// parameter: the plant's own value is SIM_ROTOR_INER (same default).
+	double rotor_inertia_kg_m2{6.0e-6};
 	float rpm_max{25000.f};
 	float rpm_idle{1500.f};
 	int32_t motor_pole_count{14};

@@ -6,6 +6,8 @@
 
 #include <Eigen/Core>
 
+#include <vehicle_model/RigidBodyParams.hpp>
+
 #include "Dual.hpp"
 
 namespace rfa::nmpc
@@ -26,27 +28,8 @@ using InputVector = Eigen::Matrix<double, kNu, 1>;
 using StateMatrix = Eigen::Matrix<double, kNx, kNx>;
 using InputMatrix = Eigen::Matrix<double, kNx, kNu>;
 
-/// The controller's model of the vehicle (paper Eqs. 1-6): no rotor gyroscopics, no ground.
-struct ModelParams {
-	double mass_kg{1.15};
-	std::array<double, 3> inertia_kg_m2{6.862e-3, 6.992e-3, 8.650e-3};
-	double rotor_distance_m{0.063};
-	double yaw_torque_coefficient_m{0.0107};
-	double yaw_damping_n_m_s{0.011};
-	std::array<double, 3> drag_kg_s{0.48, 0.50, 0.65};
-	double motor_time_constant_s{0.030};
-	double gravity_m_s2{9.80665};
-	/// Rotor inertia for the rotors' gyroscopic torque -w x h (0: left out, as in the paper). After a
-	/// failure the body spins at ~11 rad/s and this torque is as large as the body's own w x I w.
-	double rotor_inertia_kg_m2{6.0e-6};
-	double thrust_coefficient_n_rpm2{1.41e-8};
-
-	bool valid() const
-	{
-		return mass_kg > 0 && inertia_kg_m2[0] > 0 && inertia_kg_m2[1] > 0 && inertia_kg_m2[2] > 0 && rotor_distance_m > 0
-		       && motor_time_constant_s > 0;
-	}
-};
+/// The controller's model of the vehicle (paper Eqs. 1-6 plus the rotors' gyroscopic torque): no ground.
+using ModelParams = RigidBodyParams;
 
 /// Continuous-time derivative of the rigid-body part (p, q, v, w) for given rotor thrusts and
 /// their rates; the thrust entries of the result are left 0 (the motor lag is integrated exactly).

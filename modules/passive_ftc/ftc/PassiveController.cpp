@@ -110,7 +110,7 @@ Eigen::Vector4d PassiveController::update(const PassiveInput &in)
 
 	for (int i = 0; i < 4; i++) {
 		out[i] = std::clamp(collective / 4.0 + kSy[i] * torque.x() / (4.0 * a) - kSx[i] * torque.y() / (4.0 * a), 0.0,
-				    p.thrust_max_n);
+				    p.rotor_thrust_max_n);
 	}
 
 	_last_output = out;

@@ -4,16 +4,13 @@
 #include <Eigen/Core>
 
 #include <filters/LowPassFilter2p.hpp>
+#include <vehicle_model/RigidBodyParams.hpp>
 
 namespace rfa::ftc
 {
 
-struct PassiveParams {
-	double mass_kg{1.15};
-	Eigen::Vector3d inertia_kg_m2{6.862e-3, 6.992e-3, 8.650e-3};
-	double rotor_distance_m{0.063};
-	double thrust_max_n{8.81};
-	double gravity_m_s2{9.80665};
+/// The vehicle and the gains of the passive controller.
+struct PassiveParams : RigidBodyParams {
 	double position_gain{4.0};      ///< [1/s^2]
 	double velocity_gain{3.5};      ///< [1/s]
 	double integral_gain{1.5};      ///< position error integral [1/s^3]: the spin's tilt bias
@@ -25,7 +22,7 @@ struct PassiveParams {
 
 	bool valid() const
 	{
-		return mass_kg > 0 && inertia_kg_m2.minCoeff() > 0 && rotor_distance_m > 0 && thrust_max_n > 0 && position_gain > 0
+		return RigidBodyParams::valid() && position_gain > 0
 		       && velocity_gain > 0 && attitude_gain > 0 && rate_gain > 0 && tilt_max_rad > 0 && filter_cutoff_hz > 0;
 	}
 };
@@ -60,7 +57,7 @@ public:
 	bool configure(const PassiveParams &params, double sample_hz);
 	void reset();
 
-	/// Rotor thrust commands [N], each within [0, thrust_max_n]. Non-finite input: the last output.
+	/// Rotor thrust commands [N], each within [0, rotor_thrust_max_n]. Non-finite input: the last output.
 	Eigen::Vector4d update(const PassiveInput &input);
 
 private:
