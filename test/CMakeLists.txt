@@ -1,4 +1,5 @@
 # SPDX-License-Identifier: MIT
+add_subdirectory(helpers)
 add_subdirectory(platform)
 add_subdirectory(shell)
 add_subdirectory(tools)

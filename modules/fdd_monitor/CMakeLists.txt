@@ -8,7 +8,7 @@ target_include_directories(fdd PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(fdd PUBLIC vehicle_model filters Eigen3::Eigen)
 
 if(BUILD_TESTING AND NOT CMAKE_CROSSCOMPILING)
-	rfa_add_test(NAME test_fdd SRCS fdd/test/test_failure_detector.cpp LIBS fdd sim_plant)
+	rfa_add_test(NAME test_fdd SRCS fdd/test/test_failure_detector.cpp LIBS fdd rfa_test_plant)
 endif()
 
 rfa_add_params(fdd_params.yaml)

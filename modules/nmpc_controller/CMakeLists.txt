@@ -9,7 +9,7 @@ target_compile_options(nmpc_solver PRIVATE -O3)
 
 if(BUILD_TESTING AND NOT CMAKE_CROSSCOMPILING)
 	rfa_add_test(NAME test_nmpc SRCS nmpc/test/test_model.cpp nmpc/test/test_box_qp.cpp nmpc/test/test_closed_loop.cpp
-		LIBS nmpc_solver sim_plant)
+		LIBS nmpc_solver rfa_test_plant)
 endif()
 
 rfa_add_params(nmpc_params.yaml)
@@ -20,6 +20,6 @@ rfa_add_module(NAME nmpc_controller COMMAND nmpc REGISTER rfa_register_nmpc
 
 if(BUILD_TESTING AND NOT CMAKE_CROSSCOMPILING)
 	add_executable(bench_nmpc bench/bench_nmpc.cpp)
-	target_link_libraries(bench_nmpc PRIVATE nmpc_solver sim_plant rfa_time)
+	target_link_libraries(bench_nmpc PRIVATE nmpc_solver rfa_test_plant rfa_time)
 	set_target_properties(bench_nmpc PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bench)
 endif()

@@ -8,7 +8,7 @@ target_include_directories(passive_ftc_control PUBLIC ${CMAKE_CURRENT_SOURCE_DIR
 target_link_libraries(passive_ftc_control PUBLIC filters Eigen3::Eigen)
 
 if(BUILD_TESTING AND NOT CMAKE_CROSSCOMPILING)
-	rfa_add_test(NAME test_passive_ftc SRCS ftc/test/test_passive_controller.cpp LIBS passive_ftc_control sim_plant)
+	rfa_add_test(NAME test_passive_ftc SRCS ftc/test/test_passive_controller.cpp LIBS passive_ftc_control rfa_test_plant)
 endif()
 
 rfa_add_module(NAME passive_ftc COMMAND passive_ftc REGISTER rfa_register_passive_ftc

@@ -12,7 +12,7 @@
 #include <nmpc/FlatReference.hpp>
 #include <nmpc/NmpcSolver.hpp>
 #include <nmpc/test/plant_state.hpp>
-#include <plant/QuadrotorPlant.hpp>
+#include <test_helpers/SimulatedPlant.hpp>
 #include <time/perf_counter.hpp>
 #include <trajectory/ReferenceCurves.hpp>
 

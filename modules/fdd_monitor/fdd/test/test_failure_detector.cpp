@@ -9,7 +9,7 @@
 #include <fdd/FailureDetector.hpp>
 #include <fdd/FixedTimeDetector.hpp>
 #include <fdd/TakeoffDetector.hpp>
-#include <plant/QuadrotorPlant.hpp>
+#include <test_helpers/SimulatedPlant.hpp>
 
 namespace
 {

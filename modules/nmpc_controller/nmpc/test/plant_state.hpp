@@ -7,7 +7,7 @@
 #include <cmath>
 
 #include <nmpc/QuadrotorModel.hpp>
-#include <plant/QuadrotorPlant.hpp>
+#include <test_helpers/SimulatedPlant.hpp>
 
 namespace rfa::nmpc
 {

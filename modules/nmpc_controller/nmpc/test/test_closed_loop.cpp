@@ -7,7 +7,7 @@
 
 #include <nmpc/NmpcSolver.hpp>
 #include <nmpc/test/plant_state.hpp>
-#include <plant/QuadrotorPlant.hpp>
+#include <test_helpers/SimulatedPlant.hpp>
 
 namespace
 {

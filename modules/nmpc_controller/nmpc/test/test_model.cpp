@@ -8,7 +8,7 @@
 #include <nmpc/AttitudeError.hpp>
 #include <nmpc/NmpcSolver.hpp>
 #include <nmpc/QuadrotorModel.hpp>
-#include <plant/QuadrotorPlant.hpp>
+#include <test_helpers/SimulatedPlant.hpp>
 
 namespace
 {

@@ -6,7 +6,7 @@
 #include <cmath>
 
 #include <ftc/PassiveController.hpp>
-#include <plant/QuadrotorPlant.hpp>
+#include <test_helpers/SimulatedPlant.hpp>
 
 namespace
 {
