@@ -1,13 +1,13 @@
 # SPDX-License-Identifier: MIT
-# ULog logger (every board): message serialisation and the buffered writer thread (plain library),
-# and the logger module that feeds them from the bus.
-add_library(ulog_writer STATIC ulog/LogWriter.cpp)
+# ULog logger (every board): message serialisation, the encoder and the buffered writer thread
+# (plain library), and the logger module that feeds them from the bus.
+add_library(ulog_writer STATIC ulog/LogWriter.cpp ulog/UlogEncoder.cpp)
 target_include_directories(ulog_writer PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 find_package(Threads REQUIRED)
 target_link_libraries(ulog_writer PUBLIC Threads::Threads)
 
-# The bus side: profile, subscriptions, definitions and samples as ULog messages.
-add_library(ulog_collector STATIC collect/UlogCollector.cpp)
+# Module side: the profile, subscriptions and parameters handed to the encoder.
+add_library(ulog_collector STATIC UlogCollector.cpp)
 target_include_directories(ulog_collector PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(ulog_collector PUBLIC ulog_writer uorb_msgs rfa_param_store)
 
@@ -16,11 +16,9 @@ rfa_add_module(NAME logger COMMAND logger REGISTER rfa_register_logger
 	SRCS LoggerModule.cpp DEPENDS ulog_collector rfa_build_info)
 
 if(BUILD_TESTING AND NOT CMAKE_CROSSCOMPILING)
-	rfa_add_test(NAME test_ulog_writer SRCS ulog/test/test_log_writer.cpp LIBS ulog_writer)
-endif()
+	rfa_add_test(NAME test_ulog_writer SRCS ulog/test/test_log_writer.cpp ulog/test/test_ulog_encoder.cpp LIBS ulog_writer)
 
-if(BUILD_TESTING AND NOT CMAKE_CROSSCOMPILING)
 	# Writes a log of known values for test/tools/test_ulog.py.
-	add_executable(ulog_roundtrip_writer collect/test/ulog_roundtrip_writer.cpp)
+	add_executable(ulog_roundtrip_writer test/ulog_roundtrip_writer.cpp)
 	target_link_libraries(ulog_roundtrip_writer PRIVATE ulog_collector rfa_params)
 endif()

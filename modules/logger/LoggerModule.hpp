@@ -15,7 +15,7 @@
 #include <uORB/topics/vehicle_status.hpp>
 #include <work_queue/ScheduledWorkItem.hpp>
 
-#include <collect/UlogCollector.hpp>
+#include "UlogCollector.hpp"
 #include <ulog/LogWriter.hpp>
 
 namespace rfa::logger

@@ -12,6 +12,7 @@
 #include <uORB/topics/parameter_update.hpp>
 
 #include <ulog/LogWriter.hpp>
+#include <ulog/UlogEncoder.hpp>
 
 namespace rfa::ulog
 {
@@ -25,10 +26,10 @@ struct ProfileEntry {
 /// Reads "TOPIC INTERVAL_MS" lines ('#' comments). On a bad line: false and `error` names FILE:LINE.
 bool read_profile(const std::string &path, std::vector<ProfileEntry> &entries, std::string &error);
 
-/// Turns what is on the bus into ULog messages for a LogWriter: the definitions (flag bits, info,
-/// one format per topic name, every parameter), then per call of collect() every new sample of the
-/// profile's topics (each instance, at its interval), logged strings, changed parameters and a
-/// sync message a second. Subscriptions are made at configure(); collect() does not allocate.
+/// Reads what the log holds from the bus and the parameter store and hands it to the UlogEncoder:
+/// the definitions (formats of the profile's topics, every parameter), then per call of collect()
+/// every new sample of the profile's topics (each instance, at its interval), logged strings and
+/// changed parameters. Subscriptions are made at configure(); collect() does not allocate.
 class UlogCollector
 {
 public:
@@ -45,18 +46,16 @@ private:
 		std::unique_ptr<uORB::SubscriptionBase> subscription;
 		uint32_t interval_us{0};
 		uint64_t next_due_us{0};
-		int msg_id{-1};  ///< assigned with its 'A' when the first sample comes
+		int stream{-1};  ///< the encoder's handle
 	};
 
 	void write_parameters(LogWriter &writer, uint64_t now_us, bool changed_only);
 
 	ParamStore *_params{nullptr};
 	std::vector<Logged> _topics;
-	std::vector<const orb_metadata *> _formats;
-	std::vector<uint32_t> _logged_param_bits;
+	std::vector<UlogEncoder::Format> _formats;
 	std::unique_ptr<uint8_t[]> _sample;
-	int _next_msg_id{0};
-	uint64_t _next_sync_us{0};
+	UlogEncoder _encoder;
 	std::unique_ptr<uORB::Subscription<log_message_s>> _log_message_sub;
 	std::unique_ptr<uORB::Subscription<parameter_update_s>> _parameter_update_sub;
 };

@@ -7,7 +7,7 @@
 #include <fstream>
 #include <string>
 
-#include <collect/UlogCollector.hpp>
+#include <UlogCollector.hpp>
 #include <param/param.hpp>
 #include <uORB/Publication.hpp>
 #include <uORB/topics/log_message.hpp>

@@ -54,6 +54,7 @@ void UlogCollector::configure(const std::vector<ProfileEntry> &profile, ParamSto
 	_params = &params;
 	_topics.clear();
 	_formats.clear();
+	_encoder = UlogEncoder{};
 	size_t largest = sizeof(log_message_s);
 
 	for (const ProfileEntry &entry : profile) {
@@ -61,70 +62,48 @@ void UlogCollector::configure(const std::vector<ProfileEntry> &profile, ParamSto
 			Logged t;
 			t.subscription = std::make_unique<uORB::SubscriptionBase>(entry.meta, instance, bus);
 			t.interval_us = entry.interval_us;
+			t.stream = _encoder.add_stream(entry.meta->o_name, instance);
 			_topics.push_back(std::move(t));
 		}
 
-		if (std::find(_formats.begin(), _formats.end(), entry.meta) == _formats.end()) {
-			_formats.push_back(entry.meta);
+		// One format per topic name: vehicle_odometry and vehicle_odometry_groundtruth share a type and
+		// are told apart by name, as in PX4's logs.
+		const auto same_name = [&](const UlogEncoder::Format &f) { return f.name == entry.meta->o_name; };
+
+		if (std::none_of(_formats.begin(), _formats.end(), same_name)) {
+			_formats.push_back({entry.meta->o_name, entry.meta->o_fields});
 		}
 
 		largest = std::max<size_t>(largest, entry.meta->o_size);
 	}
 
 	_sample = std::make_unique<uint8_t[]>(largest);
-	_logged_param_bits.assign(params.size(), 0);
+	_encoder.set_parameter_count(params.size());
 	_log_message_sub = std::make_unique<uORB::Subscription<log_message_s>>(topic::log_message, 0, bus);
 	_parameter_update_sub = std::make_unique<uORB::Subscription<parameter_update_s>>(topic::parameter_update, 0, bus);
 }
 
 void UlogCollector::begin(LogWriter &writer, uint64_t now_us, const std::vector<std::pair<std::string, std::string>> &info)
 {
-	_next_msg_id = 0;
-	_next_sync_us = now_us;
-
 	for (Logged &t : _topics) {
-		t.msg_id = -1;
 		t.next_due_us = 0;
 	}
 
-	Message flags = flag_bits();
-	writer.add(flags, now_us);
-
-	for (const auto &[key, value] : info) {
-		Message m = ulog::info(key, value);
-		writer.add(m, now_us);
-	}
-
-	// One format per topic name: vehicle_odometry and vehicle_odometry_groundtruth share a type and
-	// are told apart by name, as in PX4's logs.
-	for (const orb_metadata *meta : _formats) {
-		Message m = format(meta->o_name, meta->o_fields);
-		writer.add(m, now_us);
-	}
-
+	_encoder.begin(writer, now_us, info, _formats);
 	write_parameters(writer, now_us, false);
 }
 
 void UlogCollector::write_parameters(LogWriter &writer, uint64_t now_us, bool changed_only)
 {
 	for (size_t i = 0; i < _params->size(); i++) {
-		const uint32_t bits = _params->value(i).bits;
-
-		if (changed_only && bits == _logged_param_bits[i]) {
-			continue;
-		}
-
-		_logged_param_bits[i] = bits;
-		Message m = parameter(_params->info(i).name, _params->info(i).type == ParamType::float32, bits);
-		writer.add(m, now_us);
+		_encoder.parameter(writer, now_us, i, _params->info(i).name, _params->info(i).type == ParamType::float32,
+				   _params->value(i).bits, changed_only);
 	}
 }
 
 void UlogCollector::collect(LogWriter &writer, uint64_t now_us)
 {
 	for (Logged &t : _topics) {
-		const orb_metadata *meta = t.subscription->meta();
-
 		for (;;) {
 			bool got = false;
 
@@ -143,15 +122,7 @@ void UlogCollector::collect(LogWriter &writer, uint64_t now_us)
 				break;
 			}
 
-			if (t.msg_id < 0) {
-				t.msg_id = _next_msg_id++;
-				Message a = subscription(t.subscription->instance(), static_cast<uint16_t>(t.msg_id), meta->o_name);
-				writer.add(a, now_us);
-			}
-
-			// Without the tail padding, as PX4 writes it (readers accept both).
-			Message d = data(static_cast<uint16_t>(t.msg_id), _sample.get(), meta->o_size_no_padding);
-			writer.add(d, now_us);
+			_encoder.sample(writer, now_us, t.stream, _sample.get(), t.subscription->meta()->o_size_no_padding);
 
 			if (t.interval_us != 0) {
 				break;
@@ -163,8 +134,7 @@ void UlogCollector::collect(LogWriter &writer, uint64_t now_us)
 
 	while (_log_message_sub->update(message)) {
 		message.text[sizeof(message.text) - 1] = '\0';
-		Message l = logged_string(message.severity, message.timestamp, message.text);
-		writer.add(l, now_us);
+		_encoder.logged_string(writer, now_us, message.severity, message.timestamp, message.text);
 	}
 
 	parameter_update_s update{};
@@ -173,11 +143,7 @@ void UlogCollector::collect(LogWriter &writer, uint64_t now_us)
 		write_parameters(writer, now_us, true);
 	}
 
-	if (now_us >= _next_sync_us) {
-		Message s = sync();
-		writer.add(s, now_us);
-		_next_sync_us = now_us + 1000000;
-	}
+	_encoder.sync_if_due(writer, now_us);
 }
 
 }  // namespace rfa::ulog
