@@ -132,7 +132,7 @@ void FailureDetector::latch(int rotor, RotorState state, Detector detector, uint
 	}
 }
 
-bool FailureDetector::update(const DetectorInput &in)
+bool FailureDetector::accept(const DetectorInput &in)
 {
 	if (!in.command_rpm.allFinite() || !in.measured_rpm.allFinite() || !in.specific_force_m_s2.allFinite()
 	    || !in.angular_acceleration_rad_s2.allFinite() || !in.angular_velocity_rad_s.allFinite()
@@ -142,8 +142,12 @@ bool FailureDetector::update(const DetectorInput &in)
 		return false;
 	}
 
+	return true;
+}
+
+void FailureDetector::update_motor_indices(const DetectorInput &in, const Eigen::Vector4d &command)
+{
 	const DetectorSettings &s = _settings;
-	const Eigen::Vector4d command = in.command_rpm.cwiseMax(0.0).cwiseMin(s.rpm_max);
 
 	// The speed a healthy motor would have now: the first-order lag of the plant's motors.
 	if (_modelled_rpm[0] < 0.0 || !in.armed) {
@@ -167,10 +171,12 @@ bool FailureDetector::update(const DetectorInput &in)
 			r.state = RotorState::ok;
 		}
 	}
+}
 
+void FailureDetector::update_observer(const DetectorInput &in, const Eigen::Matrix3d &R)
+{
 	const bool airborne = in.armed && in.phase == FlightPhase::flying;
 	const bool taking_off = in.armed && in.phase == FlightPhase::takeoff;
-	const Eigen::Matrix3d R = rotation_of(in.attitude);
 
 	if (airborne || taking_off) {
 		ObserverSample sample;
@@ -192,45 +198,70 @@ bool FailureDetector::update(const DetectorInput &in)
 			r.propeller_index = 0.0;
 		}
 	}
+}
 
-	if (!in.armed || _failed_rotor >= 0) {
-		return true;  // a failure is latched: nothing more to diagnose (see the class comment)
+bool FailureDetector::detect_motor_stop(int i, const DetectorInput &in, double command_rpm)
+{
+	const DetectorSettings &s = _settings;
+	const bool online = (in.esc_online_mask >> i) & 1;
+	const bool stopped = command_rpm >= s.motor_min_command_rpm && _rotors[i].motor_index <= s.motor_index_threshold;
+
+	if (online && confirmed(_motor_timer_s[i], stopped, s.motor_confirm_s)) {
+		latch(i, RotorState::motor_failed, Detector::motor_index, in.time_us);
+		return true;
 	}
 
-	for (int i = 0; i < 4; i++) {
-		RotorReport &r = _rotors[i];
-		const bool online = (in.esc_online_mask >> i) & 1;
+	return false;
+}
 
-		if (online && confirmed(_motor_timer_s[i], command[i] >= s.motor_min_command_rpm && r.motor_index <= s.motor_index_threshold,
-					s.motor_confirm_s)) {
-			latch(i, RotorState::motor_failed, Detector::motor_index, in.time_us);
-			return true;
-		}
+bool FailureDetector::detect_motor_coasting(int i, const DetectorInput &in)
+{
+	const DetectorSettings &s = _settings;
+	const bool online = (in.esc_online_mask >> i) & 1;
+	const bool slow = _modelled_rpm[i] >= s.motor_min_command_rpm && _rotors[i].motor_index <= s.response_threshold;
 
-		if (online && confirmed(_response_timer_s[i], _modelled_rpm[i] >= s.motor_min_command_rpm
-					&& r.motor_index <= s.response_threshold, s.response_confirm_s)) {
-			latch(i, RotorState::motor_failed, Detector::motor_response, in.time_us);
-			return true;
-		}
-
-		// The propeller observer: a rotor that turns as commanded but lifts (almost) nothing.
-		const bool turning = r.motor_index > s.response_threshold;
-
-		if (airborne && confirmed(_propeller_timer_s[i], turning && r.propeller_index > s.propeller_threshold,
-					  s.propeller_confirm_s)) {
-			latch(i, RotorState::propeller_failed, Detector::propeller_observer, in.time_us);
-			return true;
-		}
-
-		if (airborne && r.state == RotorState::ok
-		    && confirmed(_degraded_timer_s[i], turning && r.propeller_index > s.degraded_threshold, s.degraded_confirm_s)) {
-			latch(i, RotorState::degraded, Detector::propeller_observer, in.time_us);
-		}
-
-		if (airborne) {
-			r.thrust_loss = std::clamp(r.propeller_index, 0.0, 1.0);
-		}
+	if (online && confirmed(_response_timer_s[i], slow, s.response_confirm_s)) {
+		latch(i, RotorState::motor_failed, Detector::motor_response, in.time_us);
+		return true;
 	}
+
+	return false;
+}
+
+bool FailureDetector::detect_propeller_loss(int i, const DetectorInput &in, bool airborne)
+{
+	const DetectorSettings &s = _settings;
+	const RotorReport &r = _rotors[i];
+	// A rotor that turns as commanded but lifts (almost) nothing.
+	const bool turning = r.motor_index > s.response_threshold;
+
+	if (airborne && confirmed(_propeller_timer_s[i], turning && r.propeller_index > s.propeller_threshold, s.propeller_confirm_s)) {
+		latch(i, RotorState::propeller_failed, Detector::propeller_observer, in.time_us);
+		return true;
+	}
+
+	return false;
+}
+
+void FailureDetector::detect_partial_loss(int i, const DetectorInput &in, bool airborne)
+{
+	const DetectorSettings &s = _settings;
+	RotorReport &r = _rotors[i];
+	const bool turning = r.motor_index > s.response_threshold;
+
+	if (airborne && r.state == RotorState::ok
+	    && confirmed(_degraded_timer_s[i], turning && r.propeller_index > s.degraded_threshold, s.degraded_confirm_s)) {
+		latch(i, RotorState::degraded, Detector::propeller_observer, in.time_us);
+	}
+
+	if (airborne) {
+		r.thrust_loss = std::clamp(r.propeller_index, 0.0, 1.0);
+	}
+}
+
+bool FailureDetector::detect_takeoff_failure(const DetectorInput &in, const Eigen::Matrix3d &R)
+{
+	const DetectorSettings &s = _settings;
 
 	// The takeoff index needs the vehicle clear of the ground: a leg lifting first in a gust rocks
 	// the airframe by a torque no rotor explains.
@@ -245,30 +276,60 @@ bool FailureDetector::update(const DetectorInput &in)
 	_climbing = in.phase == FlightPhase::takeoff
 		    && (in.velocity_m_s.z() >= kClimbSpeed_m_s || in.position_z_m - _takeoff_start_z_m >= kClearance_m);
 
-	if (_climbing) {
-		// Horizontal acceleration in the heading frame (yaw removed): R f + g.
-		const Eigen::Vector3d acceleration = R * in.specific_force_m_s2 - Eigen::Vector3d(0.0, 0.0, kGravity_m_s2);
-		const double yaw = std::atan2(R(1, 0), R(0, 0));
-		const double c = std::cos(yaw), sn = std::sin(yaw);
-		const Eigen::Vector2d horizontal(c * acceleration.x() + sn * acceleration.y(), -sn * acceleration.x() + c * acceleration.y());
-		// The angular acceleration the rotor speeds do not explain: the controller's own roll and
-		// pitch commands (gusts at liftoff) are explained, a lost rotor's torque is not.
-		const Eigen::Vector2d unexplained = _observer.unexplained_angular_acceleration().head<2>();
-		const int rotor = takeoff_rotor(unexplained, horizontal, s.takeoff_angular_threshold_rad_s2,
-						s.takeoff_acceleration_threshold_m_s2);
-
-		for (int i = 0; i < 4; i++) {
-			if (confirmed(_takeoff_timer_s[i], rotor == i, s.takeoff_confirm_s)) {
-				const RotorReport &r = _rotors[i];
-				const bool motor = r.motor_index <= kTakeoffMotorResponse;
-				latch(i, motor ? RotorState::motor_failed : RotorState::propeller_failed, Detector::takeoff, in.time_us);
-				return true;
-			}
-		}
-	} else {
+	if (!_climbing) {
 		_takeoff_timer_s = {};
+		return false;
 	}
 
+	// Horizontal acceleration in the heading frame (yaw removed): R f + g.
+	const Eigen::Vector3d acceleration = R * in.specific_force_m_s2 - Eigen::Vector3d(0.0, 0.0, kGravity_m_s2);
+	const double yaw = std::atan2(R(1, 0), R(0, 0));
+	const double c = std::cos(yaw), sn = std::sin(yaw);
+	const Eigen::Vector2d horizontal(c * acceleration.x() + sn * acceleration.y(), -sn * acceleration.x() + c * acceleration.y());
+	// The angular acceleration the rotor speeds do not explain: the controller's own roll and
+	// pitch commands (gusts at liftoff) are explained, a lost rotor's torque is not.
+	const Eigen::Vector2d unexplained = _observer.unexplained_angular_acceleration().head<2>();
+	const int rotor = takeoff_rotor(unexplained, horizontal, s.takeoff_angular_threshold_rad_s2,
+					s.takeoff_acceleration_threshold_m_s2);
+
+	for (int i = 0; i < 4; i++) {
+		if (confirmed(_takeoff_timer_s[i], rotor == i, s.takeoff_confirm_s)) {
+			const bool motor = _rotors[i].motor_index <= kTakeoffMotorResponse;
+			latch(i, motor ? RotorState::motor_failed : RotorState::propeller_failed, Detector::takeoff, in.time_us);
+			return true;
+		}
+	}
+
+	return false;
+}
+
+bool FailureDetector::update(const DetectorInput &in)
+{
+	if (!accept(in)) {
+		return false;
+	}
+
+	const Eigen::Vector4d command = in.command_rpm.cwiseMax(0.0).cwiseMin(_settings.rpm_max);
+	const Eigen::Matrix3d R = rotation_of(in.attitude);
+	update_motor_indices(in, command);
+	update_observer(in, R);
+
+	if (!in.armed || _failed_rotor >= 0) {
+		return true;  // a failure is latched: nothing more to diagnose (see the class comment)
+	}
+
+	// Per rotor, the most direct evidence first; the first confirmed failure ends the diagnosis.
+	const bool airborne = in.phase == FlightPhase::flying;
+
+	for (int i = 0; i < 4; i++) {
+		if (detect_motor_stop(i, in, command[i]) || detect_motor_coasting(i, in) || detect_propeller_loss(i, in, airborne)) {
+			return true;
+		}
+
+		detect_partial_loss(i, in, airborne);
+	}
+
+	detect_takeoff_failure(in, R);
 	return true;
 }
 

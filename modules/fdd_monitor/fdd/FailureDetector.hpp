@@ -53,6 +53,16 @@ public:
 	uint32_t rejected_samples() const override { return _rejected; }
 
 private:
+	// The phases of update(), in order.
+	bool accept(const DetectorInput &in);  ///< finite, normalisable input; counts the rejected
+	void update_motor_indices(const DetectorInput &in, const Eigen::Vector4d &command_rpm);
+	void update_observer(const DetectorInput &in, const Eigen::Matrix3d &R);
+	bool detect_motor_stop(int rotor, const DetectorInput &in, double command_rpm);  ///< M_i <= gamma_M
+	bool detect_motor_coasting(int rotor, const DetectorInput &in);                 ///< M_i <= response threshold
+	bool detect_propeller_loss(int rotor, const DetectorInput &in, bool airborne);  ///< P_i > gamma_P
+	void detect_partial_loss(int rotor, const DetectorInput &in, bool airborne);    ///< P_i > degraded threshold
+	bool detect_takeoff_failure(const DetectorInput &in, const Eigen::Matrix3d &R); ///< the takeoff index Q_i
+
 	void latch(int rotor, RotorState state, Detector detector, uint64_t time_us);
 	bool confirmed(double &timer_s, bool condition, double confirm_s) const;
 
