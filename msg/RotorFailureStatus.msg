@@ -1,5 +1,9 @@
-# Per-rotor failure detection result, latched until disarm or `fdd reset`.
+# Per-rotor failure detection result, latched until disarm or `fdd reset`. rotor_failure_status is
+# published by fdd alone; rotor_failure_oracle is the simulator's truth (SITL), which fdd passes on
+# as its result with FDD_METHOD 2.
+# TOPICS rotor_failure_status rotor_failure_oracle
 uint64 timestamp                # time since boot [us]
+uint64 timestamp_sample         # newest IMU sample the result is based on [us]
 uint64[4] detection_time_us     # instant of detection, 0 if none [us]
 float32[4] motor_index          # M_i = measured / commanded rotor speed
 float32[4] propeller_index      # P_i = lost fraction of the thrust expected at the measured speed
@@ -23,4 +27,5 @@ uint8 DETECTOR_FIXED_TIME_OBSERVER = 6
 uint8 METHOD_COMPOSITE = 0
 uint8 METHOD_FIXED_TIME_OBSERVER = 1
 uint8 METHOD_PASSIVE = 2
+uint8 METHOD_ORACLE = 3
 uint8 NO_ROTOR = 255

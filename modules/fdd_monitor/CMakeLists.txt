@@ -13,4 +13,4 @@ endif()
 
 rfa_add_params(fdd_params.yaml)
 rfa_add_module(NAME fdd_monitor COMMAND fdd REGISTER rfa_register_fdd
-	SRCS FddModule.cpp DEPENDS fdd vehicle_model_params)
+	SRCS FddModule.cpp DEPENDS fdd vehicle_model_params timing)

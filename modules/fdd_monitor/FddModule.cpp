@@ -7,6 +7,7 @@
 #include <module/ModuleRegistry.hpp>
 #include <param/param.hpp>
 #include <time/hrt.hpp>
+#include <timing/SampleTiming.hpp>
 #include <vehicle_model/params/VehicleParams.hpp>
 
 namespace rfa::fdd
@@ -17,7 +18,10 @@ namespace
 
 constexpr uint32_t kInterval_us = 5000;  // 200 Hz
 constexpr double kRate_hz = 1e6 / kInterval_us;
-constexpr uint64_t kStale_us = 50000;    // inputs older than this are not used
+// Inputs older than this are not used: a few periods of each publisher.
+constexpr uint64_t kImuMaxAge_us = 50000;
+constexpr uint64_t kEscMaxAge_us = 50000;
+constexpr uint64_t kOdometryMaxAge_us = 50000;
 
 uint8_t message_state(RotorState state)
 {
@@ -58,24 +62,9 @@ FddModule::~FddModule()
 	stop();
 }
 
-int FddModule::start(const CommandArgs &args, Console &console)
+DetectorSettings FddModule::detector_settings_from_params(const VehicleModel &vehicle)
 {
-	if (!args.empty()) {
-		console.error("[fdd] start takes no options");
-		return kCommandUsage;
-	}
-
 	using params::ParamId;
-	const VehicleModel vehicle = vehicle_model_from_params();
-	std::string reason;
-
-	if (!vehicle.valid(&reason)) {
-		console.error("[fdd] vehicle parameters: %s", reason.c_str());
-		return kCommandFailed;
-	}
-
-	const ObserverModel model{rigid_body_params(vehicle)};
-
 	DetectorSettings settings;
 	settings.motor_index_threshold = param_get<ParamId::FDD_GAMMA_M>();
 	settings.motor_min_command_rpm = param_get<ParamId::FDD_MOT_MINRPM>();
@@ -92,10 +81,36 @@ int FddModule::start(const CommandArgs &args, Console &console)
 	settings.takeoff_confirm_s = param_get<ParamId::FDD_TKO_CONF>();
 	settings.motor_time_constant_s = vehicle.motor_time_constant_s;
 	settings.rpm_max = vehicle.rpm_max;
+	return settings;
+}
+
+int FddModule::start(const CommandArgs &args, Console &console)
+{
+	if (!args.empty()) {
+		console.error("[fdd] start takes no options");
+		return kCommandUsage;
+	}
+
+	using params::ParamId;
+	const VehicleModel vehicle = vehicle_model_from_params();
+	std::string reason;
+
+	if (!vehicle.valid(&reason)) {
+		console.error("[fdd] vehicle parameters: %s", reason.c_str());
+		return kCommandFailed;
+	}
+
+	_vehicle = vehicle;
+	const ObserverModel model{rigid_body_params(vehicle)};
+	const DetectorSettings settings = detector_settings_from_params(vehicle);
+
+	if (!settings.valid(&reason)) {
+		console.error("[fdd] FDD_* parameters: %s", reason.c_str());
+		return kCommandFailed;
+	}
 
 	if (!_composite.configure(settings, model, kRate_hz)) {
-		console.error("[fdd] inconsistent FDD_* parameters (FDD_DEGR_GAMMA must stay below FDD_GAMMA_P, "
-			      "FDD_OBS_CUTOFF below %.0f Hz)", kRate_hz / 2);
+		console.error("[fdd] FDD_OBS_CUTOFF must stay below %.0f Hz", kRate_hz / 2);
 		return kCommandFailed;
 	}
 
@@ -112,13 +127,35 @@ int FddModule::start(const CommandArgs &args, Console &console)
 	}
 
 	const int method = param_get<ParamId::FDD_METHOD>();
-	_method = method == 1 ? rotor_failure_status_s::METHOD_FIXED_TIME_OBSERVER : rotor_failure_status_s::METHOD_COMPOSITE;
+	_method = method == 1 ? rotor_failure_status_s::METHOD_FIXED_TIME_OBSERVER
+		  : method == 2 ? rotor_failure_status_s::METHOD_ORACLE : rotor_failure_status_s::METHOD_COMPOSITE;
 	_detector = method == 1 ? static_cast<RotorFailureDetector *>(&_fixed_time) : &_composite;
 
 	_failure_pub.advertise();
 	_log_pub.advertise();
 	ScheduleOnInterval(kInterval_us);
 	return kCommandOk;
+}
+
+void FddModule::apply_parameter_changes(uint64_t now_us)
+{
+	std::string reason;
+
+	if (_composite.set_thresholds(detector_settings_from_params(_vehicle), &reason)) {
+		return;
+	}
+
+	{
+		std::lock_guard<std::mutex> lock(_rejection_mutex);
+		_rejection = reason;
+	}
+
+	log_message_s message{};
+	message.timestamp = now_us;
+	message.severity = log_message_s::LEVEL_WARNING;
+	std::snprintf(message.text, sizeof(message.text), "fdd: parameter change rejected: %s; previous settings kept",
+		      reason.c_str());
+	_log_pub.publish(message);
 }
 
 void FddModule::stop()
@@ -141,7 +178,16 @@ int FddModule::status(Console &console)
 				   "fixed-time observer"};
 	console.print("method: %s\n", s.method == rotor_failure_status_s::METHOD_FIXED_TIME_OBSERVER
 		      ? "FixedA baseline (fixed-time fault observer on the commanded thrusts)"
+		      : s.method == rotor_failure_status_s::METHOD_ORACLE ? "oracle (the simulator's truth, SITL tests)"
 		      : "composite (motor index, motor response, propeller observer, takeoff index)");
+	{
+		std::lock_guard<std::mutex> lock(_rejection_mutex);
+
+		if (!_rejection.empty()) {
+			console.print("last parameter change rejected: %s\n", _rejection.c_str());
+		}
+	}
+
 	console.print("rotor  state              M_i     P_i     loss   detector             time [s]\n");
 
 	for (int i = 0; i < 4; i++) {
@@ -184,13 +230,15 @@ bool FddModule::gather(DetectorInput &in)
 	in.armed = status.arming_state == vehicle_status_s::ARMING_STATE_ARMED;
 	in.phase = phase_of(status.flight_phase);
 
-	auto fresh = [now](uint64_t stamp) { return stamp > 0 && stamp + kStale_us >= now; };
+	using timing::fresh;
 
 	if (!_imu_sub.copy(imu) || !_angular_acceleration_sub.copy(angular) || !_esc_sub.copy(esc) || !_odometry_sub.copy(odometry)
-	    || !_motors_sub.copy(motors) || !fresh(imu.timestamp) || !fresh(esc.timestamp) || !fresh(odometry.timestamp)
-	    || !odometry.valid) {
+	    || !_motors_sub.copy(motors) || !fresh(imu.timestamp, now, kImuMaxAge_us) || !fresh(esc.timestamp, now, kEscMaxAge_us)
+	    || !fresh(odometry.timestamp, now, kOdometryMaxAge_us) || !odometry.valid) {
 		return false;
 	}
+
+	in.sample_time_us = imu.timestamp;
 
 	for (int i = 0; i < 4; i++) {
 		in.command_rpm[i] = motors.rpm_setpoint[i];
@@ -211,10 +259,24 @@ bool FddModule::gather(DetectorInput &in)
 	return true;
 }
 
-void FddModule::publish(uint64_t now_us)
+void FddModule::publish(uint64_t now_us, uint64_t sample_us)
 {
+	if (_method == rotor_failure_status_s::METHOD_ORACLE) {
+		rotor_failure_status_s oracle{};
+
+		if (!_oracle_sub.copy(oracle)) {
+			oracle.failed_rotor = rotor_failure_status_s::NO_ROTOR;
+		}
+
+		oracle.timestamp = now_us;
+		oracle.method = rotor_failure_status_s::METHOD_ORACLE;
+		_failure_pub.publish(oracle);
+		return;
+	}
+
 	rotor_failure_status_s s{};
 	s.timestamp = now_us;
+	s.timestamp_sample = sample_us;
 	s.method = _method;
 	s.failed_rotor = _detector->failed_rotor() >= 0 ? static_cast<uint8_t>(_detector->failed_rotor()) : rotor_failure_status_s::NO_ROTOR;
 
@@ -260,6 +322,13 @@ void FddModule::Run()
 {
 	DetectorInput input;
 	input.time_us = hrt_absolute_time();
+
+	if (_parameter_update_sub.updated()) {
+		parameter_update_s update{};
+		_parameter_update_sub.copy(update);
+		apply_parameter_changes(input.time_us);
+	}
+
 	const bool complete = gather(input);
 
 	// Latched until disarm or `fdd reset`.
@@ -274,7 +343,7 @@ void FddModule::Run()
 		_detector->update(input);
 	}
 
-	publish(input.time_us);
+	publish(input.time_us, complete ? input.sample_time_us : 0);
 
 	if (_detector->take_new_detection()) {
 		announce(input.time_us);

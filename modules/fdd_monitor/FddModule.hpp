@@ -2,6 +2,8 @@
 #pragma once
 
 #include <atomic>
+#include <mutex>
+#include <string>
 
 #include <module/ModuleBase.hpp>
 #include <uORB/Publication.hpp>
@@ -9,6 +11,7 @@
 #include <uORB/topics/actuator_motors.hpp>
 #include <uORB/topics/esc_status.hpp>
 #include <uORB/topics/log_message.hpp>
+#include <uORB/topics/parameter_update.hpp>
 #include <uORB/topics/rotor_failure_status.hpp>
 #include <uORB/topics/vehicle_angular_acceleration.hpp>
 #include <uORB/topics/vehicle_imu.hpp>
@@ -18,6 +21,7 @@
 
 #include <fdd/FailureDetector.hpp>
 #include <fdd/FixedTimeDetector.hpp>
+#include <vehicle_model/VehicleModel.hpp>
 
 namespace rfa::fdd
 {
@@ -38,8 +42,11 @@ public:
 
 private:
 	void Run() override;
+	static DetectorSettings detector_settings_from_params(const VehicleModel &vehicle);
+	/// On parameter_update: the new thresholds from the next tick, or the old ones and a warning.
+	void apply_parameter_changes(uint64_t now_us);
 	bool gather(DetectorInput &input);
-	void publish(uint64_t now_us);
+	void publish(uint64_t now_us, uint64_t sample_us);
 	void announce(uint64_t now_us);
 
 	FailureDetector _composite;
@@ -49,6 +56,9 @@ private:
 	std::atomic<bool> _reset_requested{false};
 	bool _was_armed{false};
 	std::array<RotorState, 4> _announced{};
+	VehicleModel _vehicle{};
+	std::mutex _rejection_mutex;  ///< guards _rejection between Run() and `fdd status`
+	std::string _rejection;
 
 	uORB::Subscription<vehicle_imu_s> _imu_sub{topic::vehicle_imu};
 	uORB::Subscription<vehicle_angular_acceleration_s> _angular_acceleration_sub{topic::vehicle_angular_acceleration};
@@ -57,6 +67,8 @@ private:
 	uORB::Subscription<actuator_motors_s> _motors_sub{topic::actuator_motors};
 	uORB::Subscription<vehicle_status_s> _status_sub{topic::vehicle_status};
 	uORB::Subscription<rotor_failure_status_s> _published_sub{topic::rotor_failure_status};  ///< for `fdd status`
+	uORB::Subscription<rotor_failure_status_s> _oracle_sub{topic::rotor_failure_oracle};
+	uORB::Subscription<parameter_update_s> _parameter_update_sub{topic::parameter_update};
 	uORB::Publication<rotor_failure_status_s> _failure_pub{topic::rotor_failure_status};
 	uORB::Publication<log_message_s> _log_pub{topic::log_message};
 };

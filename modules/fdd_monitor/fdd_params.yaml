@@ -72,6 +72,7 @@ parameters:
     max: 90.0
     unit: Hz
     description: Low-pass cutoff of the thrust and torque residuals of the propeller observer.
+    reboot_required: true
   FDD_TKO_ALPHA:
     type: float
     default: 9.0
@@ -97,9 +98,9 @@ parameters:
     type: int32
     default: 0
     min: 0
-    max: 1
+    max: 2
     unit: ''
-    description: "Detection method: 0 composite (motor index, motor response, propeller observer, takeoff index), 1 FixedA baseline (fixed-time fault observer on commanded thrusts; benchmarking only)."
+    description: "Detection method: 0 composite (motor index, motor response, propeller observer, takeoff index), 1 FixedA baseline (fixed-time fault observer on commanded thrusts; benchmarking only), 2 oracle (SITL only: the simulator's rotor_failure_oracle passed on, for controller tests without detection delay)."
     reboot_required: true
   FDD_FXT_BW:
     type: float
@@ -108,3 +109,4 @@ parameters:
     max: 80.0
     unit: rad/s
     description: FixedA baseline only; bandwidth of the fixed-time observer.
+    reboot_required: true

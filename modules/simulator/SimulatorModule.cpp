@@ -258,7 +258,7 @@ void SimulatorModule::publish_oracle()
 	if (new_failure) {
 		const FailureRequest &f = _simulation->last_failure();
 		_oracle.failed_rotor = static_cast<uint8_t>(f.rotor);
-		_oracle.method = rotor_failure_status_s::METHOD_COMPOSITE;
+		_oracle.method = rotor_failure_status_s::METHOD_ORACLE;
 		uint8_t state = rotor_failure_status_s::STATE_MOTOR_FAILED;
 
 		if (f.unit == FailureRequest::Unit::propeller) {
@@ -276,6 +276,7 @@ void SimulatorModule::publish_oracle()
 
 	if (_oracle_active && (new_failure || _simulation->time_us() % 5000 == 0)) {
 		_oracle.timestamp = _simulation->time_us();
+		_oracle.timestamp_sample = _oracle.timestamp;
 		_oracle_pub.publish(_oracle);
 	}
 }

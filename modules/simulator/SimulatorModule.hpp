@@ -67,7 +67,7 @@ private:
 	uORB::Publication<vehicle_odometry_s> _odometry_pub{topic::vehicle_odometry};
 	uORB::Publication<simulator_status_s> _status_pub{topic::simulator_status};
 	uORB::Publication<sensor_lidar_points_s> _lidar_pub{topic::sensor_lidar_points};
-	uORB::Publication<rotor_failure_status_s> _oracle_pub{topic::rotor_failure_status};
+	uORB::Publication<rotor_failure_status_s> _oracle_pub{topic::rotor_failure_oracle};
 	rotor_failure_status_s _oracle{};
 	bool _oracle_active{false};
 	sensor_lidar_points_s _lidar_packet{};

@@ -220,4 +220,4 @@ parameters:
     min: 0
     max: 1
     unit: ''
-    description: Tests only. Publish rotor_failure_status from the simulator at the instant a failure takes effect (perfect detection).
+    description: Tests only. Publish rotor_failure_oracle from the simulator at the instant a failure takes effect (perfect detection; fdd passes it on with FDD_METHOD 2).

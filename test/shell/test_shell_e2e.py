@@ -126,6 +126,28 @@ class DaemonTest(unittest.TestCase):
         status, out = client('commander', 'goto', 'x', '1', '1')
         self.assertNotEqual(status, 0)
 
+    def test_parameter_changes_in_flight(self):
+        # Accepted changes take effect on the module's next tick; a set the module's checks refuse is
+        # reported with the failed check, and the module keeps flying its previous settings.
+        self.assertEqual(client('commander', 'arm')[0], 0, client('commander', 'status')[1])
+        self.assertEqual(client('commander', 'takeoff', '1.0')[0], 0)
+        self.assertEqual(client('sleep', '6')[0], 0)
+        self.assertEqual(client('param', 'set', 'FDD_GAMMA_M', '0.3')[0], 0)
+        self.assertEqual(client('sleep', '0.1')[0], 0)
+        self.assertNotIn('rejected', client('fdd', 'status')[1])
+        self.assertEqual(client('param', 'set', 'FDD_DEGR_GAMMA', '0.9')[0], 0)  # in range, above FDD_GAMMA_P
+        self.assertEqual(client('sleep', '0.1')[0], 0)
+        status, out = client('fdd', 'status')
+        self.assertIn('last parameter change rejected: the degraded threshold must stay below gamma_P', out)
+        self.assertNotIn('failed', out)
+        status, out = client('param', 'set', 'FDD_OBS_CUTOFF', '20')
+        self.assertEqual(status, 0, out)
+        self.assertIn('after a restart', out)
+        self.assertIn('phase flying', client('commander', 'status')[1])
+        for name, value in (('FDD_GAMMA_M', '0.2'), ('FDD_DEGR_GAMMA', '0.25'), ('FDD_OBS_CUTOFF', '15')):
+            self.assertEqual(client('param', 'set', name, value)[0], 0)
+        self.assertEqual(client('commander', 'land')[0], 0)
+
     def test_other_commands(self):
         status, out = client('ver')
         self.assertEqual(status, 0, out)

@@ -18,7 +18,8 @@ const char *to_string(Detector detector);
 
 /// What the detector reads at each update (all from the bus; body frame FLU, world ENU).
 struct DetectorInput {
-	uint64_t time_us{0};
+	uint64_t time_us{0};         ///< this update's instant: detection times and confirmation windows
+	uint64_t sample_time_us{0};  ///< the newest IMU sample's stamp, carried to the published result
 	bool armed{false};
 	FlightPhase phase{FlightPhase::landed};
 	Eigen::Vector4d command_rpm{Eigen::Vector4d::Zero()};

@@ -68,14 +68,69 @@ const char *to_string(Detector detector)
 	return "?";
 }
 
-bool DetectorSettings::valid() const
+bool DetectorSettings::valid(std::string *reason) const
 {
-	auto in_unit = [](double v) { return v > 0.0 && v <= 1.0; };
-	return in_unit(motor_index_threshold) && in_unit(response_threshold) && in_unit(propeller_threshold)
-	       && in_unit(degraded_threshold) && degraded_threshold < propeller_threshold && motor_min_command_rpm >= 0.0
-	       && motor_confirm_s >= 0.0 && response_confirm_s >= 0.0 && propeller_confirm_s >= 0.0 && degraded_confirm_s >= 0.0
-	       && takeoff_confirm_s >= 0.0 && takeoff_angular_threshold_rad_s2 > 0.0 && takeoff_acceleration_threshold_m_s2 > 0.0
-	       && motor_time_constant_s > 0.0 && rpm_max > 0.0;
+	const auto fail = [reason](const char *why) {
+		if (reason != nullptr) {
+			*reason = why;
+		}
+
+		return false;
+	};
+	const auto in_unit = [](double v) { return v > 0.0 && v <= 1.0; };
+
+	if (!in_unit(motor_index_threshold) || !in_unit(response_threshold)) {
+		return fail("motor index thresholds (gamma_M, response) must be in (0, 1]");
+	}
+
+	if (!in_unit(propeller_threshold) || !in_unit(degraded_threshold)) {
+		return fail("propeller thresholds (gamma_P, degraded) must be in (0, 1]");
+	}
+
+	if (!(degraded_threshold < propeller_threshold)) {
+		return fail("the degraded threshold must stay below gamma_P");
+	}
+
+	if (!(motor_min_command_rpm >= 0.0)) {
+		return fail("the minimum command for the motor index must not be negative");
+	}
+
+	if (!(motor_confirm_s >= 0.0 && response_confirm_s >= 0.0 && propeller_confirm_s >= 0.0 && degraded_confirm_s >= 0.0
+	      && takeoff_confirm_s >= 0.0)) {
+		return fail("confirmation windows must not be negative");
+	}
+
+	if (!(takeoff_angular_threshold_rad_s2 > 0.0 && takeoff_acceleration_threshold_m_s2 > 0.0)) {
+		return fail("takeoff thresholds must be positive");
+	}
+
+	if (!(motor_time_constant_s > 0.0 && rpm_max > 0.0)) {
+		return fail("motor time constant and maximum rpm must be positive");
+	}
+
+	if (!(observer_cutoff_hz > 0.0)) {
+		return fail("the observer cutoff must be positive");
+	}
+
+	return true;
+}
+
+bool FailureDetector::set_thresholds(const DetectorSettings &settings, std::string *reason)
+{
+	if (!settings.valid(reason)) {
+		return false;
+	}
+
+	if (settings.observer_cutoff_hz != _settings.observer_cutoff_hz) {
+		if (reason != nullptr) {
+			*reason = "the observer cutoff changes only at configure (start)";
+		}
+
+		return false;
+	}
+
+	_settings = settings;
+	return true;
 }
 
 bool FailureDetector::configure(const DetectorSettings &settings, const ObserverModel &model, double sample_hz)

@@ -3,6 +3,7 @@
 
 #include <array>
 #include <cstdint>
+#include <string>
 
 #include <Eigen/Core>
 
@@ -32,7 +33,8 @@ struct DetectorSettings {
 	double motor_time_constant_s{0.030};
 	double rpm_max{25000.0};
 
-	bool valid() const;
+	/// Every invariant; on failure `reason` names the first one violated.
+	bool valid(std::string *reason = nullptr) const;
 };
 
 /// The composite detector of the paper (Section IV-B): the motor index for motor failures, the
@@ -47,6 +49,12 @@ public:
 	bool configure(const DetectorSettings &settings, const ObserverModel &model, double sample_hz);
 	void reset() override;
 	bool update(const DetectorInput &input) override;
+
+	/// New thresholds and windows from the next update on, keeping the state (latched detections,
+	/// filters, timers): for parameter changes in flight. Refused, changing nothing, when invalid
+	/// or when the observer cutoff differs (its filters are built by configure()).
+	bool set_thresholds(const DetectorSettings &settings, std::string *reason = nullptr);
+	const DetectorSettings &settings() const { return _settings; }
 
 	const std::array<RotorReport, 4> &rotors() const override { return _rotors; }
 	int failed_rotor() const override { return _failed_rotor; }

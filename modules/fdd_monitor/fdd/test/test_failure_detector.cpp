@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <string>
 
 #include <fdd/FailureDetector.hpp>
 #include <fdd/FixedTimeDetector.hpp>
@@ -160,6 +161,71 @@ TEST(FailureDetector, StoppedTelemetryValueReadsAsZeroRpm)
 	EXPECT_EQ(detector.failed_rotor(), 2);
 	EXPECT_EQ(detector.rotors()[2].state, RotorState::motor_failed);
 	EXPECT_DOUBLE_EQ(detector.rotors()[2].motor_index, 0.0);
+}
+
+TEST(FailureDetector, ThresholdsChangeInFlightFromTheNextUpdateWithoutLosingState)
+{
+	FailureDetector detector;
+	ASSERT_TRUE(detector.configure(DetectorSettings{}, ObserverModel{}, kRate_hz));
+	DetectorInput in = steady_hover();
+	detector.update(in);
+	// Rotor 3 at 25 % of its speed: above gamma_M = 0.2, so no motor-index detection yet (the
+	// response detector is the slower path and needs 20 ms).
+	in.measured_rpm[3] *= 0.25;
+	in.time_us += 5000;
+	detector.update(in);
+	ASSERT_EQ(detector.failed_rotor(), -1);
+
+	DetectorSettings raised = detector.settings();
+	raised.motor_index_threshold = 0.3;
+	std::string reason;
+	ASSERT_TRUE(detector.set_thresholds(raised, &reason)) << reason;
+	EXPECT_DOUBLE_EQ(detector.settings().motor_index_threshold, 0.3);
+	in.time_us += 5000;
+	detector.update(in);
+	in.time_us += 5000;
+	detector.update(in);
+	EXPECT_EQ(detector.failed_rotor(), 3) << "the raised gamma_M names the slow motor";
+	EXPECT_EQ(detector.rotors()[3].detector, Detector::motor_index);
+
+	// A later change keeps the latched detection.
+	DetectorSettings lowered = detector.settings();
+	lowered.motor_index_threshold = 0.1;
+	ASSERT_TRUE(detector.set_thresholds(lowered));
+	EXPECT_EQ(detector.failed_rotor(), 3);
+	EXPECT_EQ(detector.rotors()[3].state, RotorState::motor_failed);
+}
+
+TEST(FailureDetector, InvalidThresholdsAreRefusedWithTheReasonAndTheOldOnesKept)
+{
+	FailureDetector detector;
+	ASSERT_TRUE(detector.configure(DetectorSettings{}, ObserverModel{}, kRate_hz));
+	const DetectorSettings before = detector.settings();
+	std::string reason;
+
+	DetectorSettings crossed = before;
+	crossed.degraded_threshold = 0.9;  // above gamma_P = 0.8
+	EXPECT_FALSE(detector.set_thresholds(crossed, &reason));
+	EXPECT_EQ(reason, "the degraded threshold must stay below gamma_P");
+
+	DetectorSettings negative = before;
+	negative.motor_confirm_s = -0.01;
+	EXPECT_FALSE(detector.set_thresholds(negative, &reason));
+	EXPECT_EQ(reason, "confirmation windows must not be negative");
+
+	DetectorSettings not_a_number = before;
+	not_a_number.motor_index_threshold = std::nan("");
+	EXPECT_FALSE(detector.set_thresholds(not_a_number, &reason));
+	EXPECT_EQ(reason, "motor index thresholds (gamma_M, response) must be in (0, 1]");
+
+	DetectorSettings cutoff = before;
+	cutoff.observer_cutoff_hz = 20.0;
+	EXPECT_FALSE(detector.set_thresholds(cutoff, &reason));
+	EXPECT_EQ(reason, "the observer cutoff changes only at configure (start)");
+
+	EXPECT_DOUBLE_EQ(detector.settings().degraded_threshold, before.degraded_threshold);
+	EXPECT_DOUBLE_EQ(detector.settings().motor_confirm_s, before.motor_confirm_s);
+	EXPECT_DOUBLE_EQ(detector.settings().motor_index_threshold, before.motor_index_threshold);
 }
 
 TEST(FailureDetector, OfflineEscIsReportedNotFailed)
