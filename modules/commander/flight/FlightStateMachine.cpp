@@ -1,0 +1,313 @@
+// SPDX-License-Identifier: MIT
+#include "FlightStateMachine.hpp"
+
+#include <timing/SampleTiming.hpp>
+
+namespace rfa::commander
+{
+
+namespace
+{
+
+constexpr uint8_t kAllEscs = 0x0F;  // a quadrotor: four ESCs
+constexpr double kEndlessLaps = 1e6;
+
+}  // namespace
+
+const char *to_string(ArmingState state)
+{
+	return state == ArmingState::armed ? "armed" : "disarmed";
+}
+
+const char *to_string(NavState state)
+{
+	switch (state) {
+	case NavState::idle: return "idle";
+
+	case NavState::takeoff: return "takeoff";
+
+	case NavState::hold: return "hold";
+
+	case NavState::goto_position: return "goto";
+
+	case NavState::trajectory: return "trajectory";
+
+	case NavState::land: return "land";
+	}
+
+	return "?";
+}
+
+const char *to_string(FlightPhase phase)
+{
+	switch (phase) {
+	case FlightPhase::landed: return "landed";
+
+	case FlightPhase::takeoff: return "takeoff";
+
+	case FlightPhase::flying: return "flying";
+
+	case FlightPhase::landing: return "landing";
+	}
+
+	return "?";
+}
+
+const char *to_string(Refusal refusal)
+{
+	switch (refusal) {
+	case Refusal::none: return "";
+
+	case Refusal::no_odometry: return "no valid odometry";
+
+	case Refusal::no_imu: return "no IMU data";
+
+	case Refusal::esc_offline: return "an ESC is offline";
+
+	case Refusal::not_armed: return "not armed";
+
+	case Refusal::not_landed: return "not landed";
+
+	case Refusal::bad_argument: return "bad argument";
+
+	case Refusal::already_armed: return "already armed";
+
+	case Refusal::not_flying: return "not flying";
+	}
+
+	return "";
+}
+
+bool FlightStateMachine::set_settings(const CommanderSettings &settings)
+{
+	if (!settings.valid()) {
+		return false;
+	}
+
+	_settings = settings;
+	return true;
+}
+
+const trajectory::ReferenceCurve *FlightStateMachine::curve() const
+{
+	return std::visit([](const auto &c) -> const trajectory::ReferenceCurve * {
+		if constexpr (std::is_same_v<std::decay_t<decltype(c)>, std::monostate>) {
+			return nullptr;
+
+		} else {
+			return &c;
+		}
+	}, _curve);
+}
+
+Eigen::Vector3d FlightStateMachine::reference_position(const VehicleInputs &vehicle, uint64_t now_us) const
+{
+	const trajectory::ReferenceCurve *c = curve();
+	return c == nullptr ? vehicle.position_m : c->at(curve_time_s(now_us)).position;
+}
+
+Refusal FlightStateMachine::prearm_failure(const VehicleInputs &vehicle, uint64_t now_us) const
+{
+	const uint64_t max_age_us = _settings.prearm_max_age_us;
+
+	if (!vehicle.odometry_valid || !timing::fresh(vehicle.odometry_us, now_us, max_age_us)) {
+		return Refusal::no_odometry;
+	}
+
+	if (!timing::fresh(vehicle.imu_us, now_us, max_age_us)) {
+		return Refusal::no_imu;
+	}
+
+	if (!timing::fresh(vehicle.esc_us, now_us, max_age_us) || (vehicle.esc_online_mask & kAllEscs) != kAllEscs) {
+		return Refusal::esc_offline;
+	}
+
+	return Refusal::none;
+}
+
+Refusal FlightStateMachine::handle(const FlightCommand &command, const VehicleInputs &vehicle, uint64_t now_us)
+{
+	switch (command.type) {
+	case FlightCommand::Type::arm: return arm(vehicle, now_us);
+
+	case FlightCommand::Type::disarm: return disarm(command.force);
+
+	case FlightCommand::Type::takeoff: return takeoff(command.altitude_m, vehicle, now_us);
+
+	case FlightCommand::Type::land:
+		if (!_status.armed() || _status.phase == FlightPhase::landed) {
+			return _status.armed() ? Refusal::not_flying : Refusal::not_armed;
+		}
+
+		start_landing(vehicle, now_us);
+		return Refusal::none;
+
+	case FlightCommand::Type::hold:
+	case FlightCommand::Type::goto_position:
+	case FlightCommand::Type::lemniscate:
+		return fly(command, vehicle, now_us);
+	}
+
+	return Refusal::bad_argument;
+}
+
+Refusal FlightStateMachine::arm(const VehicleInputs &vehicle, uint64_t now_us)
+{
+	if (_status.armed()) {
+		return Refusal::already_armed;
+	}
+
+	if (const Refusal failure = prearm_failure(vehicle, now_us); failure != Refusal::none) {
+		return failure;
+	}
+
+	_status.arming = ArmingState::armed;
+	_status.armed_time_us = now_us;
+	_status.phase = FlightPhase::landed;
+	_yaw_rad = vehicle.yaw_rad;
+	// Idle on the ground: the reference sits where the vehicle is.
+	follow<trajectory::HoldCurve>(NavState::idle, now_us, vehicle.position_m, _yaw_rad);
+	return Refusal::none;
+}
+
+Refusal FlightStateMachine::disarm(bool force)
+{
+	if (!_status.armed()) {
+		return Refusal::not_armed;
+	}
+
+	if (_status.phase != FlightPhase::landed && !force) {
+		return Refusal::not_landed;
+	}
+
+	disarm_now();
+	return Refusal::none;
+}
+
+Refusal FlightStateMachine::takeoff(double altitude_m, const VehicleInputs &vehicle, uint64_t now_us)
+{
+	const double altitude = std::isfinite(altitude_m) && altitude_m > 0.0 ? altitude_m : _settings.takeoff_altitude_m;
+
+	if (!_status.armed()) {
+		return Refusal::not_armed;
+	}
+
+	if (_status.phase != FlightPhase::landed) {
+		return Refusal::not_landed;
+	}
+
+	if (altitude < _settings.takeoff_altitude_min_m || altitude > _settings.takeoff_altitude_max_m) {
+		return Refusal::bad_argument;
+	}
+
+	// Straight up from where the vehicle stands (not from the reference, which may have drifted
+	// from it on the ground).
+	const Eigen::Vector3d from = vehicle.position_m;
+	_takeoff_altitude_m = altitude;
+	follow<trajectory::RestToRestCurve>(NavState::takeoff, now_us, from, Eigen::Vector3d(from.x(), from.y(), altitude),
+					    _settings.takeoff_speed_m_s, _yaw_rad);
+	_status.phase = FlightPhase::takeoff;
+	return Refusal::none;
+}
+
+Refusal FlightStateMachine::fly(const FlightCommand &command, const VehicleInputs &vehicle, uint64_t now_us)
+{
+	if (!_status.armed() || _status.phase == FlightPhase::landed) {
+		return _status.armed() ? Refusal::not_flying : Refusal::not_armed;
+	}
+
+	const Eigen::Vector3d from = reference_position(vehicle, now_us);
+
+	if (command.type == FlightCommand::Type::hold) {
+		follow<trajectory::HoldCurve>(NavState::hold, now_us, from, _yaw_rad);
+
+	} else if (command.type == FlightCommand::Type::goto_position) {
+		if (!command.target_m.allFinite() || command.target_m.z() < _settings.goto_altitude_min_m) {
+			return Refusal::bad_argument;
+		}
+
+		if (std::isfinite(command.yaw_rad)) {
+			_yaw_rad = command.yaw_rad;
+		}
+
+		follow<trajectory::RestToRestCurve>(NavState::goto_position, now_us, from, command.target_m, _settings.goto_speed_m_s,
+						    _yaw_rad);
+
+	} else {
+		const double ax = command.ax_m, ay = command.ay_m, az = command.az_m, speed = command.speed_m_s;
+
+		// Written so that NaN fails.
+		if (!(ax > 0 && ay > 0 && az >= 0 && speed > 0 && speed <= _settings.lemniscate_speed_max_m_s)
+		    || ax > _settings.lemniscate_axy_max_m || ay > _settings.lemniscate_axy_max_m || az > _settings.lemniscate_az_max_m) {
+			return Refusal::bad_argument;
+		}
+
+		const double laps = command.laps > 0 ? command.laps : kEndlessLaps;
+		follow<trajectory::LemniscateCurve>(NavState::trajectory, now_us, from, ax, ay, az, speed, _yaw_rad, laps);
+	}
+
+	// A mode command during takeoff or landing ends that phase.
+	_status.phase = FlightPhase::flying;
+	return Refusal::none;
+}
+
+void FlightStateMachine::start_landing(const VehicleInputs &vehicle, uint64_t now_us)
+{
+	const Eigen::Vector3d from = reference_position(vehicle, now_us);
+	// Aim below the ground so that the vehicle settles on it rather than hovering at 0.
+	follow<trajectory::RestToRestCurve>(NavState::land, now_us, from, Eigen::Vector3d(from.x(), from.y(), -_settings.land_depth_m),
+					    _settings.land_speed_m_s, _yaw_rad);
+	_status.phase = FlightPhase::landing;
+	_on_ground_since_us = 0;
+}
+
+void FlightStateMachine::disarm_now()
+{
+	_status.arming = ArmingState::disarmed;
+	_status.phase = FlightPhase::landed;
+	_status.nav = NavState::idle;
+	_status.armed_time_us = 0;
+}
+
+void FlightStateMachine::update(const VehicleInputs &vehicle, uint64_t now_us)
+{
+	if (!_status.armed()) {
+		return;
+	}
+
+	const bool in_air = _status.phase == FlightPhase::takeoff || _status.phase == FlightPhase::flying;
+
+	if (in_air && (!vehicle.odometry_valid || !timing::fresh(vehicle.odometry_us, now_us, _settings.odometry_timeout_us))) {
+		// Failsafe: land from where the reference is, the last trustworthy place.
+		start_landing(vehicle, now_us);
+		_status.failsafe = true;
+		return;
+	}
+
+	if (_status.phase == FlightPhase::takeoff) {
+		const trajectory::ReferenceCurve *c = curve();
+
+		if (c != nullptr && curve_time_s(now_us) >= c->duration_s()
+		    && std::abs(vehicle.position_m.z() - _takeoff_altitude_m) < _settings.takeoff_tolerance_m) {
+			// The takeoff curve holds its end point, so it stays.
+			_status.phase = FlightPhase::flying;
+			_status.nav = NavState::hold;
+		}
+
+	} else if (_status.phase == FlightPhase::landing) {
+		const bool on_ground = vehicle.position_m.z() < _settings.touchdown_altitude_m
+				       && vehicle.velocity_m_s.norm() < _settings.touchdown_speed_m_s;
+
+		if (!on_ground) {
+			_on_ground_since_us = 0;
+
+		} else if (_on_ground_since_us == 0) {
+			_on_ground_since_us = now_us;
+
+		} else if (now_us - _on_ground_since_us > _settings.disarm_delay_us) {
+			disarm_now();
+		}
+	}
+}
+
+}  // namespace rfa::commander
