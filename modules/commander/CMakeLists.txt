@@ -13,4 +13,4 @@ endif()
 
 rfa_add_params(commander_params.yaml)
 rfa_add_module(NAME commander COMMAND commander REGISTER rfa_register_commander
-	SRCS CommanderModule.cpp DEPENDS trajectory_message)
+	SRCS CommanderModule.cpp DEPENDS commander_flight trajectory_message)

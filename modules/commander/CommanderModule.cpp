@@ -2,7 +2,9 @@
 #include "CommanderModule.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
+#include <cstring>
 
 #include <module/ModuleRegistry.hpp>
 #include <param/param.hpp>
@@ -20,44 +22,91 @@ namespace
 constexpr uint32_t kInterval_us = 20000;        // 50 Hz
 constexpr uint64_t kStatusInterval_us = 100000;  // 10 Hz
 constexpr uint64_t kWindowRenewal_us = 1000000;  // new 4 s window every second
-constexpr uint64_t kFresh_us = 100000;           // pre-arm: data younger than this
 
 using Ack = vehicle_command_ack_s;
 using Command = vehicle_command_s;
 
-const char *reason_text(uint8_t reason)
+// The library's enums carry the message constants' values.
+static_assert(static_cast<uint8_t>(ArmingState::armed) == vehicle_status_s::ARMING_STATE_ARMED);
+static_assert(static_cast<uint8_t>(ArmingState::disarmed) == vehicle_status_s::ARMING_STATE_DISARMED);
+static_assert(static_cast<uint8_t>(FlightPhase::landed) == vehicle_status_s::PHASE_LANDED);
+static_assert(static_cast<uint8_t>(FlightPhase::takeoff) == vehicle_status_s::PHASE_TAKEOFF);
+static_assert(static_cast<uint8_t>(FlightPhase::flying) == vehicle_status_s::PHASE_FLYING);
+static_assert(static_cast<uint8_t>(FlightPhase::landing) == vehicle_status_s::PHASE_LANDING);
+static_assert(static_cast<uint8_t>(NavState::idle) == vehicle_status_s::NAV_STATE_IDLE);
+static_assert(static_cast<uint8_t>(NavState::takeoff) == vehicle_status_s::NAV_STATE_TAKEOFF);
+static_assert(static_cast<uint8_t>(NavState::hold) == vehicle_status_s::NAV_STATE_HOLD);
+static_assert(static_cast<uint8_t>(NavState::goto_position) == vehicle_status_s::NAV_STATE_GOTO);
+static_assert(static_cast<uint8_t>(NavState::trajectory) == vehicle_status_s::NAV_STATE_TRAJECTORY);
+static_assert(static_cast<uint8_t>(NavState::land) == vehicle_status_s::NAV_STATE_LAND);
+static_assert(static_cast<uint8_t>(Refusal::none) == Ack::REASON_NONE);
+static_assert(static_cast<uint8_t>(Refusal::no_odometry) == Ack::REASON_NO_ODOMETRY);
+static_assert(static_cast<uint8_t>(Refusal::no_imu) == Ack::REASON_NO_IMU);
+static_assert(static_cast<uint8_t>(Refusal::esc_offline) == Ack::REASON_ESC_OFFLINE);
+static_assert(static_cast<uint8_t>(Refusal::not_armed) == Ack::REASON_NOT_ARMED);
+static_assert(static_cast<uint8_t>(Refusal::not_landed) == Ack::REASON_NOT_LANDED);
+static_assert(static_cast<uint8_t>(Refusal::bad_argument) == Ack::REASON_BAD_ARGUMENT);
+static_assert(static_cast<uint8_t>(Refusal::already_armed) == Ack::REASON_ALREADY_ARMED);
+static_assert(static_cast<uint8_t>(Refusal::not_flying) == Ack::REASON_NOT_FLYING);
+
+/// The COM_* parameters as settings (milliseconds and seconds to microseconds).
+CommanderSettings settings_from_params()
 {
-	switch (reason) {
-	case Ack::REASON_NO_ODOMETRY: return "no valid odometry";
+	using params::ParamId;
+	auto ms_to_us = [](int32_t ms) { return ms > 0 ? static_cast<uint64_t>(ms) * 1000 : 0; };
+	const float disarm_delay_s = param_get<ParamId::COM_DISARM_LAND>();
 
-	case Ack::REASON_NO_IMU: return "no IMU data";
+	CommanderSettings s;
+	s.takeoff_altitude_m = param_get<ParamId::COM_TKO_ALT>();
+	s.takeoff_altitude_min_m = param_get<ParamId::COM_TKO_ALT_MIN>();
+	s.takeoff_altitude_max_m = param_get<ParamId::COM_TKO_ALT_MAX>();
+	s.takeoff_speed_m_s = param_get<ParamId::COM_TKO_SPEED>();
+	s.takeoff_tolerance_m = param_get<ParamId::COM_TKO_ALT_TOL>();
+	s.land_speed_m_s = param_get<ParamId::COM_LAND_SPEED>();
+	s.land_depth_m = param_get<ParamId::COM_LAND_DEPTH>();
+	s.touchdown_altitude_m = param_get<ParamId::COM_TD_ALT_MAX>();
+	s.touchdown_speed_m_s = param_get<ParamId::COM_TD_VEL_MAX>();
+	s.disarm_delay_us = disarm_delay_s > 0.f ? static_cast<uint64_t>(std::llround(disarm_delay_s * 1e6)) : 0;
+	s.goto_speed_m_s = param_get<ParamId::COM_MAX_VEL>();
+	s.goto_altitude_min_m = param_get<ParamId::COM_GOTO_ALT_MIN>();
+	s.lemniscate_speed_max_m_s = param_get<ParamId::COM_LEM_VEL_MAX>();
+	s.lemniscate_axy_max_m = param_get<ParamId::COM_LEM_AXY_MAX>();
+	s.lemniscate_az_max_m = param_get<ParamId::COM_LEM_AZ_MAX>();
+	s.prearm_max_age_us = ms_to_us(param_get<ParamId::COM_ARM_MAXAGE>());
+	s.odometry_timeout_us = ms_to_us(param_get<ParamId::COM_ODOM_TOUT>());
+	return s;
+}
 
-	case Ack::REASON_ESC_OFFLINE: return "an ESC is offline";
+/// The library's command for a vehicle_command; false for commands that are not the commander's.
+bool decode(const Command &command, FlightCommand &out)
+{
+	switch (command.command) {
+	case Command::VEHICLE_CMD_COMPONENT_ARM_DISARM:
+		out = command.param1 > 0.5f ? FlightCommand::arm() : FlightCommand::disarm(command.param2 >= 0.5f);
+		return true;
 
-	case Ack::REASON_NOT_ARMED: return "not armed";
+	case Command::VEHICLE_CMD_NAV_TAKEOFF:
+		out = FlightCommand::takeoff(command.param7);
+		return true;
 
-	case Ack::REASON_NOT_LANDED: return "not landed";
+	case Command::VEHICLE_CMD_NAV_LAND:
+		out = FlightCommand::land();
+		return true;
 
-	case Ack::REASON_BAD_ARGUMENT: return "bad argument";
+	case Command::VEHICLE_CMD_NAV_HOLD:
+		out = FlightCommand::hold();
+		return true;
 
-	case Ack::REASON_ALREADY_ARMED: return "already armed";
+	case Command::VEHICLE_CMD_NAV_GOTO:
+		out = FlightCommand::go_to(Eigen::Vector3d(command.param5, command.param6, command.param7), command.param4);
+		return true;
 
-	case Ack::REASON_NOT_FLYING: return "not flying";
+	case Command::VEHICLE_CMD_NAV_LEMNISCATE:
+		out = FlightCommand::lemniscate(command.param1, command.param2, command.param3, command.param4, command.param5);
+		return true;
 	}
 
-	return "";
-}
-
-const char *phase_name(uint8_t phase)
-{
-	const char *names[] = {"landed", "takeoff", "flying", "landing"};
-	return phase < 4 ? names[phase] : "?";
-}
-
-const char *nav_name(uint8_t nav)
-{
-	const char *names[] = {"idle", "takeoff", "hold", "goto", "trajectory", "land"};
-	return nav < 6 ? names[nav] : "?";
+	return false;  // the simulator and others answer their own commands
 }
 
 bool parse_double(const std::string &text, double &out)
@@ -83,10 +132,29 @@ int CommanderModule::start(const CommandArgs &args, Console &console)
 		return kCommandUsage;
 	}
 
+	const CommanderSettings settings = settings_from_params();
+	std::string reason;
+
+	if (!settings.valid(&reason)) {
+		console.error("[commander] parameters: %s", reason.c_str());
+		return kCommandFailed;
+	}
+
+	_machine = FlightStateMachine(settings);
+	_published_curve_generation = _machine.curve_generation();
+	{
+		std::lock_guard<std::mutex> lock(_rejection_mutex);
+		_rejection[0] = '\0';
+		_rejection_current = false;
+	}
+
 	_ack_pub.advertise();
 	_trajectory_pub.advertise();
 	_status_pub.advertise();
+	_log_pub.advertise();
 	_command_sub.subscribe();
+	_parameter_update_sub.subscribe();  // from here on: start() has read the current values
+	_status = vehicle_status_s{};
 	_status.arming_state = vehicle_status_s::ARMING_STATE_DISARMED;
 	_status.flight_phase = vehicle_status_s::PHASE_LANDED;
 	_status.nav_state = vehicle_status_s::NAV_STATE_IDLE;
@@ -101,244 +169,88 @@ void CommanderModule::stop()
 	deinit();
 }
 
-Eigen::Vector3d CommanderModule::position() const
+void CommanderModule::apply_parameter_change(uint64_t now)
 {
-	return {_odometry.position_m[0], _odometry.position_m[1], _odometry.position_m[2]};
-}
+	const CommanderSettings settings = settings_from_params();
+	std::string reason;
 
-Eigen::Vector3d CommanderModule::reference_position(uint64_t now) const
-{
-	if (!_curve) {
-		return position();
+	if (settings.valid(&reason)) {
+		_machine.set_settings(settings);
+		std::lock_guard<std::mutex> lock(_rejection_mutex);
+		_rejection_current = false;
+		return;
 	}
 
-	return _curve->at((now - _curve_start_us) * 1e-6).position;
+	log_message_s message{};
+	message.timestamp = now;
+	message.severity = log_message_s::LEVEL_WARNING;
+	std::snprintf(message.text, sizeof(message.text), "commander: parameter change rejected: %s; previous settings kept",
+		      reason.c_str());
+	{
+		std::lock_guard<std::mutex> lock(_rejection_mutex);
+		std::snprintf(_rejection, sizeof(_rejection), "%s", reason.c_str());
+		_rejection_current = true;
+	}
+	_log_pub.publish(message);
 }
 
-uint8_t CommanderModule::prearm_failure(uint64_t now) const
+VehicleInputs CommanderModule::vehicle_inputs() const
 {
-	if (!_odometry.valid || _odometry.timestamp + kFresh_us < now || _odometry.timestamp == 0) {
-		return Ack::REASON_NO_ODOMETRY;
-	}
-
-	if (_imu.timestamp == 0 || _imu.timestamp + kFresh_us < now) {
-		return Ack::REASON_NO_IMU;
-	}
-
-	if (_esc.timestamp == 0 || _esc.timestamp + kFresh_us < now || (_esc.online_mask & 0x0F) != 0x0F) {
-		return Ack::REASON_ESC_OFFLINE;
-	}
-
-	return Ack::REASON_NONE;
+	const vehicle_odometry_s &o = _odometry;
+	VehicleInputs v;
+	v.odometry_us = o.timestamp;
+	v.odometry_valid = o.valid;
+	v.position_m = Eigen::Vector3d(o.position_m[0], o.position_m[1], o.position_m[2]);
+	v.velocity_m_s = Eigen::Vector3d(o.velocity_m_s[0], o.velocity_m_s[1], o.velocity_m_s[2]);
+	v.yaw_rad = std::atan2(2.0 * (o.q[0] * o.q[3] + o.q[1] * o.q[2]), 1.0 - 2.0 * (o.q[2] * o.q[2] + o.q[3] * o.q[3]));
+	v.imu_us = _imu.timestamp;
+	v.esc_us = _esc.timestamp;
+	v.esc_online_mask = _esc.online_mask;
+	return v;
 }
 
-void CommanderModule::follow(std::unique_ptr<trajectory::ReferenceCurve> curve, uint8_t nav_state, uint64_t now)
+void CommanderModule::handle_command(const Command &command, const VehicleInputs &vehicle, uint64_t now)
 {
-	_curve = std::move(curve);
-	_curve_start_us = now;
-	_status.nav_state = nav_state;
-	_trajectory_changed = true;
-}
+	FlightCommand flight_command;
 
-void CommanderModule::handle_command(const Command &command, uint64_t now)
-{
-	using params::ParamId;
+	if (!decode(command, flight_command)) {
+		return;
+	}
+
+	const Refusal refusal = _machine.handle(flight_command, vehicle, now);
 	Ack ack{};
 	ack.timestamp = now;
 	ack.command = command.command;
 	ack.command_sequence = command.sequence;
-	ack.result = Ack::RESULT_ACCEPTED;
-	const bool armed = _status.arming_state == vehicle_status_s::ARMING_STATE_ARMED;
-	const bool landed = _status.flight_phase == vehicle_status_s::PHASE_LANDED;
-	auto deny = [&](uint8_t reason) {
-		ack.result = Ack::RESULT_DENIED;
-		ack.reason = reason;
-	};
-
-	switch (command.command) {
-	case Command::VEHICLE_CMD_COMPONENT_ARM_DISARM:
-		if (command.param1 > 0.5f) {
-			if (armed) {
-				deny(Ack::REASON_ALREADY_ARMED);
-
-			} else if (const uint8_t reason = prearm_failure(now); reason != Ack::REASON_NONE) {
-				deny(reason);
-
-			} else {
-				_status.arming_state = vehicle_status_s::ARMING_STATE_ARMED;
-				_status.armed_time_us = now;
-				_status.flight_phase = vehicle_status_s::PHASE_LANDED;
-				_yaw_rad = std::atan2(2.0 * (_odometry.q[0] * _odometry.q[3] + _odometry.q[1] * _odometry.q[2]),
-						      1.0 - 2.0 * (_odometry.q[2] * _odometry.q[2] + _odometry.q[3] * _odometry.q[3]));
-				follow(std::make_unique<trajectory::HoldCurve>(position(), _yaw_rad), vehicle_status_s::NAV_STATE_IDLE, now);
-			}
-
-		} else if (!armed) {
-			deny(Ack::REASON_NOT_ARMED);
-
-		} else if (!landed && command.param2 < 0.5f) {
-			deny(Ack::REASON_NOT_LANDED);  // -f (param2 = 1) forces it
-
-		} else {
-			_status.arming_state = vehicle_status_s::ARMING_STATE_DISARMED;
-			_status.flight_phase = vehicle_status_s::PHASE_LANDED;
-			_status.nav_state = vehicle_status_s::NAV_STATE_IDLE;
-			_status.armed_time_us = 0;
-		}
-
-		break;
-
-	case Command::VEHICLE_CMD_NAV_TAKEOFF: {
-			const double altitude = std::isfinite(command.param7) && command.param7 > 0.f ? command.param7
-						: param_get<ParamId::COM_TKO_ALT>();
-
-			if (!armed) {
-				deny(Ack::REASON_NOT_ARMED);
-
-			} else if (!landed) {
-				deny(Ack::REASON_NOT_LANDED);
-
-			} else if (altitude < 0.2 || altitude > 20.0) {
-				deny(Ack::REASON_BAD_ARGUMENT);
-
-			} else {
-				const Eigen::Vector3d from = position();
-				_takeoff_altitude_m = altitude;
-				follow(std::make_unique<trajectory::RestToRestCurve>(from, Eigen::Vector3d(from.x(), from.y(), altitude),
-						param_get<ParamId::COM_TKO_SPEED>(), _yaw_rad), vehicle_status_s::NAV_STATE_TAKEOFF, now);
-				_status.flight_phase = vehicle_status_s::PHASE_TAKEOFF;
-			}
-
-			break;
-		}
-
-	case Command::VEHICLE_CMD_NAV_LAND:
-		if (!armed || landed) {
-			deny(armed ? Ack::REASON_NOT_FLYING : Ack::REASON_NOT_ARMED);
-
-		} else {
-			const Eigen::Vector3d from = reference_position(now);
-			// Aim 10 cm below the ground so that the vehicle settles on it rather than hovering at 0.
-			follow(std::make_unique<trajectory::RestToRestCurve>(from, Eigen::Vector3d(from.x(), from.y(), -0.1),
-					param_get<ParamId::COM_LAND_SPEED>(), _yaw_rad), vehicle_status_s::NAV_STATE_LAND, now);
-			_status.flight_phase = vehicle_status_s::PHASE_LANDING;
-			_landed_since_us = 0;
-		}
-
-		break;
-
-	case Command::VEHICLE_CMD_NAV_HOLD:
-	case Command::VEHICLE_CMD_NAV_GOTO:
-	case Command::VEHICLE_CMD_NAV_LEMNISCATE:
-		if (!armed || landed) {
-			deny(armed ? Ack::REASON_NOT_FLYING : Ack::REASON_NOT_ARMED);
-			break;
-		}
-
-		_status.flight_phase = vehicle_status_s::PHASE_FLYING;
-
-		if (command.command == Command::VEHICLE_CMD_NAV_HOLD) {
-			follow(std::make_unique<trajectory::HoldCurve>(reference_position(now), _yaw_rad), vehicle_status_s::NAV_STATE_HOLD, now);
-
-		} else if (command.command == Command::VEHICLE_CMD_NAV_GOTO) {
-			const Eigen::Vector3d target(command.param5, command.param6, command.param7);
-
-			if (!target.allFinite() || target.z() < 0.1) {
-				deny(Ack::REASON_BAD_ARGUMENT);
-				break;
-			}
-
-			if (std::isfinite(command.param4)) {
-				_yaw_rad = command.param4;
-			}
-
-			follow(std::make_unique<trajectory::RestToRestCurve>(reference_position(now), target, param_get<ParamId::COM_MAX_VEL>(),
-					_yaw_rad), vehicle_status_s::NAV_STATE_GOTO, now);
-
-		} else {
-			const double ax = command.param1, ay = command.param2, az = command.param3, speed = command.param4;
-			const double laps = command.param5 > 0 ? command.param5 : 1e6;
-
-			if (!(ax > 0 && ay > 0 && az >= 0 && speed > 0 && speed <= 5.0) || ax > 50 || ay > 50 || az > 10) {
-				deny(Ack::REASON_BAD_ARGUMENT);
-				break;
-			}
-
-			follow(std::make_unique<trajectory::LemniscateCurve>(reference_position(now), ax, ay, az, speed, _yaw_rad, laps),
-			       vehicle_status_s::NAV_STATE_TRAJECTORY, now);
-		}
-
-		break;
-
-	default:
-		return;  // not ours: the simulator and others answer their own commands
-	}
-
+	ack.result = refusal == Refusal::none ? Ack::RESULT_ACCEPTED : Ack::RESULT_DENIED;
+	ack.reason = static_cast<uint8_t>(refusal);
 	_ack_pub.publish(ack);
-}
-
-void CommanderModule::update_phase(uint64_t now)
-{
-	using params::ParamId;
-	const bool armed = _status.arming_state == vehicle_status_s::ARMING_STATE_ARMED;
-
-	if (!armed) {
-		return;
-	}
-
-	const bool flying = _status.flight_phase == vehicle_status_s::PHASE_TAKEOFF || _status.flight_phase == vehicle_status_s::PHASE_FLYING;
-	const uint64_t odometry_timeout = static_cast<uint64_t>(param_get<ParamId::COM_ODOM_TOUT>()) * 1000;
-
-	if (flying && (!_odometry.valid || _odometry.timestamp + odometry_timeout < now)) {
-		// Failsafe: land from where the reference is.
-		const Eigen::Vector3d from = reference_position(now);
-		follow(std::make_unique<trajectory::RestToRestCurve>(from, Eigen::Vector3d(from.x(), from.y(), -0.1),
-				param_get<ParamId::COM_LAND_SPEED>(), _yaw_rad), vehicle_status_s::NAV_STATE_LAND, now);
-		_status.flight_phase = vehicle_status_s::PHASE_LANDING;
-		_status.failsafe = true;
-		return;
-	}
-
-	if (_status.flight_phase == vehicle_status_s::PHASE_TAKEOFF && _curve
-	    && (now - _curve_start_us) * 1e-6 >= _curve->duration_s() && std::abs(position().z() - _takeoff_altitude_m) < 0.1) {
-		_status.flight_phase = vehicle_status_s::PHASE_FLYING;
-		_status.nav_state = vehicle_status_s::NAV_STATE_HOLD;
-	}
-
-	if (_status.flight_phase == vehicle_status_s::PHASE_LANDING) {
-		const Eigen::Vector3d v(_odometry.velocity_m_s[0], _odometry.velocity_m_s[1], _odometry.velocity_m_s[2]);
-		const bool on_ground = position().z() < 0.05 && v.norm() < 0.15;
-
-		if (!on_ground) {
-			_landed_since_us = 0;
-
-		} else if (_landed_since_us == 0) {
-			_landed_since_us = now;
-
-		} else if (now - _landed_since_us > 1000000) {
-			// Down for a second: landed, disarm.
-			_status.flight_phase = vehicle_status_s::PHASE_LANDED;
-			_status.arming_state = vehicle_status_s::ARMING_STATE_DISARMED;
-			_status.nav_state = vehicle_status_s::NAV_STATE_IDLE;
-			_status.armed_time_us = 0;
-		}
-	}
 }
 
 void CommanderModule::publish_trajectory(uint64_t now)
 {
-	if (!_curve || (!_trajectory_changed && now < _last_trajectory_us + kWindowRenewal_us)) {
+	const trajectory::ReferenceCurve *curve = _machine.curve();
+	const bool changed = _machine.curve_generation() != _published_curve_generation;
+
+	if (curve == nullptr || (!changed && now < _last_trajectory_us + kWindowRenewal_us)) {
 		return;
 	}
 
-	const trajectory::PolynomialTrajectory window = trajectory::fit_window(*_curve, (now - _curve_start_us) * 1e-6, now);
+	const double t0_s = (now - _machine.curve_start_us()) * 1e-6;
+	const trajectory::PolynomialTrajectory window = trajectory::fit_window(*curve, t0_s, now);
 	_trajectory_pub.publish(trajectory::to_message(window, now));
 	_last_trajectory_us = now;
-	_trajectory_changed = false;
+	_published_curve_generation = _machine.curve_generation();
 }
 
 void CommanderModule::publish_status(uint64_t now, bool force)
 {
+	const FlightStatus &flight = _machine.status();
+	_status.arming_state = static_cast<uint8_t>(flight.arming);
+	_status.nav_state = static_cast<uint8_t>(flight.nav);
+	_status.flight_phase = static_cast<uint8_t>(flight.phase);
+	_status.failsafe = flight.failsafe;
+	_status.armed_time_us = flight.armed_time_us;
 	const bool changed = _status.arming_state != _published.arming_state || _status.flight_phase != _published.flight_phase
 			     || _status.nav_state != _published.nav_state || _status.failsafe != _published.failsafe;
 
@@ -356,13 +268,21 @@ void CommanderModule::Run()
 	_odometry_sub.copy(_odometry);
 	_imu_sub.copy(_imu);
 	_esc_sub.copy(_esc);
+
+	if (_parameter_update_sub.updated()) {
+		parameter_update_s update{};
+		_parameter_update_sub.copy(update);
+		apply_parameter_change(now);
+	}
+
+	const VehicleInputs vehicle = vehicle_inputs();
 	vehicle_command_s command{};
 
 	while (_command_sub.update(command)) {
-		handle_command(command, now);
+		handle_command(command, vehicle, now);
 	}
 
-	update_phase(now);
+	_machine.update(vehicle, now);
 	publish_trajectory(now);
 	publish_status(now, false);
 }
@@ -371,8 +291,22 @@ int CommanderModule::status(Console &console)
 {
 	vehicle_status_s s{};
 	_status_sub.copy(s);
-	console.print("%s, phase %s, mode %s%s\n", s.arming_state == vehicle_status_s::ARMING_STATE_ARMED ? "armed" : "disarmed",
-		      phase_name(s.flight_phase), nav_name(s.nav_state), s.failsafe ? ", FAILSAFE" : "");
+	console.print("%s, phase %s, mode %s%s\n", to_string(static_cast<ArmingState>(s.arming_state)),
+		      to_string(static_cast<FlightPhase>(s.flight_phase)), to_string(static_cast<NavState>(s.nav_state)),
+		      s.failsafe ? ", FAILSAFE" : "");
+	char rejection[sizeof(_rejection)];
+	bool current = false;
+	{
+		std::lock_guard<std::mutex> lock(_rejection_mutex);
+		std::memcpy(rejection, _rejection, sizeof(rejection));
+		current = _rejection_current;
+	}
+
+	if (rejection[0] != '\0') {
+		console.print("last parameter change rejected: %s (%s)\n", rejection,
+			      current ? "previous settings in use" : "since superseded by a valid change");
+	}
+
 	return kCommandOk;
 }
 
@@ -457,7 +391,7 @@ int CommanderModule::custom_command(const CommandArgs &args, Console &console)
 	}
 
 	if (ack.result != Ack::RESULT_ACCEPTED) {
-		console.error("[commander] %s refused: %s", verb.c_str(), reason_text(ack.reason));
+		console.error("[commander] %s refused: %s", verb.c_str(), to_string(static_cast<Refusal>(ack.reason)));
 		return kCommandFailed;
 	}
 

@@ -1,12 +1,14 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
-#include <memory>
+#include <mutex>
 
 #include <module/ModuleBase.hpp>
 #include <uORB/Publication.hpp>
 #include <uORB/Subscription.hpp>
 #include <uORB/topics/esc_status.hpp>
+#include <uORB/topics/log_message.hpp>
+#include <uORB/topics/parameter_update.hpp>
 #include <uORB/topics/trajectory.hpp>
 #include <uORB/topics/vehicle_command.hpp>
 #include <uORB/topics/vehicle_command_ack.hpp>
@@ -15,15 +17,16 @@
 #include <uORB/topics/vehicle_status.hpp>
 #include <work_queue/ScheduledWorkItem.hpp>
 
-#include <trajectory/ReferenceCurves.hpp>
+#include <flight/FlightStateMachine.hpp>
 
 namespace rfa::commander
 {
 
-/// `commander`: arming with pre-arm checks, flight phases (landed, takeoff, flying, landing),
-/// modes (takeoff, hold, goto, lemniscate, land) and the odometry-lost failsafe. Publishes the
-/// `trajectory` reference as 4 s polynomial windows, renewed every second and on every change.
-/// Commands arrive as vehicle_command (from the shell or a bridge) and are acknowledged.
+/// `commander`: the bus and the COM_* parameters around FlightStateMachine (arming with pre-arm
+/// checks, flight phases, modes, the odometry-lost failsafe). Publishes the `trajectory` reference
+/// as 4 s polynomial windows, renewed every second and on every change. Commands arrive as
+/// vehicle_command (from the shell or a bridge) and are acknowledged. Parameter changes apply live
+/// when the new set is valid; otherwise they are refused with a log message and the old set stays.
 class CommanderModule final : public ModuleBase, public ScheduledWorkItem
 {
 public:
@@ -37,25 +40,22 @@ public:
 
 private:
 	void Run() override;
-	void handle_command(const vehicle_command_s &command, uint64_t now);
-	uint8_t prearm_failure(uint64_t now) const;
-	void follow(std::unique_ptr<trajectory::ReferenceCurve> curve, uint8_t nav_state, uint64_t now);
-	Eigen::Vector3d position() const;
-	Eigen::Vector3d reference_position(uint64_t now) const;
-	void update_phase(uint64_t now);
+	void apply_parameter_change(uint64_t now);
+	VehicleInputs vehicle_inputs() const;
+	void handle_command(const vehicle_command_s &command, const VehicleInputs &vehicle, uint64_t now);
 	void publish_trajectory(uint64_t now);
 	void publish_status(uint64_t now, bool force);
 
-	std::unique_ptr<trajectory::ReferenceCurve> _curve;
-	uint64_t _curve_start_us{0};
+	FlightStateMachine _machine;
+	uint32_t _published_curve_generation{0};
 	uint64_t _last_trajectory_us{0};
-	bool _trajectory_changed{false};
-	double _takeoff_altitude_m{1.0};
-	double _yaw_rad{0.0};
-	uint64_t _landed_since_us{0};
 	vehicle_status_s _status{};
 	vehicle_status_s _published{};
 	uint64_t _last_status_us{0};
+
+	std::mutex _rejection_mutex;  ///< guards the two below against `commander status` on the shell thread
+	char _rejection[sizeof(log_message_s::text)]{};  ///< reason of the last refused parameter change
+	bool _rejection_current{false};  ///< the settings in use still differ from the parameters
 
 	vehicle_odometry_s _odometry{};
 	vehicle_imu_s _imu{};
@@ -64,10 +64,12 @@ private:
 	uORB::Subscription<vehicle_odometry_s> _odometry_sub{topic::vehicle_odometry};
 	uORB::Subscription<vehicle_imu_s> _imu_sub{topic::vehicle_imu};
 	uORB::Subscription<esc_status_s> _esc_sub{topic::esc_status};
+	uORB::Subscription<parameter_update_s> _parameter_update_sub{topic::parameter_update};
 	uORB::Subscription<vehicle_status_s> _status_sub{topic::vehicle_status};  ///< for `commander status`
 	uORB::Publication<vehicle_command_ack_s> _ack_pub{topic::vehicle_command_ack};
 	uORB::Publication<trajectory_s> _trajectory_pub{topic::trajectory};
 	uORB::Publication<vehicle_status_s> _status_pub{topic::vehicle_status};
+	uORB::Publication<log_message_s> _log_pub{topic::log_message};
 };
 
 }  // namespace rfa::commander

@@ -7,7 +7,21 @@ parameters:
     min: 0.2
     max: 20.0
     unit: m
-    description: Takeoff altitude when `commander takeoff` gives none.
+    description: Takeoff altitude when `commander takeoff` gives none; within [COM_TKO_ALT_MIN, COM_TKO_ALT_MAX].
+  COM_TKO_ALT_MIN:
+    type: float
+    default: 0.2
+    min: 0.1
+    max: 20.0
+    unit: m
+    description: Lowest takeoff altitude accepted; below COM_TKO_ALT_MAX and above COM_TKO_ALT_TOL.
+  COM_TKO_ALT_MAX:
+    type: float
+    default: 20.0
+    min: 0.2
+    max: 100.0
+    unit: m
+    description: Highest takeoff altitude accepted.
   COM_TKO_SPEED:
     type: float
     default: 0.5
@@ -15,6 +29,13 @@ parameters:
     max: 3.0
     unit: m/s
     description: Peak climb speed of a takeoff.
+  COM_TKO_ALT_TOL:
+    type: float
+    default: 0.1
+    min: 0.01
+    max: 1.0
+    unit: m
+    description: A takeoff is done once its curve has ended and the altitude is within this of the target; below COM_TKO_ALT_MIN.
   COM_LAND_SPEED:
     type: float
     default: 0.4
@@ -22,6 +43,34 @@ parameters:
     max: 2.0
     unit: m/s
     description: Peak descent speed of a landing.
+  COM_LAND_DEPTH:
+    type: float
+    default: 0.1
+    min: 0.0
+    max: 0.5
+    unit: m
+    description: A landing aims this far below the ground so that the vehicle settles on it.
+  COM_TD_ALT_MAX:
+    type: float
+    default: 0.05
+    min: 0.01
+    max: 0.5
+    unit: m
+    description: Touchdown while landing needs the altitude below this (and the speed below COM_TD_VEL_MAX).
+  COM_TD_VEL_MAX:
+    type: float
+    default: 0.15
+    min: 0.01
+    max: 1.0
+    unit: m/s
+    description: Touchdown while landing needs the speed below this (and the altitude below COM_TD_ALT_MAX).
+  COM_DISARM_LAND:
+    type: float
+    default: 1.0
+    min: 0.1
+    max: 20.0
+    unit: s
+    description: After this long on the ground (touchdown held) a landing disarms.
   COM_MAX_VEL:
     type: float
     default: 1.0
@@ -29,6 +78,41 @@ parameters:
     max: 10.0
     unit: m/s
     description: Peak speed of a goto.
+  COM_GOTO_ALT_MIN:
+    type: float
+    default: 0.1
+    min: 0.05
+    max: 20.0
+    unit: m
+    description: Lowest goto target altitude accepted.
+  COM_LEM_VEL_MAX:
+    type: float
+    default: 5.0
+    min: 0.1
+    max: 10.0
+    unit: m/s
+    description: Highest peak speed a lemniscate may ask for.
+  COM_LEM_AXY_MAX:
+    type: float
+    default: 50.0
+    min: 0.1
+    max: 200.0
+    unit: m
+    description: Largest x and y half-width a lemniscate may ask for.
+  COM_LEM_AZ_MAX:
+    type: float
+    default: 10.0
+    min: 0.1
+    max: 50.0
+    unit: m
+    description: Largest z half-height a lemniscate may ask for.
+  COM_ARM_MAXAGE:
+    type: int32
+    default: 100
+    min: 10
+    max: 1000
+    unit: ms
+    description: Arming needs odometry, IMU and ESC status younger than this.
   COM_ODOM_TOUT:
     type: int32
     default: 500
