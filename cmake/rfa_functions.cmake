@@ -59,8 +59,9 @@ function(rfa_generate_build_info)
 	add_dependencies(rfa_build_info rfa_build_info_header)
 endfunction()
 
-# rfa_add_module(NAME <folder> COMMAND <shell name> REGISTER <function> SRCS ... [DEPENDS ...]):
-# the module's glue library; REGISTER is `void <function>(rfa::ModuleRegistry &)`.
+# rfa_add_module(NAME <folder> [COMMAND <shell name>] REGISTER <function> SRCS ... [DEPENDS ...]):
+# the module's glue library; REGISTER is `void <function>(rfa::ModuleRegistry &)`. Without COMMAND
+# the module brings no shell command (e.g. only a program of the `rfa` binary).
 function(rfa_add_module)
 	cmake_parse_arguments(ARG "" "NAME;COMMAND;REGISTER" "SRCS;DEPENDS" ${ARGN})
 	set(target modules__${ARG_NAME})
@@ -68,7 +69,9 @@ function(rfa_add_module)
 	target_link_libraries(${target} PUBLIC rfa_system_shell rfa_module rfa_params uorb_msgs ${ARG_DEPENDS})
 	set_property(GLOBAL APPEND PROPERTY RFA_MODULE_TARGETS ${target})
 	set_property(GLOBAL APPEND PROPERTY RFA_MODULE_REGISTRATIONS ${ARG_REGISTER})
-	set_property(GLOBAL APPEND PROPERTY RFA_SHELL_COMMANDS ${ARG_COMMAND})
+	if(ARG_COMMAND)
+		set_property(GLOBAL APPEND PROPERTY RFA_SHELL_COMMANDS ${ARG_COMMAND})
+	endif()
 endfunction()
 
 # rfa_add_test(NAME n SRCS ... LIBS ... [LABELS unit|stress|shell]): one GoogleTest binary, one ctest.

@@ -34,11 +34,9 @@ add_library(rfa_posix STATIC
 	Protocol.cpp
 	SocketPath.cpp
 	ThreadedExecutor.cpp
-	scenario/ScenarioMetrics.cpp
-	scenario/scenario_main.cpp
 )
 target_include_directories(rfa_posix PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${board_dir})
-target_link_libraries(rfa_posix PUBLIC rfa_system_shell trajectory_message ${module_targets})
+target_link_libraries(rfa_posix PUBLIC rfa_system_shell ${module_targets})
 
 add_executable(rfa main.cpp)
 target_link_libraries(rfa PRIVATE rfa_posix)

@@ -1,7 +1,10 @@
 // SPDX-License-Identifier: MIT
-// `rfa` is the daemon; the same binary called as `rfa-<command>` is a client of it.
+// `rfa` is the daemon; the same binary called as `rfa-<command>` is a client of it, and
+// `rfa NAME args...` runs the board's program NAME (e.g. `rfa scenario`) in place of the daemon.
 #include <cstring>
 #include <string>
+
+#include <board_modules.hpp>
 
 #include "client.hpp"
 #include "boot.hpp"
@@ -16,8 +19,16 @@ int main(int argc, char *argv[])
 		return rfa::client_main(name.substr(4), argc, argv);
 	}
 
-	if (argc > 1 && std::strcmp(argv[1], "scenario") == 0) {
-		return rfa::scenario_main(argc - 1, argv + 1);
+	if (argc > 1) {
+		// Only the programs are wanted here: the commands the modules register go nowhere.
+		rfa::CommandRegistry commands;
+		rfa::ModuleRegistry modules(commands);
+		rfa::register_board_modules(modules);
+
+		if (const rfa::ProgramDescriptor *program = modules.find_program(argv[1])) {
+			const rfa::ProgramServices services{rfa::boot_shell, rfa::romfs_root()};
+			return program->main(argc - 1, argv + 1, services);
+		}
 	}
 
 	return rfa::daemon_main(argc, argv);

@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include <scenario/ScenarioMetrics.hpp>
+#include <metrics/ScenarioMetrics.hpp>
 
 namespace
 {

@@ -11,4 +11,5 @@ set(RFA_MODULES
 	passive_ftc
 	logger
 	commander
+	scenario
 )

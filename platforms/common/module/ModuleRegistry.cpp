@@ -37,6 +37,27 @@ ModuleBase *ModuleRegistry::instance(std::string_view command) const
 	return nullptr;
 }
 
+bool ModuleRegistry::add_program(const ProgramDescriptor &program)
+{
+	if (find_program(program.name) != nullptr) {
+		return false;
+	}
+
+	_programs.push_back(program);
+	return true;
+}
+
+const ProgramDescriptor *ModuleRegistry::find_program(std::string_view name) const
+{
+	for (const ProgramDescriptor &program : _programs) {
+		if (name == program.name) {
+			return &program;
+		}
+	}
+
+	return nullptr;
+}
+
 void ModuleRegistry::stop_all()
 {
 	std::vector<Entry *> started;

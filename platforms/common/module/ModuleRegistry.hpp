@@ -8,12 +8,14 @@
 #include <shell/CommandRegistry.hpp>
 
 #include "ModuleBase.hpp"
+#include "Program.hpp"
 
 namespace rfa
 {
 
 /// The modules of a board. Each becomes a shell command with start|stop|status|help and its own
-/// sub-commands; at most one instance of each module runs.
+/// sub-commands; at most one instance of each module runs. A module may also bring a program of
+/// the `rfa` binary (e.g. `rfa scenario`), which runs in place of the daemon.
 class ModuleRegistry
 {
 public:
@@ -37,6 +39,12 @@ public:
 	/// Stops running modules in the reverse order of their start.
 	void stop_all();
 
+	/// Registers a program; false if its name is taken.
+	bool add_program(const ProgramDescriptor &program);
+
+	/// The program called `name`, or nullptr.
+	const ProgramDescriptor *find_program(std::string_view name) const;
+
 	static void print_usage(const ModuleDescriptor &descriptor, Console &console);
 
 private:
@@ -50,6 +58,7 @@ private:
 
 	CommandRegistry &_commands;
 	std::vector<std::unique_ptr<Entry>> _entries;
+	std::vector<ProgramDescriptor> _programs;
 	uint64_t _start_counter{0};
 };
 

@@ -1,0 +1,130 @@
+// SPDX-License-Identifier: MIT
+#include "Observer.hpp"
+
+#include <cmath>
+
+#include <time/hrt.hpp>
+#include <trajectory/TrajectoryMessage.hpp>
+
+namespace rfa::scenario
+{
+
+namespace
+{
+
+const char *unit_name(uint8_t unit)
+{
+	return unit == 2 ? "propeller" : "motor";
+}
+
+const char *type_name(uint8_t type)
+{
+	const char *names[] = {"ok", "off", "freewheel", "jam", "partial"};
+	return type < 5 ? names[type] : "?";
+}
+
+}  // namespace
+
+void Observer::step()
+{
+	trajectory_s message{};
+
+	if (_trajectory_sub.update(message)) {
+		_have_trajectory = trajectory::from_message(message, _trajectory) || _have_trajectory;
+	}
+
+	_vehicle_status_sub.copy(_vehicle_status);
+	simulator_status_s status{};
+
+	while (_simulator_sub.update(status)) {
+		_simulator = status;
+
+		if (status.failures_injected > _failures_seen) {
+			_failures_seen = status.failures_injected;
+			metrics.failure({status.last_failure_time_s, unit_name(status.last_failure_unit),
+					 type_name(status.last_failure_type), status.last_failure_rotor});
+		}
+
+		if (status.contact == simulator_status_s::CONTACT_CRASHED && !metrics.crashed()) {
+			metrics.crash(status.crash_reason == simulator_status_s::CRASH_OBSTACLE);
+		}
+	}
+
+	logger_status_s logger{};
+
+	if (_logger_sub.update(logger)) {
+		logger.file[sizeof(logger.file) - 1] = '\0';
+		log_file = logger.file;
+	}
+
+	rotor_failure_status_s detection{};
+
+	while (_failure_sub.update(detection)) {
+		for (int i = 0; i < 4; i++) {
+			const bool failed = detection.state[i] == rotor_failure_status_s::STATE_MOTOR_FAILED
+					    || detection.state[i] == rotor_failure_status_s::STATE_PROPELLER_FAILED;
+
+			if (failed && (_detected_state[i] != detection.state[i])) {
+				// The first report of a rotor counts for the time; a later re-typing counts for the type.
+				const bool first = _detected_state[i] == rotor_failure_status_s::STATE_OK;
+				_detected_state[i] = detection.state[i];
+				metrics.detection({detection.detection_time_us[i] * 1e-6, i, detection.state[i], detection.detector[i]}, first);
+			}
+		}
+	}
+
+	vehicle_odometry_s truth{};
+
+	while (_truth_sub.update(truth)) {
+		_truth = truth;
+		const Eigen::Vector3d position(truth.position_m[0], truth.position_m[1], truth.position_m[2]);
+		const Eigen::Vector3d reference = _have_trajectory ? _trajectory.evaluate(truth.timestamp).position : position;
+		const bool landing = _vehicle_status.flight_phase == vehicle_status_s::PHASE_LANDING
+				     || _vehicle_status.flight_phase == vehicle_status_s::PHASE_LANDED;
+		metrics.sample(truth.timestamp * 1e-6, position, reference, truth.angular_velocity_rad_s[2], landing);
+	}
+}
+
+bool Observer::quantity(const std::string &name, double &value) const
+{
+	const vehicle_odometry_s &t = _truth;
+
+	if (name == "time") { value = hrt_absolute_time() * 1e-6; }
+
+	else if (name == "altitude" || name == "z") { value = t.position_m[2]; }
+
+	else if (name == "x") { value = t.position_m[0]; }
+
+	else if (name == "y") { value = t.position_m[1]; }
+
+	else if (name == "speed") { value = std::hypot(t.velocity_m_s[0], t.velocity_m_s[1], t.velocity_m_s[2]); }
+
+	else if (name == "spin") { value = std::abs(t.angular_velocity_rad_s[2]); }
+
+	else if (name == "error") { value = metrics.current_error_m(); }
+
+	else { return false; }
+
+	return true;
+}
+
+bool Observer::keyword(const std::string &name, bool &value) const
+{
+	const bool armed = _vehicle_status.arming_state == vehicle_status_s::ARMING_STATE_ARMED;
+
+	if (name == "armed") { value = armed; }
+
+	else if (name == "disarmed") { value = !armed; }
+
+	else if (name == "landed") { value = _vehicle_status.flight_phase == vehicle_status_s::PHASE_LANDED; }
+
+	else if (name == "flying") { value = _vehicle_status.flight_phase == vehicle_status_s::PHASE_FLYING; }
+
+	else if (name == "crashed") { value = metrics.crashed(); }
+
+	else { return false; }
+
+	return true;
+}
+
+}  // namespace rfa::scenario

@@ -1,0 +1,55 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <string>
+
+#include <trajectory/PolynomialTrajectory.hpp>
+#include <uORB/Subscription.hpp>
+#include <uORB/topics/logger_status.hpp>
+#include <uORB/topics/rotor_failure_status.hpp>
+#include <uORB/topics/simulator_status.hpp>
+#include <uORB/topics/trajectory.hpp>
+#include <uORB/topics/vehicle_odometry.hpp>
+#include <uORB/topics/vehicle_status.hpp>
+
+#include <metrics/ScenarioMetrics.hpp>
+
+namespace rfa::scenario
+{
+
+/// Everything the scenario observes while time steps: feeds the metrics from the bus after each
+/// lockstep step, and answers the conditions of `wait_until`.
+class Observer
+{
+public:
+	/// Reads what the last step published.
+	void step();
+
+	/// Value of a named quantity of `wait_until` (time altitude x y z speed spin error); false if unknown.
+	bool quantity(const std::string &name, double &value) const;
+
+	/// A state of `wait_until` (armed disarmed landed flying crashed); false if unknown.
+	bool keyword(const std::string &name, bool &value) const;
+
+	ScenarioMetrics metrics;
+	std::string log_file;  ///< the logger's current file, empty before it writes one
+
+private:
+	uORB::Subscription<trajectory_s> _trajectory_sub{topic::trajectory};
+	uORB::Subscription<vehicle_status_s> _vehicle_status_sub{topic::vehicle_status};
+	uORB::Subscription<simulator_status_s> _simulator_sub{topic::simulator_status};
+	uORB::Subscription<vehicle_odometry_s> _truth_sub{topic::vehicle_odometry_groundtruth};
+	uORB::Subscription<rotor_failure_status_s> _failure_sub{topic::rotor_failure_status};
+	uORB::Subscription<logger_status_s> _logger_sub{topic::logger_status};
+	std::array<uint8_t, 4> _detected_state{};
+	trajectory::PolynomialTrajectory _trajectory{};
+	bool _have_trajectory{false};
+	vehicle_status_s _vehicle_status{};
+	simulator_status_s _simulator{};
+	vehicle_odometry_s _truth{};
+	uint32_t _failures_seen{0};
+};
+
+}  // namespace rfa::scenario

@@ -1,0 +1,98 @@
+// SPDX-License-Identifier: MIT
+#include "MetricTable.hpp"
+
+namespace rfa::scenario
+{
+
+namespace
+{
+
+double flag(bool value)
+{
+	return value ? 1.0 : 0.0;
+}
+
+constexpr Metric kMetrics[] = {
+	{
+		"crashed", "", "1 if the simulator reported a crash (ground impact over 1.5 m/s, tilt over 70° at contact, or obstacle contact), else 0",
+		[](const ScenarioMetrics & m) { return flag(m.crashed()); }, SummaryFormat::kFlag, 0
+	},
+	{
+		"collided", "", "1 if a crash was an obstacle contact, else 0",
+		[](const ScenarioMetrics & m) { return flag(m.collided()); }, SummaryFormat::kFlag, 0
+	},
+	{
+		"min_altitude_m", "m", "lowest altitude from the first failure on (the whole flight without one); the landing at the end does not count; 0 in the summary before the first sample",
+		[](const ScenarioMetrics & m) { return m.min_altitude_m(); }, SummaryFormat::kFixedZeroIfNone, 4
+	},
+	{
+		"max_spin_rad_s", "rad/s", "largest |yaw rate| from the first failure on",
+		[](const ScenarioMetrics & m) { return m.max_spin_rad_s(); }, SummaryFormat::kFixed, 3
+	},
+	{
+		"rmse_m", "m", "root of the mean squared distance to the reference over the measuring windows",
+		[](const ScenarioMetrics & m) { return m.rmse_m(); }, SummaryFormat::kFixed, 4
+	},
+	{
+		"max_error_m", "m", "largest distance to the reference over the measuring windows",
+		[](const ScenarioMetrics & m) { return m.max_error_m(); }, SummaryFormat::kFixed, 4
+	},
+	{
+		"max_error_after_failure_m", "m", "largest distance to the reference from 5 s after the first failure to the end; success needs at most 1 m",
+		[](const ScenarioMetrics & m) { return m.max_error_after_settle_m(); }, SummaryFormat::kFixed, 4
+	},
+	{
+		"fdd_time_s", "s", "first correct detection of the first failure minus its injection, whole microseconds; infinite for expect and null in the summary without one",
+		[](const ScenarioMetrics & m) { return m.fdd_time_s(); }, SummaryFormat::kFixed, 3
+	},
+	{
+		"false_alarms", "", "detections before any failure or of a rotor that did not fail",
+		[](const ScenarioMetrics & m) { return static_cast<double>(m.false_alarms()); }, SummaryFormat::kInteger, 0
+	},
+	{
+		"failures", "", "number of injected failures",
+		[](const ScenarioMetrics & m) { return static_cast<double>(m.failures().size()); }, SummaryFormat::kRecords, 0
+	},
+	{
+		"detected_rotor", "", "rotor of the first detection, -1 without one",
+		[](const ScenarioMetrics & m) { return m.detections().empty() ? -1.0 : m.detections().front().rotor; },
+		SummaryFormat::kRecords, 0
+	},
+	{
+		"detected_state", "", "rotor_failure_status state of the first detection: 0 none, 1 motor failed, 2 propeller failed",
+		[](const ScenarioMetrics & m) { return m.detections().empty() ? 0.0 : m.detections().front().state; },
+		SummaryFormat::kRecords, 0
+	},
+};
+
+}  // namespace
+
+std::span<const Metric> metric_table()
+{
+	return kMetrics;
+}
+
+const Metric *find_metric(std::string_view name)
+{
+	for (const Metric &metric : kMetrics) {
+		if (metric.name == name) {
+			return &metric;
+		}
+	}
+
+	return nullptr;
+}
+
+std::string metric_names()
+{
+	std::string names;
+
+	for (const Metric &metric : kMetrics) {
+		names += names.empty() ? "" : " ";
+		names += metric.name;
+	}
+
+	return names;
+}
+
+}  // namespace rfa::scenario
