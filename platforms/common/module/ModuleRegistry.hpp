@@ -42,7 +42,7 @@ public:
 	/// Registers a program; false if its name is taken.
 	bool add_program(const ProgramDescriptor &program);
 
-	/// The program called `name`, or nullptr.
+	/// The program called `name`, or nullptr; valid until the next add_program.
 	const ProgramDescriptor *find_program(std::string_view name) const;
 
 	static void print_usage(const ModuleDescriptor &descriptor, Console &console);
