@@ -1,5 +1,6 @@
 # SPDX-License-Identifier: MIT
 add_subdirectory(helpers)
+add_subdirectory(structure)
 add_subdirectory(platform)
 add_subdirectory(shell)
 add_subdirectory(tools)
