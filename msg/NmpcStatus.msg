@@ -1,6 +1,11 @@
 # One NMPC control tick.
 uint64 timestamp          # time since boot [us]
 float32 solve_time_us     # wall time of the solve on the host [us]
+float32 time_linearise_us # the solve's phases on the host [us]: RK4 sensitivities
+float32 time_costs_us     # residuals and stage Hessians
+float32 time_condense_us  # input sensitivities (condensing)
+float32 time_hessian_us   # condensed Hessian
+float32 time_qp_us        # box QP
 float32 cost
 float32 residual
 uint16 qp_iterations

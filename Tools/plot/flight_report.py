@@ -251,6 +251,29 @@ class Report:
         ax.set_title('NMPC solve time (host)')
         ax.legend()
         self.save(fig, 'nmpc_solve_time.png', 'NMPC solve-time histogram')
+        self.solve_phases(status)
+
+    def solve_phases(self, status):
+        """The solve's phases over the flight (acados' time_lin / time_qp habit), stacked."""
+        phases = [('time_linearise_us', 'linearise'), ('time_costs_us', 'costs'), ('time_condense_us', 'condense'),
+                  ('time_hessian_us', 'Hessian'), ('time_qp_us', 'QP')]
+        if any(field not in status for field, _ in phases):
+            return  # a log from before the phases were published
+        solved = status['solve_time_us'] > 0
+        if not solved.any():
+            return
+        t = status['timestamp'][solved] * 1e-6
+        layers = [status[field][solved] * 1e-3 for field, _ in phases]
+        fig, ax = plt.subplots(figsize=(10, 4))
+        labels = [f'{name} (mean {layer.mean() * 1e3:.0f} us)' for (_, name), layer in zip(phases, layers)]
+        ax.stackplot(t, *layers, labels=labels, linewidth=0)
+        self.mark(ax)
+        ax.set_xlabel('time [s]')
+        ax.set_ylabel('phase time [ms]')
+        ax.set_ylim(0, 1.5 * np.percentile(sum(layers), 99))  # host hiccups beyond: the histogram shows them
+        ax.set_title('NMPC solve by phase (host)')
+        ax.legend(loc='upper right', fontsize=7)
+        self.save(fig, 'nmpc_phases.png', 'NMPC solve time by phase')
 
     def index(self):
         rows = '\n'.join(f'<h2>{html.escape(title)}</h2>\n<img src="{name}" alt="{html.escape(title)}">'

@@ -141,7 +141,11 @@ void FddModule::apply_parameter_changes(uint64_t now_us)
 {
 	std::string reason;
 
-	if (_composite.set_thresholds(detector_settings_from_params(_vehicle), &reason)) {
+	// FDD_OBS_CUTOFF needs a restart (its reboot flag): the running filters stay.
+	DetectorSettings settings = detector_settings_from_params(_vehicle);
+	settings.observer_cutoff_hz = _composite.settings().observer_cutoff_hz;
+
+	if (_composite.set_thresholds(settings, &reason)) {
 		return;
 	}
 

@@ -8,7 +8,7 @@ target_link_libraries(nmpc_solver PUBLIC vehicle_model Eigen3::Eigen)
 target_compile_options(nmpc_solver PRIVATE -O3)
 
 if(BUILD_TESTING AND NOT CMAKE_CROSSCOMPILING)
-	rfa_add_test(NAME test_nmpc SRCS nmpc/test/test_model.cpp nmpc/test/test_box_qp.cpp nmpc/test/test_closed_loop.cpp
+	rfa_add_test(NAME test_nmpc SRCS nmpc/test/test_model.cpp nmpc/test/test_box_qp.cpp nmpc/test/test_closed_loop.cpp nmpc/test/test_solver_settings.cpp
 		LIBS nmpc_solver rfa_test_plant)
 endif()
 
@@ -16,7 +16,7 @@ rfa_add_params(nmpc_params.yaml)
 target_sources(nmpc_solver PRIVATE nmpc/FlatReference.cpp)
 target_link_libraries(nmpc_solver PUBLIC trajectory)
 rfa_add_module(NAME nmpc_controller COMMAND nmpc REGISTER rfa_register_nmpc
-	SRCS NmpcModule.cpp DEPENDS nmpc_solver vehicle_model_params trajectory_message)
+	SRCS NmpcModule.cpp DEPENDS nmpc_solver vehicle_model_params trajectory_message timing)
 
 if(BUILD_TESTING AND NOT CMAKE_CROSSCOMPILING)
 	add_executable(bench_nmpc bench/bench_nmpc.cpp)

@@ -3,12 +3,14 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <vector>
 
 #include <module/ModuleRegistry.hpp>
 #include <param/param.hpp>
 #include <time/hrt.hpp>
 #include <time/perf_counter.hpp>
+#include <timing/SampleTiming.hpp>
 #include <trajectory/TrajectoryMessage.hpp>
 #include <vehicle_model/params/VehicleParams.hpp>
 
@@ -21,6 +23,9 @@ namespace
 {
 
 constexpr uint32_t kInterval_us = 5000;  // 200 Hz
+constexpr uint64_t kEscMaxAge_us = 50000;  // older rotor speeds: the thrust states from the last plan
+// The warm start moves the plan by the measured tick, kept within a burst and a stall of the queue.
+constexpr timing::DtLimits kTickDt{kInterval_us * 1e-6, 0.0005, 0.05};
 
 double yaw_of(const vehicle_odometry_s &o)
 {
@@ -57,6 +62,32 @@ int NmpcModule::start(const CommandArgs &args, Console &console)
 	_rpm_idle = vehicle.rpm_idle;
 	_rpm_max = vehicle.rpm_max;
 
+	const SolverSettings settings = settings_from_params(vehicle);
+
+	if (!settings.valid(&reason)) {
+		console.error("[nmpc] MPC_* parameters: %s", reason.c_str());
+		return kCommandFailed;
+	}
+
+	_vehicle = vehicle;
+	_odometry_timeout_us = static_cast<uint64_t>(param_get<ParamId::MPC_ODOM_TOUT>()) * 1000;
+	_solver.set_phase_clock(&perf_counter_ns);
+
+	if (!_solver.configure(_model, settings)) {
+		console.error("[nmpc] invalid solver settings");
+		return kCommandFailed;
+	}
+
+	_motors_pub.advertise();
+	_nmpc_status_pub.advertise();
+	_log_pub.advertise();
+	ScheduleOnInterval(kInterval_us);
+	return kCommandOk;
+}
+
+SolverSettings NmpcModule::settings_from_params(const VehicleModel &vehicle)
+{
+	using params::ParamId;
 	SolverSettings settings;
 	settings.horizon = param_get<ParamId::MPC_HORIZON>();
 	settings.dt_s = param_get<ParamId::MPC_DT>();
@@ -66,22 +97,41 @@ int NmpcModule::start(const CommandArgs &args, Console &console)
 	CostWeights &w = settings.weights;
 	const double qxy = param_get<ParamId::MPC_Q_XY>();
 	w.position = {qxy, qxy, param_get<ParamId::MPC_Q_Z>()};
-	w.attitude.fill(param_get<ParamId::MPC_Q_ATT>());
+	const double attitude_weight = param_get<ParamId::MPC_Q_ATT>();
+	w.attitude = {attitude_weight, attitude_weight, attitude_weight, attitude_weight};
 	w.velocity.fill(param_get<ParamId::MPC_Q_VEL>());
 	w.rate.fill(param_get<ParamId::MPC_Q_RATE>());
 	w.thrust.fill(param_get<ParamId::MPC_Q_THRUST>());
 	w.input.fill(param_get<ParamId::MPC_R>());
-	_odometry_timeout_us = static_cast<uint64_t>(param_get<ParamId::MPC_ODOM_TOUT>()) * 1000;
+	return settings;
+}
 
-	if (!_solver.configure(_model, settings)) {
-		console.error("[nmpc] invalid solver settings");
-		return kCommandFailed;
+void NmpcModule::apply_parameter_changes(uint64_t now_us)
+{
+	std::string reason;
+	_odometry_timeout_us = static_cast<uint64_t>(param_get<params::ParamId::MPC_ODOM_TOUT>()) * 1000;
+
+	// MPC_HORIZON, MPC_DT and MPC_SUBSTEPS need a restart (their reboot flag): the running shape stays.
+	SolverSettings settings = settings_from_params(_vehicle);
+	settings.horizon = _solver.settings().horizon;
+	settings.dt_s = _solver.settings().dt_s;
+	settings.substeps = _solver.settings().substeps;
+
+	if (_solver.update_settings(settings, &reason)) {
+		return;
 	}
 
-	_motors_pub.advertise();
-	_nmpc_status_pub.advertise();
-	ScheduleOnInterval(kInterval_us);
-	return kCommandOk;
+	{
+		std::lock_guard<std::mutex> lock(_rejection_mutex);
+		_rejection = reason;
+	}
+
+	log_message_s message{};
+	message.timestamp = now_us;
+	message.severity = log_message_s::LEVEL_WARNING;
+	std::snprintf(message.text, sizeof(message.text), "nmpc: parameter change rejected: %s; previous settings kept",
+		      reason.c_str());
+	_log_pub.publish(message);
 }
 
 void NmpcModule::stop()
@@ -104,6 +154,14 @@ int NmpcModule::status(Console &console)
 	console.print("mode: %s, failed rotor: %s, solves %llu, failed solves %llu\n", modes[std::min<int>(_mode.load(), 2)],
 		      failed >= 0 ? std::to_string(failed).c_str() : "none", static_cast<unsigned long long>(_solves.load()),
 		      static_cast<unsigned long long>(_failed_solves.load()));
+
+	{
+		std::lock_guard<std::mutex> lock(_rejection_mutex);
+
+		if (!_rejection.empty()) {
+			console.print("last parameter change rejected: %s\n", _rejection.c_str());
+		}
+	}
 
 	if (times.empty()) {
 		console.print("no solve yet\n");
@@ -136,7 +194,7 @@ bool NmpcModule::build_state(StateVector &x0)
 		x0[idx::q + i] = o.q[i];
 	}
 
-	const bool esc_fresh = _esc.timestamp + 50000 >= hrt_absolute_time() && _esc.timestamp > 0;
+	const bool esc_fresh = timing::fresh(_esc.timestamp, hrt_absolute_time(), kEscMaxAge_us);
 
 	for (int i = 0; i < 4; i++) {
 		// Measured rotor thrust k_n w^2; without telemetry, the solver's own prediction.
@@ -202,6 +260,13 @@ void NmpcModule::publish_motors(uint64_t now_us, uint64_t sample_us, const Input
 void NmpcModule::Run()
 {
 	const uint64_t now = hrt_absolute_time();
+
+	if (_parameter_update_sub.updated()) {
+		parameter_update_s update{};
+		_parameter_update_sub.copy(update);
+		apply_parameter_changes(now);
+	}
+
 	_odometry_sub.copy(_odometry);
 	_esc_sub.copy(_esc);
 	_status_sub.copy(_vehicle_status);
@@ -221,7 +286,7 @@ void NmpcModule::Run()
 	}
 
 	StateVector x0;
-	const bool odometry_ok = _odometry.valid && _odometry.timestamp + _odometry_timeout_us >= now && build_state(x0);
+	const bool odometry_ok = _odometry.valid && timing::fresh(_odometry.timestamp, now, _odometry_timeout_us) && build_state(x0);
 
 	if (!flying) {
 		_active = false;
@@ -263,7 +328,7 @@ void NmpcModule::Run()
 	}
 
 	const uint64_t started_ns = perf_counter_ns();
-	_solver.advance((now - _last_tick_us) * 1e-6);
+	_solver.advance(timing::clamped_dt_s(_last_tick_us, now, kTickDt));
 	_last_tick_us = now;
 	update_references(now, yaw_of(_odometry));
 	_solver.prepare();
@@ -288,6 +353,11 @@ void NmpcModule::Run()
 	status.cost = static_cast<float>(result.cost);
 	status.residual = static_cast<float>(result.defect);
 	status.qp_iterations = static_cast<uint16_t>(result.qp_iterations);
+	status.time_linearise_us = static_cast<float>(result.times.linearise_us);
+	status.time_costs_us = static_cast<float>(result.times.costs_us);
+	status.time_condense_us = static_cast<float>(result.times.condense_us);
+	status.time_hessian_us = static_cast<float>(result.times.hessian_us);
+	status.time_qp_us = static_cast<float>(result.times.qp_us);
 	status.mode = mode;
 	status.solve_ok = ok;
 	_nmpc_status_pub.publish(status);

@@ -3,13 +3,17 @@
 
 #include <array>
 #include <atomic>
+#include <mutex>
+#include <string>
 
 #include <module/ModuleBase.hpp>
 #include <uORB/Publication.hpp>
 #include <uORB/Subscription.hpp>
 #include <uORB/topics/actuator_motors.hpp>
 #include <uORB/topics/esc_status.hpp>
+#include <uORB/topics/log_message.hpp>
 #include <uORB/topics/nmpc_status.hpp>
+#include <uORB/topics/parameter_update.hpp>
 #include <uORB/topics/rotor_failure_status.hpp>
 #include <uORB/topics/trajectory.hpp>
 #include <uORB/topics/vehicle_odometry.hpp>
@@ -18,6 +22,7 @@
 
 #include <nmpc/NmpcSolver.hpp>
 #include <trajectory/PolynomialTrajectory.hpp>
+#include <vehicle_model/VehicleModel.hpp>
 
 namespace rfa::nmpc
 {
@@ -37,6 +42,9 @@ public:
 
 private:
 	void Run() override;
+	static SolverSettings settings_from_params(const VehicleModel &vehicle);
+	/// On parameter_update: the new weights and limits from the next tick, or the old ones and a warning.
+	void apply_parameter_changes(uint64_t now_us);
 	bool build_state(StateVector &x0);
 	void update_references(uint64_t now_us, double yaw_rad);
 	void publish_motors(uint64_t now_us, uint64_t sample_us, const InputVector &thrust, bool armed_idle);
@@ -49,6 +57,9 @@ private:
 	double _rpm_idle{1500.0};
 	double _rpm_max{25000.0};
 	uint64_t _odometry_timeout_us{100000};
+	VehicleModel _vehicle{};
+	std::mutex _rejection_mutex;  ///< guards _rejection between Run() and `nmpc status`
+	std::string _rejection;
 	bool _active{false};
 	uint64_t _last_tick_us{0};
 	trajectory::PolynomialTrajectory _trajectory{};
@@ -68,6 +79,8 @@ private:
 	uORB::Subscription<vehicle_status_s> _status_sub{topic::vehicle_status};
 	uORB::Publication<actuator_motors_s> _motors_pub{topic::actuator_motors};
 	uORB::Publication<nmpc_status_s> _nmpc_status_pub{topic::nmpc_status};
+	uORB::Publication<log_message_s> _log_pub{topic::log_message};
+	uORB::Subscription<parameter_update_s> _parameter_update_sub{topic::parameter_update};
 	vehicle_odometry_s _odometry{};
 	esc_status_s _esc{};
 	vehicle_status_s _vehicle_status{};

@@ -84,6 +84,82 @@ NmpcSolver &NmpcSolver::operator=(const NmpcSolver &other)
 	return *this;
 }
 
+bool SolverSettings::valid(std::string *reason) const
+{
+	const auto fail = [reason](const char *why) {
+		if (reason != nullptr) {
+			*reason = why;
+		}
+
+		return false;
+	};
+	const auto weight = [](double v) { return std::isfinite(v) && v >= 0.0; };
+	const CostWeights &w = weights;
+	const double all[] = {w.position[0], w.position[1], w.position[2], w.attitude.tilt_x, w.attitude.tilt_y,
+			      w.attitude.tilt_magnitude, w.attitude.yaw, w.velocity[0], w.velocity[1], w.velocity[2], w.rate[0],
+			      w.rate[1], w.rate[2], w.thrust[0], w.thrust[1], w.thrust[2], w.thrust[3], w.rate_bound};
+
+	if (!(horizon >= 2 && horizon <= kMaxHorizon)) {
+		return fail("the horizon must have 2 to 20 nodes");
+	}
+
+	if (!(dt_s > 0.0 && std::isfinite(dt_s))) {
+		return fail("the node interval must be positive");
+	}
+
+	if (!(substeps >= 1 && substeps <= 8)) {
+		return fail("the RK4 substeps must be 1 to 8");
+	}
+
+	if (!(thrust_max_n > 0.0 && std::isfinite(thrust_max_n))) {
+		return fail("the rotor thrust bound must be positive");
+	}
+
+	if (!(qp_max_iterations >= 1)) {
+		return fail("the QP needs at least one iteration");
+	}
+
+	for (double limit : rate_max_rad_s) {
+		if (!(limit > 0.0 && std::isfinite(limit))) {
+			return fail("body-rate bounds must be positive");
+		}
+	}
+
+	for (double v : all) {
+		if (!weight(v)) {
+			return fail("state weights must be finite and not negative");
+		}
+	}
+
+	for (double v : w.input) {
+		if (!(v > 0.0 && std::isfinite(v))) {
+			return fail("input weights must be positive (they keep the QP strictly convex)");
+		}
+	}
+
+	return true;
+}
+
+bool NmpcSolver::update_settings(const SolverSettings &settings, std::string *reason)
+{
+	if (!settings.valid(reason)) {
+		return false;
+	}
+
+	if (settings.horizon != _settings.horizon || settings.dt_s != _settings.dt_s || settings.substeps != _settings.substeps
+	    || settings.thrust_max_n != _settings.thrust_max_n) {
+		if (reason != nullptr) {
+			*reason = "horizon, node interval, substeps and thrust bound change only at configure (start)";
+		}
+
+		return false;
+	}
+
+	_settings = settings;
+	_prepared = false;
+	return true;
+}
+
 bool NmpcSolver::configure(const ModelParams &model, const SolverSettings &settings)
 {
 	if (!model.valid() || !settings.valid()) {
@@ -161,7 +237,7 @@ Eigen::Matrix<double, kNy, 1> NmpcSolver::weights_diagonal() const
 {
 	const CostWeights &w = _settings.weights;
 	Eigen::Matrix<double, kNy, 1> d;
-	d << w.position[0], w.position[1], w.position[2], w.attitude[0], w.attitude[1], w.attitude[2], w.attitude[3],
+	d << w.position[0], w.position[1], w.position[2], w.attitude.tilt_x, w.attitude.tilt_y, w.attitude.tilt_magnitude, w.attitude.yaw,
 	  w.velocity[0], w.velocity[1], w.velocity[2], w.rate[0], w.rate[1], w.rate[2], w.thrust[0], w.thrust[1],
 	  w.thrust[2], w.thrust[3], w.rate_bound, w.rate_bound, w.rate_bound;
 
@@ -217,18 +293,10 @@ void NmpcSolver::residual(int node, const StateVector &x, Eigen::Matrix<double, 
 	}
 }
 
-void NmpcSolver::prepare()
+void NmpcSolver::linearise()
 {
-	if (!_initialised) {
-		return;
-	}
-
 	Workspace &ws = *_ws;
 	const int n = _settings.horizon;
-	const Eigen::Matrix<double, kNy, 1> w = weights_diagonal();
-	Eigen::Matrix<double, kNy, 1> r;
-	Eigen::Matrix<double, kNy, kNx> C;
-	ws.cost = 0.0;
 	ws.max_defect = 0.0;
 
 	for (int k = 0; k < n; k++) {
@@ -237,6 +305,16 @@ void NmpcSolver::prepare()
 		ws.defect[k] = next - _x[k + 1];
 		ws.max_defect = std::max(ws.max_defect, ws.defect[k].lpNorm<Eigen::Infinity>());
 	}
+}
+
+void NmpcSolver::stage_costs()
+{
+	Workspace &ws = *_ws;
+	const int n = _settings.horizon;
+	const Eigen::Matrix<double, kNy, 1> w = weights_diagonal();
+	Eigen::Matrix<double, kNy, 1> r;
+	Eigen::Matrix<double, kNy, kNx> C;
+	ws.cost = 0.0;
 
 	for (int k = 1; k <= n; k++) {
 		residual(k, _x[k], r, &C);
@@ -253,7 +331,12 @@ void NmpcSolver::prepare()
 		const Eigen::Vector4d du = _u[k] - _reference[k].input;
 		ws.cost += du.dot(R.cwiseProduct(du));
 	}
+}
 
+void NmpcSolver::condense()
+{
+	Workspace &ws = *_ws;
+	const int n = _settings.horizon;
 	// Condensing: gamma[k] = [d x_k / d u_0 ... d x_k / d u_{k-1}] with d x_k / d u_j =
 	// A_{k-1} ... A_{j+1} B_j, all columns of a node in one product. Nothing depends on the
 	// position and the thrust states only on themselves: A = [I X; 0 A'] with a diagonal thrust
@@ -281,7 +364,13 @@ void NmpcSolver::prepare()
 
 		ws.gamma[k + 1].middleCols<kNu>(kNu * k) = ws.B[k];
 	}
+}
 
+void NmpcSolver::build_hessian()
+{
+	Workspace &ws = *_ws;
+	const int n = _settings.horizon;
+	const Eigen::Vector4d R(_settings.weights.input.data());
 	// H_ij (i >= j) = B_i' V_{i+1,j} with V_kj = Qt_k gamma_kj + A_k' V_{k+1,j} from V_Nj = Qt_N gamma_Nj:
 	// one backward sweep, a fixed-size 17 x 4 block per input column, Qt and A by their structure.
 	auto weighted = [&ws](int k, int j) -> InputMatrix {
@@ -330,7 +419,35 @@ void NmpcSolver::prepare()
 		ws.H.topRightCorner(used, unused).setZero();
 		ws.H.bottomRightCorner(unused, unused).setIdentity();
 	}
+}
 
+void NmpcSolver::prepare()
+{
+	if (!_initialised) {
+		return;
+	}
+
+	// acados' habit: each phase timed on the injected host clock (none: no timing, as in tests).
+	uint64_t t = _clock != nullptr ? _clock() : 0;
+	const auto lap = [this, &t]() {
+		if (_clock == nullptr) {
+			return 0.0;
+		}
+
+		const uint64_t now = _clock();
+		const double elapsed_us = static_cast<double>(now - t) * 1e-3;
+		t = now;
+		return elapsed_us;
+	};
+
+	linearise();
+	_phase_times.linearise_us = lap();
+	stage_costs();
+	_phase_times.costs_us = lap();
+	condense();
+	_phase_times.condense_us = lap();
+	build_hessian();
+	_phase_times.hessian_us = lap();
 	_prepared = true;
 }
 
@@ -360,6 +477,7 @@ SolveStatus NmpcSolver::feedback(const StateVector &x0_measured)
 
 	status.cost = ws.cost;
 	status.defect = ws.max_defect;
+	status.times = _phase_times;
 
 	if (!x0.allFinite()) {
 		status.result = SolveResult::not_finite;
@@ -404,7 +522,9 @@ SolveStatus NmpcSolver::feedback(const StateVector &x0_measured)
 	}
 
 	ws.z.setZero();
+	const uint64_t qp_start = _clock != nullptr ? _clock() : 0;
 	const auto qp = _qp.solve(ws.H, ws.g, ws.lb, ws.ub, ws.z, _settings.qp_max_iterations);
+	status.times.qp_us = _clock != nullptr ? static_cast<double>(_clock() - qp_start) * 1e-3 : 0.0;
 	status.qp_iterations = qp.iterations;
 	status.active_bounds = qp.active;
 

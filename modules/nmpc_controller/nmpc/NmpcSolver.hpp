@@ -2,7 +2,9 @@
 #pragma once
 
 #include <array>
+#include <cstdint>
 #include <memory>
+#include <string>
 
 #include <Eigen/Core>
 
@@ -19,7 +21,13 @@ inline constexpr int kNz = kNu * kMaxHorizon;
 /// Weights of the paper's Eqs. (12)-(15) (defaults: paper_results.md), Q_N = Q.
 struct CostWeights {
 	std::array<double, 3> position{100, 100, 600};
-	std::array<double, 4> attitude{60, 60, 60, 60};  ///< tilt x, tilt y, tilt magnitude, yaw
+	/// The tilt-prioritised attitude residual (AttitudeError.hpp): its four rows by name.
+	struct Attitude {
+		double tilt_x{60};
+		double tilt_y{60};
+		double tilt_magnitude{60};
+		double yaw{60};  ///< dropped after a failure
+	} attitude{};
 	std::array<double, 3> velocity{5, 5, 5};
 	std::array<double, 3> rate{1, 1, 1};
 	std::array<double, 4> thrust{1, 1, 1, 1};
@@ -36,11 +44,8 @@ struct SolverSettings {
 	int qp_max_iterations{30};
 	CostWeights weights{};
 
-	bool valid() const
-	{
-		return horizon >= 2 && horizon <= kMaxHorizon && dt_s > 0 && substeps >= 1 && substeps <= 8 && thrust_max_n > 0
-		       && qp_max_iterations >= 1;
-	}
+	/// Every invariant; on failure `reason` names the first one violated.
+	bool valid(std::string *reason = nullptr) const;
 };
 
 /// Reference of one shooting node.
@@ -56,8 +61,19 @@ struct StageReference {
 enum class SolveResult { ok, qp_failed, not_finite, not_initialised };
 const char *to_string(SolveResult result);
 
+/// Host time of each phase of one tick [us] (0 without a clock): prepare() = linearise + costs +
+/// condense + hessian, feedback() = the x0-dependent gradient and the QP.
+struct PhaseTimes {
+	double linearise_us{0.0};  ///< RK4 sensitivities of every node
+	double costs_us{0.0};      ///< residuals, their Jacobians and the Gauss-Newton stage Hessians
+	double condense_us{0.0};   ///< state sensitivities to the inputs (gamma)
+	double hessian_us{0.0};    ///< the condensed Hessian by one backward sweep
+	double qp_us{0.0};         ///< the box QP
+};
+
 struct SolveStatus {
 	SolveResult result{SolveResult::not_initialised};
+	PhaseTimes times{};
 	int qp_iterations{0};
 	int active_bounds{0};
 	double cost{0.0};       ///< Gauss-Newton cost at the linearisation point
@@ -81,6 +97,12 @@ public:
 
 	bool configure(const ModelParams &model, const SolverSettings &settings);
 
+	/// New weights, rate bounds and QP iteration limit from the next prepare() on, keeping the
+	/// trajectory and the failure configuration: for parameter changes in flight. Refused,
+	/// changing nothing, when invalid or when the problem's shape (horizon, node interval,
+	/// substeps, thrust bound) differs: that needs configure().
+	bool update_settings(const SolverSettings &settings, std::string *reason = nullptr);
+
 	/// Trajectory by rolling out constant `u` from `x0` (start-up, and after a failure).
 	void initialise(const StateVector &x0, const InputVector &u);
 
@@ -94,8 +116,13 @@ public:
 
 	StageReference &reference(int node) { return _reference[node]; }
 
+	/// Everything that does not depend on the measured state, in its phases (see PhaseTimes).
 	void prepare();
 	SolveStatus feedback(const StateVector &x0);
+
+	/// Host clock in nanoseconds for the phase times (e.g. perf_counter_ns); nullptr: untimed.
+	using PhaseClock = uint64_t (*)();
+	void set_phase_clock(PhaseClock clock) { _clock = clock; }
 
 	/// The first input of the current (last successful) solution [N].
 	InputVector first_input() const { return _u[0]; }
@@ -113,6 +140,12 @@ public:
 private:
 	struct Workspace;
 
+	// The phases of prepare(), in order.
+	void linearise();      ///< A_k, B_k and the shooting gaps
+	void stage_costs();    ///< Qt_k, qt_k and the cost at the linearisation point
+	void condense();       ///< gamma_k: d x_k / d u_j
+	void build_hessian();  ///< H of the condensed QP
+
 	void residual(int node, const StateVector &x, Eigen::Matrix<double, kNy, 1> &r,
 		      Eigen::Matrix<double, kNy, kNx> *jacobian) const;
 	Eigen::Matrix<double, kNy, 1> weights_diagonal() const;
@@ -122,6 +155,8 @@ private:
 	int _failed_rotor{-1};
 	bool _initialised{false};
 	bool _prepared{false};
+	PhaseClock _clock{nullptr};
+	PhaseTimes _phase_times{};
 
 	std::array<StateVector, kMaxHorizon + 1> _x;
 	std::array<InputVector, kMaxHorizon> _u;
