@@ -49,7 +49,7 @@ FailureRequest request_from_command(const vehicle_command_s &command)
 	request.type = static_cast<FailureRequest::Type>(std::lround(command.param2));
 	request.rotor = static_cast<int>(std::lround(command.param3));
 	request.duration_s = command.param4;
-	request.thrust_loss = command.param4;
+	request.thrust_loss = command.param7;
 	request.at_time_s = command.param5;
 	return request;
 }

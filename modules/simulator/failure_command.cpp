@@ -51,7 +51,8 @@ int failure_command(const CommandArgs &args, Console &console)
 	command.param1 = static_cast<float>(r.unit);
 	command.param2 = static_cast<float>(r.type);
 	command.param3 = static_cast<float>(r.rotor);
-	command.param4 = static_cast<float>(r.type == FailureRequest::Type::jam ? r.duration_s : r.thrust_loss);
+	command.param4 = static_cast<float>(r.duration_s);
+	command.param7 = static_cast<float>(r.thrust_loss);
 	command.param5 = r.at_time_s;
 	vehicle_command_ack_s ack{};
 

@@ -178,6 +178,11 @@ class DaemonTest(unittest.TestCase):
         status, out = client('sim', 'status')
         self.assertIn('failures injected: 1', out, 'the scheduled jam is still pending')
         self.assertRegex(out, r'\n +2 .* lost')
+        # The loss fraction and the jam duration travel in their own command fields.
+        status, out = client('failure', 'propeller', 'partial', '-i', '1', '-p', '0.4')
+        self.assertEqual(status, 0, out)
+        self.assertEqual(client('sleep', '0.2')[0], 0)
+        self.assertRegex(client('sim', 'status')[1], r'\n +1 .* damaged \(-40 %\)')
 
     def test_sleep_waits_in_sim_time(self):
         status, out = client('sleep', '1.5')
