@@ -101,7 +101,9 @@ int FddModule::start(const CommandArgs &args, Console &console)
 	}
 
 	_vehicle = vehicle;
-	const ObserverModel model{rigid_body_params(vehicle)};
+	ObserverModel model{rigid_body_params(vehicle)};
+	// The expected angular acceleration goes through the filter the sensors module applies to the measured one.
+	model.angular_acceleration_cutoff_hz = param_get<ParamId::SENS_AACC_CUTOFF>();
 	const DetectorSettings settings = detector_settings_from_params(vehicle);
 
 	if (!settings.valid(&reason)) {

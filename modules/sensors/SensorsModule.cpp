@@ -5,6 +5,8 @@
 #include <param/param.hpp>
 #include <time/hrt.hpp>
 
+#include <cstdio>
+
 namespace rfa::sensors
 {
 
@@ -23,14 +25,11 @@ int SensorsModule::start(const CommandArgs &args, Console &console)
 	}
 
 	using params::ParamId;
-	ImuProcessorParams imu;
-	imu.sample_rate_hz = param_get<ParamId::SENS_IMU_RATE>();
-	imu.accel_cutoff_hz = param_get<ParamId::SENS_ACC_CUTOFF>();
-	imu.gyro_cutoff_hz = param_get<ParamId::SENS_GYR_CUTOFF>();
-	imu.angular_acceleration_cutoff_hz = param_get<ParamId::SENS_AACC_CUTOFF>();
+	const ImuProcessorParams imu = imu_params_from_params();
+	std::string reason;
 
-	if (!imu.valid()) {
-		console.error("[sensors] every SENS_*_CUTOFF must be below half of SENS_IMU_RATE (%.1f Hz)", imu.sample_rate_hz / 2);
+	if (!imu.valid(&reason)) {
+		console.error("[sensors] SENS_* parameters: %s (SENS_IMU_RATE %.1f Hz)", reason.c_str(), imu.sample_rate_hz);
 		return kCommandFailed;
 	}
 
@@ -38,6 +37,7 @@ int SensorsModule::start(const CommandArgs &args, Console &console)
 	_esc.configure(static_cast<uint32_t>(param_get<ParamId::VEH_MOT_POLES>()),
 		       static_cast<uint64_t>(param_get<ParamId::SENS_ESC_TOUT>()) * 1000);
 	_vehicle_imu_pub.advertise();
+	_log_pub.advertise();
 	_angular_acceleration_pub.advertise();
 	_esc_status_pub.advertise();
 
@@ -47,6 +47,43 @@ int SensorsModule::start(const CommandArgs &args, Console &console)
 	}
 
 	return kCommandOk;
+}
+
+ImuProcessorParams SensorsModule::imu_params_from_params()
+{
+	using params::ParamId;
+	ImuProcessorParams imu;
+	imu.sample_rate_hz = param_get<ParamId::SENS_IMU_RATE>();
+	imu.accel_cutoff_hz = param_get<ParamId::SENS_ACC_CUTOFF>();
+	imu.gyro_cutoff_hz = param_get<ParamId::SENS_GYR_CUTOFF>();
+	imu.angular_acceleration_cutoff_hz = param_get<ParamId::SENS_AACC_CUTOFF>();
+	return imu;
+}
+
+void SensorsModule::apply_parameter_changes()
+{
+	// SENS_IMU_RATE and SENS_AACC_CUTOFF need a restart (their reboot flag; the failure detector
+	// filters its expected angular acceleration with the same cutoff from its start).
+	ImuProcessorParams imu = imu_params_from_params();
+	imu.sample_rate_hz = _imu.params().sample_rate_hz;
+	imu.angular_acceleration_cutoff_hz = _imu.params().angular_acceleration_cutoff_hz;
+	std::string reason;
+
+	if (_imu.set_params(imu, &reason)) {
+		return;
+	}
+
+	{
+		std::lock_guard<std::mutex> lock(_rejection_mutex);
+		_rejection = reason;
+	}
+
+	log_message_s message{};
+	message.timestamp = hrt_absolute_time();
+	message.severity = log_message_s::LEVEL_WARNING;
+	std::snprintf(message.text, sizeof(message.text), "sensors: parameter change rejected: %s; previous settings kept",
+		      reason.c_str());
+	_log_pub.publish(message);
 }
 
 void SensorsModule::stop()
@@ -61,6 +98,14 @@ int SensorsModule::status(Console &console)
 	console.print("vehicle_imu published %llu, raw samples refused: not finite %u, out of range %u, not newer %u\n",
 		      static_cast<unsigned long long>(_imu_published.load()), _imu_rejects_by_reason[1].load(),
 		      _imu_rejects_by_reason[2].load(), _imu_rejects_by_reason[3].load());
+	{
+		std::lock_guard<std::mutex> lock(_rejection_mutex);
+
+		if (!_rejection.empty()) {
+			console.print("last parameter change rejected: %s\n", _rejection.c_str());
+		}
+	}
+
 	esc_status_s esc{};
 	_esc_status_sub.copy(esc);
 	console.print("esc_status published %llu\nESC  online  rpm      frame errors\n", static_cast<unsigned long long>(_esc_published.load()));
@@ -75,6 +120,12 @@ int SensorsModule::status(Console &console)
 
 void SensorsModule::Run()
 {
+	if (_parameter_update_sub.updated()) {
+		parameter_update_s update{};
+		_parameter_update_sub.copy(update);
+		apply_parameter_changes();
+	}
+
 	process_imu();
 	process_esc();
 }

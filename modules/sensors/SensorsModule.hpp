@@ -2,6 +2,8 @@
 #pragma once
 
 #include <atomic>
+#include <mutex>
+#include <string>
 
 #include <module/ModuleBase.hpp>
 #include <uORB/Publication.hpp>
@@ -9,6 +11,8 @@
 #include <uORB/SubscriptionCallbackWorkItem.hpp>
 #include <uORB/topics/esc_status.hpp>
 #include <uORB/topics/esc_telemetry.hpp>
+#include <uORB/topics/log_message.hpp>
+#include <uORB/topics/parameter_update.hpp>
 #include <uORB/topics/sensor_imu.hpp>
 #include <uORB/topics/vehicle_angular_acceleration.hpp>
 #include <uORB/topics/vehicle_imu.hpp>
@@ -33,6 +37,9 @@ public:
 	int status(Console &console) override;
 
 private:
+	static ImuProcessorParams imu_params_from_params();
+	/// On parameter_update: the new filter cutoffs from the next sample, or the old ones and a warning.
+	void apply_parameter_changes();
 	void Run() override;
 	void process_imu();
 	void process_esc();
@@ -50,6 +57,10 @@ private:
 	uORB::Publication<vehicle_imu_s> _vehicle_imu_pub{topic::vehicle_imu};
 	uORB::Publication<vehicle_angular_acceleration_s> _angular_acceleration_pub{topic::vehicle_angular_acceleration};
 	uORB::Publication<esc_status_s> _esc_status_pub{topic::esc_status};
+	uORB::Publication<log_message_s> _log_pub{topic::log_message};
+	uORB::Subscription<parameter_update_s> _parameter_update_sub{topic::parameter_update};
+	std::mutex _rejection_mutex;  ///< guards _rejection between Run() and `sensors status`
+	std::string _rejection;
 };
 
 }  // namespace rfa::sensors

@@ -22,6 +22,7 @@ parameters:
     max: 160.0
     unit: Hz
     description: Low-pass cutoff of the angular acceleration (derivative of the filtered gyro).
+    reboot_required: true
   SENS_IMU_RATE:
     type: float
     default: 333.333
@@ -29,6 +30,7 @@ parameters:
     max: 8000.0
     unit: Hz
     description: Nominal IMU sample rate the filters are designed for.
+    reboot_required: true
   SENS_ESC_TOUT:
     type: int32
     default: 20
@@ -36,3 +38,4 @@ parameters:
     max: 1000
     unit: ms
     description: An ESC without a good telemetry word for this long is reported offline.
+    reboot_required: true

@@ -25,6 +25,7 @@ parameters:
     max: 1
     unit: ''
     description: Sensor noise on (1) or off (0) for IMU and odometry.
+    reboot_required: true
   SIM_GYRO_FX:
     type: int32
     default: 1
@@ -32,6 +33,7 @@ parameters:
     max: 1
     unit: ''
     description: Rotor gyroscopic and reaction torques on the body (effects the controller does not model).
+    reboot_required: true
   SIM_IMU_ACC_STD:
     type: float
     default: 0.02
@@ -39,6 +41,7 @@ parameters:
     max: 5.0
     unit: m/s^2
     description: Accelerometer white noise per sample.
+    reboot_required: true
   SIM_IMU_GYR_STD:
     type: float
     default: 0.002
@@ -46,6 +49,7 @@ parameters:
     max: 1.0
     unit: rad/s
     description: Gyroscope white noise per sample.
+    reboot_required: true
   SIM_ACC_BIAS_RW:
     type: float
     default: 0.001
@@ -53,6 +57,7 @@ parameters:
     max: 1.0
     unit: m/s^2/sqrt(s)
     description: Accelerometer bias random walk.
+    reboot_required: true
   SIM_GYR_BIAS_RW:
     type: float
     default: 0.0001
@@ -60,6 +65,7 @@ parameters:
     max: 0.1
     unit: rad/s/sqrt(s)
     description: Gyroscope bias random walk.
+    reboot_required: true
   SIM_IMU_LEVER_X:
     type: float
     default: 0.01
@@ -67,6 +73,7 @@ parameters:
     max: 0.5
     unit: m
     description: IMU position in the body frame, x (the lever arm shows the spin as centripetal acceleration).
+    reboot_required: true
   SIM_IMU_LEVER_Y:
     type: float
     default: 0.0
@@ -74,6 +81,7 @@ parameters:
     max: 0.5
     unit: m
     description: IMU position in the body frame, y.
+    reboot_required: true
   SIM_IMU_LEVER_Z:
     type: float
     default: 0.02
@@ -81,6 +89,7 @@ parameters:
     max: 0.5
     unit: m
     description: IMU position in the body frame, z.
+    reboot_required: true
   SIM_VIB_GAIN:
     type: float
     default: 3.4e-6
@@ -88,6 +97,7 @@ parameters:
     max: 1.0e-3
     unit: m/s^2/(rad/s)^2
     description: IMU vibration of a damaged propeller per unit of thrust loss and squared rotor speed.
+    reboot_required: true
   SIM_ESC_DELAY_US:
     type: int32
     default: 1000
@@ -95,6 +105,7 @@ parameters:
     max: 20000
     unit: us
     description: Delay from the rotor speed to its telemetry frame at the flight controller.
+    reboot_required: true
   SIM_ODOM_EN:
     type: int32
     default: 1
@@ -109,6 +120,7 @@ parameters:
     max: 1.0
     unit: m
     description: Ground-truth odometry position noise.
+    reboot_required: true
   SIM_ODOM_V_STD:
     type: float
     default: 0.01
@@ -116,6 +128,7 @@ parameters:
     max: 1.0
     unit: m/s
     description: Ground-truth odometry velocity noise.
+    reboot_required: true
   SIM_ODOM_A_STD:
     type: float
     default: 0.003
@@ -123,6 +136,7 @@ parameters:
     max: 0.5
     unit: rad
     description: Ground-truth odometry attitude noise.
+    reboot_required: true
   SIM_ODOM_W_STD:
     type: float
     default: 0.005
@@ -130,6 +144,7 @@ parameters:
     max: 1.0
     unit: rad/s
     description: Ground-truth odometry body-rate noise.
+    reboot_required: true
   SIM_ODOM_LAT_US:
     type: int32
     default: 4000
@@ -137,6 +152,7 @@ parameters:
     max: 200000
     unit: us
     description: Ground-truth odometry latency.
+    reboot_required: true
   SIM_WIND_X:
     type: float
     default: 0.0
@@ -144,6 +160,7 @@ parameters:
     max: 20.0
     unit: m/s
     description: Mean wind, world x.
+    reboot_required: true
   SIM_WIND_Y:
     type: float
     default: 0.0
@@ -151,6 +168,7 @@ parameters:
     max: 20.0
     unit: m/s
     description: Mean wind, world y.
+    reboot_required: true
   SIM_WIND_Z:
     type: float
     default: 0.0
@@ -158,6 +176,7 @@ parameters:
     max: 5.0
     unit: m/s
     description: Mean wind, world z.
+    reboot_required: true
   SIM_GUST_STD:
     type: float
     default: 0.0
@@ -165,6 +184,7 @@ parameters:
     max: 10.0
     unit: m/s
     description: Gust standard deviation per axis (0 off).
+    reboot_required: true
   SIM_GUST_TAU:
     type: float
     default: 2.0
@@ -172,6 +192,7 @@ parameters:
     max: 60.0
     unit: s
     description: Gust correlation time.
+    reboot_required: true
   SIM_ROTOR_INER:
     type: float
     default: 6.0e-6
@@ -179,6 +200,7 @@ parameters:
     max: 1.0e-3
     unit: kg m^2
     description: Rotor inertia of propeller and bell, for the gyroscopic torque and the freewheel coast-down.
+    reboot_required: true
   SIM_BRAKE_TAU:
     type: float
     default: 0.006
@@ -186,6 +208,7 @@ parameters:
     max: 0.2
     unit: s
     description: Time constant of the ESC's active braking after a motor stop.
+    reboot_required: true
   SIM_JAM_TAU:
     type: float
     default: 0.001
@@ -193,6 +216,7 @@ parameters:
     max: 0.05
     unit: s
     description: Time constant of a jammed rotor stopping.
+    reboot_required: true
   SYS_FAILURE_EN:
     type: int32
     default: 0
@@ -207,6 +231,7 @@ parameters:
     max: 1
     unit: ''
     description: Simulate the MID-360-like LiDAR (200 000 points/s).
+    reboot_required: true
   SIM_LIDAR_STD:
     type: float
     default: 0.02
@@ -214,6 +239,7 @@ parameters:
     max: 1.0
     unit: m
     description: LiDAR range noise.
+    reboot_required: true
   SIM_ORACLE:
     type: int32
     default: 0

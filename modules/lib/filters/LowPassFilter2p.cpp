@@ -22,6 +22,13 @@ void LowPassFilter2p::reset(const Eigen::Vector3d &value)
 	const Eigen::Vector3d state = value / (_b0 + _b1 + _b2);
 	_delay1 = state;
 	_delay2 = state;
+	_output = value;
+}
+
+void LowPassFilter2p::change_cutoff(double sample_hz, double cutoff_hz)
+{
+	configure(sample_hz, cutoff_hz);
+	reset(_output);
 }
 
 Eigen::Vector3d LowPassFilter2p::apply(const Eigen::Vector3d &sample)
@@ -30,6 +37,7 @@ Eigen::Vector3d LowPassFilter2p::apply(const Eigen::Vector3d &sample)
 	const Eigen::Vector3d output = delay0 * _b0 + _delay1 * _b1 + _delay2 * _b2;
 	_delay2 = _delay1;
 	_delay1 = delay0;
+	_output = output;
 	return output;
 }
 

@@ -21,10 +21,16 @@ public:
 	void reset(const Eigen::Vector3d &value);
 	Eigen::Vector3d apply(const Eigen::Vector3d &sample);
 
+	/// A new cutoff while running: the delay states of direct form II belong to the old
+	/// coefficients (keeping them makes the output jump), so the filter restarts from a steady
+	/// state at its last output instead.
+	void change_cutoff(double sample_hz, double cutoff_hz);
+
 private:
 	double _b0{1.0}, _b1{0.0}, _b2{0.0}, _a1{0.0}, _a2{0.0};
 	Eigen::Vector3d _delay1{Eigen::Vector3d::Zero()};
 	Eigen::Vector3d _delay2{Eigen::Vector3d::Zero()};
+	Eigen::Vector3d _output{Eigen::Vector3d::Zero()};
 };
 
 }  // namespace rfa::filters

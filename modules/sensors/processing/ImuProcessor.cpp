@@ -13,6 +13,27 @@ void ImuProcessor::configure(const ImuProcessorParams &params)
 	_initialised = false;
 }
 
+bool ImuProcessor::set_params(const ImuProcessorParams &params, std::string *reason)
+{
+	if (!params.valid(reason)) {
+		return false;
+	}
+
+	if (params.sample_rate_hz != _params.sample_rate_hz) {
+		if (reason != nullptr) {
+			*reason = "the IMU rate changes only at configure (start)";
+		}
+
+		return false;
+	}
+
+	_params = params;
+	_accel_filter.change_cutoff(params.sample_rate_hz, params.accel_cutoff_hz);
+	_gyro_filter.change_cutoff(params.sample_rate_hz, params.gyro_cutoff_hz);
+	_angular_acceleration_filter.change_cutoff(params.sample_rate_hz, params.angular_acceleration_cutoff_hz);
+	return true;
+}
+
 ImuReject ImuProcessor::update(uint64_t timestamp_sample_us, const Eigen::Vector3d &accel, const Eigen::Vector3d &gyro,
 			       ImuOutput &out)
 {

@@ -5,6 +5,8 @@
 
 #include <Eigen/Core>
 
+#include <string>
+
 #include <filters/LowPassFilter2p.hpp>
 
 namespace rfa::sensors
@@ -21,11 +23,27 @@ struct ImuProcessorParams {
 	double gyro_limit_rad_s{35.0};             ///< 2000 deg/s
 	uint64_t max_gap_us{50000};                ///< longer gaps restart the filters
 
-	bool valid() const
+	/// Every invariant; on failure `reason` names the first one violated.
+	bool valid(std::string *reason = nullptr) const
 	{
-		return LowPassFilter2p::valid(sample_rate_hz, accel_cutoff_hz) && LowPassFilter2p::valid(sample_rate_hz, gyro_cutoff_hz)
-		       && LowPassFilter2p::valid(sample_rate_hz, angular_acceleration_cutoff_hz) && accel_limit_m_s2 > 0
-		       && gyro_limit_rad_s > 0;
+		const auto fail = [reason](const char *why) {
+			if (reason != nullptr) {
+				*reason = why;
+			}
+
+			return false;
+		};
+
+		if (!LowPassFilter2p::valid(sample_rate_hz, accel_cutoff_hz) || !LowPassFilter2p::valid(sample_rate_hz, gyro_cutoff_hz)
+		    || !LowPassFilter2p::valid(sample_rate_hz, angular_acceleration_cutoff_hz)) {
+			return fail("every filter cutoff must be positive and below half the IMU rate");
+		}
+
+		if (!(accel_limit_m_s2 > 0 && gyro_limit_rad_s > 0)) {
+			return fail("sensor ranges must be positive");
+		}
+
+		return true;
 	}
 };
 
@@ -48,6 +66,12 @@ public:
 
 	/// Requires params.valid().
 	void configure(const ImuProcessorParams &params);
+
+	/// New cutoffs from the next sample on, the filters' state kept (no restart transient): for
+	/// parameter changes in flight. Refused, changing nothing, when invalid or when the sample
+	/// rate differs (the filters' history belongs to the old rate).
+	bool set_params(const ImuProcessorParams &params, std::string *reason = nullptr);
+	const ImuProcessorParams &params() const { return _params; }
 
 	/// Processes one raw sample; on refusal returns the reason and leaves `out` and the state alone.
 	ImuReject update(uint64_t timestamp_sample_us, const Eigen::Vector3d &accel_m_s2, const Eigen::Vector3d &gyro_rad_s,

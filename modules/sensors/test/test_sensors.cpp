@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <limits>
+#include <string>
 
 #include <dshot/DShot.hpp>
 #include <processing/EscTelemetryDecoder.hpp>
@@ -14,6 +15,7 @@ namespace
 using rfa::sensors::EscTelemetryDecoder;
 using rfa::sensors::ImuOutput;
 using rfa::sensors::ImuProcessor;
+using rfa::sensors::ImuProcessorParams;
 using rfa::sensors::ImuReject;
 
 TEST(ImuProcessor, RefusedSamplesAreCountedAndNeverPropagated)
@@ -78,6 +80,49 @@ TEST(EscTelemetryDecoder, FourRotorsStoppedValueAndCorruptFrames)
 	EXPECT_EQ(decoder.online_mask(21001), 0x00) << "timed out";
 	decoder.update(3, dshot::encode_rpm(21000, 7), 21000);
 	EXPECT_EQ(decoder.online_mask(21001), 0x08);
+}
+
+
+TEST(ImuProcessor, CutoffsChangeLiveWithoutARestartOfTheFilters)
+{
+	ImuProcessor imu;
+	ImuOutput out{};
+	const Eigen::Vector3d g(0, 0, 9.81);
+	uint64_t t_us = 3000;
+
+	for (int k = 0; k < 200; k++, t_us += 3000) {
+		ASSERT_EQ(imu.update(t_us, g, Eigen::Vector3d::Zero(), out), ImuReject::none);
+	}
+
+	ImuProcessorParams lower = imu.params();
+	lower.accel_cutoff_hz = 20.0;
+	std::string reason;
+	ASSERT_TRUE(imu.set_params(lower, &reason)) << reason;
+	EXPECT_DOUBLE_EQ(imu.params().accel_cutoff_hz, 20.0);
+	// A step after the change: the filter continues from its settled state (a restart would
+	// start from the step itself and show it at once).
+	ASSERT_EQ(imu.update(t_us, g + Eigen::Vector3d(0, 0, 10), Eigen::Vector3d::Zero(), out), ImuReject::none);
+	EXPECT_LT(out.accel_m_s2.z(), 9.81 + 1.0);
+	EXPECT_GT(out.accel_m_s2.z(), 9.81 - 1e-9);
+}
+
+TEST(ImuProcessor, RefusedParamsAreNamedAndChangeNothing)
+{
+	ImuProcessor imu;
+	const ImuProcessorParams before = imu.params();
+	std::string reason;
+
+	ImuProcessorParams above_nyquist = before;
+	above_nyquist.gyro_cutoff_hz = 200.0;  // 333 Hz IMU: Nyquist 166 Hz
+	EXPECT_FALSE(imu.set_params(above_nyquist, &reason));
+	EXPECT_EQ(reason, "every filter cutoff must be positive and below half the IMU rate");
+
+	ImuProcessorParams other_rate = before;
+	other_rate.sample_rate_hz = 500.0;
+	EXPECT_FALSE(imu.set_params(other_rate, &reason));
+	EXPECT_EQ(reason, "the IMU rate changes only at configure (start)");
+	EXPECT_DOUBLE_EQ(imu.params().gyro_cutoff_hz, before.gyro_cutoff_hz);
+	EXPECT_DOUBLE_EQ(imu.params().sample_rate_hz, before.sample_rate_hz);
 }
 
 }  // namespace

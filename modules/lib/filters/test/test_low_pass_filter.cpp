@@ -36,4 +36,21 @@ TEST(LowPassFilter2p, ButterworthResponse)
 	EXPECT_FALSE(LowPassFilter2p::valid(333, 200)) << "above Nyquist";
 }
 
+TEST(LowPassFilter2p, CutoffChangeWhileRunningContinuesFromTheLastOutput)
+{
+	LowPassFilter2p filter;
+	filter.configure(1000, 50);
+	filter.reset(Eigen::Vector3d::Constant(2.0));
+	Eigen::Vector3d y = Eigen::Vector3d::Zero();
+
+	for (int k = 0; k < 10; k++) {
+		y = filter.apply(Eigen::Vector3d::Constant(3.0));  // part way through a step from 2 to 3
+	}
+
+	filter.change_cutoff(1000, 10);
+	const Eigen::Vector3d next = filter.apply(Eigen::Vector3d::Constant(3.0));
+	EXPECT_GE(next.x(), y.x() - 1e-12) << "no jump back";
+	EXPECT_LT(next.x() - y.x(), 0.05) << "and no jump ahead: the new, slower filter moves on slowly";
+}
+
 }  // namespace

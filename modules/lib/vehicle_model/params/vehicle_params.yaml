@@ -9,6 +9,7 @@ parameters:
     max: 20.0
     unit: kg
     description: Take-off mass m0.
+    reboot_required: true
   VEH_IXX:
     type: float
     default: 6.862e-3
@@ -16,6 +17,7 @@ parameters:
     max: 1.0
     unit: kg m^2
     description: Moment of inertia about body x.
+    reboot_required: true
   VEH_IYY:
     type: float
     default: 6.992e-3
@@ -23,6 +25,7 @@ parameters:
     max: 1.0
     unit: kg m^2
     description: Moment of inertia about body y.
+    reboot_required: true
   VEH_IZZ:
     type: float
     default: 8.650e-3
@@ -30,6 +33,7 @@ parameters:
     max: 1.0
     unit: kg m^2
     description: Moment of inertia about body z.
+    reboot_required: true
   VEH_ROTOR_RD:
     type: float
     default: 0.063
@@ -37,6 +41,7 @@ parameters:
     max: 1.0
     unit: m
     description: Rotor distance r_d of the effectiveness matrix; rotors sit at (+-a, +-a) with a = r_d sqrt(2)/2.
+    reboot_required: true
   VEH_KN:
     type: float
     default: 1.41e-8
@@ -44,6 +49,7 @@ parameters:
     max: 1.0e-6
     unit: N/rpm^2
     description: Rotor thrust coefficient k_n, T = k_n w^2 with w in rpm.
+    reboot_required: true
   VEH_KAPPA_T:
     type: float
     default: 0.0107
@@ -51,6 +57,7 @@ parameters:
     max: 0.1
     unit: m
     description: Rotor yaw torque per newton of thrust, kappa_t.
+    reboot_required: true
   VEH_KDPSI:
     type: float
     default: 0.011
@@ -58,6 +65,7 @@ parameters:
     max: 1.0
     unit: N m s
     description: Yaw damping k_dpsi (anti-torque plates), torque -k_dpsi r.
+    reboot_required: true
   VEH_DRAG_X:
     type: float
     default: 0.48
@@ -65,6 +73,7 @@ parameters:
     max: 10.0
     unit: kg/s
     description: Rotor drag coefficient along body x (D of R D R^T v).
+    reboot_required: true
   VEH_DRAG_Y:
     type: float
     default: 0.50
@@ -72,6 +81,7 @@ parameters:
     max: 10.0
     unit: kg/s
     description: Rotor drag coefficient along body y.
+    reboot_required: true
   VEH_DRAG_Z:
     type: float
     default: 0.65
@@ -79,6 +89,7 @@ parameters:
     max: 10.0
     unit: kg/s
     description: Rotor drag coefficient along body z.
+    reboot_required: true
   VEH_MOT_TAU:
     type: float
     default: 0.030
@@ -86,6 +97,7 @@ parameters:
     max: 0.5
     unit: s
     description: Motor time constant sigma of the first-order rotor speed response.
+    reboot_required: true
   VEH_RPM_MAX:
     type: float
     default: 25000.0
@@ -93,6 +105,7 @@ parameters:
     max: 60000.0
     unit: rpm
     description: Maximum rotor speed; with VEH_KN it sets the maximum rotor thrust.
+    reboot_required: true
   VEH_RPM_IDLE:
     type: float
     default: 1500.0
@@ -100,6 +113,7 @@ parameters:
     max: 10000.0
     unit: rpm
     description: Lowest speed an armed, spinning motor is driven at.
+    reboot_required: true
   VEH_MOT_POLES:
     type: int32
     default: 14
@@ -107,3 +121,4 @@ parameters:
     max: 48
     unit: poles
     description: Magnet poles of the motor; eRPM = rpm x poles / 2 in ESC telemetry.
+    reboot_required: true
