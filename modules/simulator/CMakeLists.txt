@@ -19,7 +19,7 @@ target_link_libraries(sim_plant PUBLIC vehicle_model dshot)
 
 rfa_add_module(NAME simulator COMMAND sim REGISTER rfa_register_simulator
 	SRCS SimulatorModule.cpp failure_command.cpp simulator_main.cpp simulator_params.cpp
-	DEPENDS sim_plant vehicle_model_params)
+	DEPENDS sim_plant vehicle_model_params timing)
 set_property(GLOBAL APPEND PROPERTY RFA_SHELL_COMMANDS failure)
 
 if(BUILD_TESTING AND NOT CMAKE_CROSSCOMPILING)

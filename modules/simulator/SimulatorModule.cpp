@@ -8,6 +8,7 @@
 #include <param/param.hpp>
 #include <time/TimePump.hpp>
 #include <time/hrt.hpp>
+#include <timing/SampleTiming.hpp>
 #include <work_queue/Scheduler.hpp>
 
 #include <world/WorldFile.hpp>
@@ -21,7 +22,7 @@ namespace
 {
 
 constexpr uint64_t kStatusInterval_us = 100000;      // 10 Hz
-constexpr uint64_t kActuatorTimeout_us = 100000;     // ESCs stop without fresh commands
+constexpr uint64_t kActuatorMaxAge_us = 100000;      // ESCs stop without fresh commands
 
 void to_odometry(const RigidBodyState &state, uint64_t now_us, uint64_t sample_us, vehicle_odometry_s &out)
 {
@@ -450,7 +451,7 @@ std::array<double, 4> SimulatorModule::rotor_setpoints()
 	std::array<double, 4> setpoints{0.0, 0.0, 0.0, 0.0};
 	actuator_motors_s command{};
 
-	if (_actuator_sub.copy(command) && command.timestamp + kActuatorTimeout_us >= _simulation->time_us()) {
+	if (_actuator_sub.copy(command) && timing::fresh(command.timestamp, _simulation->time_us(), kActuatorMaxAge_us)) {
 		for (int i = 0; i < 4; i++) {
 			// A frame the ESC cannot decode (NaN) drives nothing.
 			setpoints[i] = std::isfinite(command.rpm_setpoint[i]) ? command.rpm_setpoint[i] : 0.0;

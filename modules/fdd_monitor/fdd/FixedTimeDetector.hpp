@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
+#include <string>
+
 #include "DetectionTypes.hpp"
 #include "ThrustLossObserver.hpp"
 
@@ -16,10 +18,34 @@ struct FixedTimeSettings {
 	double motor_time_constant_s{0.030};
 	double min_command_thrust_n{0.3};
 
-	bool valid() const
+	/// Every invariant; on failure `reason` names the first one violated.
+	bool valid(std::string *reason = nullptr) const
 	{
-		return bandwidth_rad_s > 0.0 && alpha > 0.5 && alpha < 1.0 && loss_threshold > 0.0 && loss_threshold <= 1.0
-		       && confirm_s >= 0.0 && force_cutoff_hz > 0.0 && motor_time_constant_s > 0.0;
+		const auto fail = [reason](const char *why) {
+			if (reason != nullptr) {
+				*reason = why;
+			}
+
+			return false;
+		};
+
+		if (!(bandwidth_rad_s > 0.0)) {
+			return fail("the observer bandwidth must be positive");
+		}
+
+		if (!(alpha > 0.5 && alpha < 1.0)) {
+			return fail("the fixed-time exponent must be in (0.5, 1)");
+		}
+
+		if (!(loss_threshold > 0.0 && loss_threshold <= 1.0)) {
+			return fail("the loss threshold must be in (0, 1]");
+		}
+
+		if (!(confirm_s >= 0.0 && force_cutoff_hz > 0.0 && motor_time_constant_s > 0.0)) {
+			return fail("confirmation window, force cutoff and motor time constant must be positive");
+		}
+
+		return true;
 	}
 };
 

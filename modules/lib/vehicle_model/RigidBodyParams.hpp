@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
+#include <string>
+
 #include <Eigen/Core>
 
 #include "VehicleModel.hpp"
@@ -26,10 +28,34 @@ struct RigidBodyParams {
 	double thrust_coefficient_n_rpm2{1.41e-8}; ///< k_n: T = k_n w^2, w in rpm
 	double rotor_thrust_max_n{8.81};           ///< k_n rpm_max^2
 
-	bool valid() const
+	/// Every invariant; on failure `reason` names the first one violated.
+	bool valid(std::string *reason = nullptr) const
 	{
-		return mass_kg > 0 && inertia_kg_m2.minCoeff() > 0 && rotor_distance_m > 0 && motor_time_constant_s > 0
-		       && thrust_coefficient_n_rpm2 > 0 && rotor_thrust_max_n > 0 && rotor_inertia_kg_m2 >= 0;
+		const auto fail = [reason](const char *why) {
+			if (reason != nullptr) {
+				*reason = why;
+			}
+
+			return false;
+		};
+
+		if (!(mass_kg > 0 && inertia_kg_m2.minCoeff() > 0)) {
+			return fail("mass and inertia must be positive");
+		}
+
+		if (!(rotor_distance_m > 0 && motor_time_constant_s > 0)) {
+			return fail("rotor distance and motor time constant must be positive");
+		}
+
+		if (!(thrust_coefficient_n_rpm2 > 0 && rotor_thrust_max_n > 0)) {
+			return fail("thrust coefficient and maximum rotor thrust must be positive");
+		}
+
+		if (!(rotor_inertia_kg_m2 >= 0)) {
+			return fail("rotor inertia must not be negative");
+		}
+
+		return true;
 	}
 };
 

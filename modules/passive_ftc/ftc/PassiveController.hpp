@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
+#include <string>
+
 #include <Eigen/Core>
 
 #include <filters/LowPassFilter2p.hpp>
@@ -20,9 +22,18 @@ struct PassiveParams : RigidBodyParams {
 	double tilt_max_rad{0.7};
 	double filter_cutoff_hz{30.0};  ///< the incremental loops' filter of the measured thrusts
 
-	bool valid() const
+	/// Every invariant; on failure `reason` names the first one violated.
+	bool valid(std::string *reason = nullptr) const
 	{
-		return RigidBodyParams::valid() && position_gain > 0
+		if (!RigidBodyParams::valid(reason)) {
+			return false;
+		}
+
+		if (reason != nullptr) {
+			*reason = "gains, tilt limit and filter cutoff must be positive";
+		}
+
+		return position_gain > 0
 		       && velocity_gain > 0 && attitude_gain > 0 && rate_gain > 0 && tilt_max_rad > 0 && filter_cutoff_hz > 0;
 	}
 };
