@@ -11,6 +11,7 @@ add_library(sim_plant STATIC
 	plant/SensorModels.cpp
 	plant/Simulation.cpp
 	plant/Wind.cpp
+	world/Shapes.cpp
 	world/World.cpp
 	world/WorldFile.cpp
 )
@@ -24,7 +25,7 @@ set_property(GLOBAL APPEND PROPERTY RFA_SHELL_COMMANDS failure)
 
 if(BUILD_TESTING AND NOT CMAKE_CROSSCOMPILING)
 	rfa_add_test(NAME test_plant SRCS test/test_plant.cpp test/test_simulation.cpp test/test_failure_injection.cpp
-		test/test_world.cpp test/test_lidar.cpp LIBS sim_plant)
+		test/test_world.cpp test/test_shapes.cpp test/test_lidar.cpp LIBS sim_plant)
 	target_compile_definitions(test_plant PRIVATE RFA_ROMFS_DIR="${PROJECT_SOURCE_DIR}/ROMFS")
 endif()
 

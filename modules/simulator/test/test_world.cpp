@@ -153,4 +153,39 @@ TEST(World, MovingBoxLoopsAndContactIsDetected)
 	EXPECT_FALSE(world.touches_obstacle({10.35, 0, 1}, 0.1, 0.0));
 }
 
+TEST(World, RaycastReturnsTheNearestShapeWithItsReflectivity)
+{
+	// Along +x at 1 m: a trunk at 3 m, a box at 6 m, a canopy at 9 m; a person crossing at 2 m at 2 s.
+	World world;
+	world.add(Cylinder{{3.5, 0}, 0.5, 0, 3, 91});
+	world.add(Box{{7, 0, 1}, {2, 2, 2}, 0.0, 121});
+	world.add(Sphere{{10, 0, 1}, 1, 61});
+	world.add(MovingBox{{0.5, 0.5, 1.7}, 1.0, {{2.25, -2, 0.85}, {2.25, 2, 0.85}}, 151});
+	World built = world;
+	built.build();
+	const Eigen::Vector3d origin(0, 0, 1);
+	const Eigen::Vector3d x = Eigen::Vector3d::UnitX();
+
+	for (const World *w : {&world, &built}) {
+		RayHit hit{};
+		ASSERT_TRUE(w->raycast(origin, x, 40, 0.0, hit));
+		EXPECT_NEAR(hit.distance_m, 3.0, 1e-9);
+		EXPECT_EQ(hit.reflectivity, 91);
+		ASSERT_TRUE(w->raycast(origin, x, 40, 2.0, hit));
+		EXPECT_NEAR(hit.distance_m, 2.0, 1e-9) << "the person, crossing";
+		EXPECT_EQ(hit.reflectivity, 151);
+		EXPECT_TRUE(hit.normal.isApprox(-x));
+		ASSERT_TRUE(w->raycast({5, 0, 1}, x, 40, 0.0, hit));
+		EXPECT_NEAR(hit.distance_m, 1.0, 1e-9);
+		EXPECT_EQ(hit.reflectivity, 121);
+		ASSERT_TRUE(w->raycast({7.5, 0, 1}, x, 40, 0.0, hit));
+		EXPECT_NEAR(hit.distance_m, 1.5, 1e-9) << "out of the box, which is not seen from inside";
+		EXPECT_EQ(hit.reflectivity, 61);
+		EXPECT_FALSE(w->raycast(origin, x, 3.0, 0.0, hit)) << "the range is exclusive";
+		ASSERT_TRUE(w->raycast({0, 0, 4}, Eigen::Vector3d(0, 0.6, -0.8), 40, 0.0, hit));
+		EXPECT_NEAR(hit.distance_m, 5.0, 1e-9) << "the ground, at the default reflectivity";
+		EXPECT_EQ(hit.reflectivity, 30);
+	}
+}
+
 }  // namespace

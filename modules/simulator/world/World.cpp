@@ -13,151 +13,7 @@ namespace
 
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
 
-Eigen::Vector3d rotate_z(const Eigen::Vector3d &v, double angle)
-{
-	const double c = std::cos(angle);
-	const double s = std::sin(angle);
-	return {c * v.x() - s * v.y(), s * v.x() + c * v.y(), v.z()};
-}
-
 }  // namespace
-
-Eigen::Vector3d MovingBox::centre_at(double time_s) const
-{
-	if (waypoints_m.size() < 2 || speed_m_s <= 0.0) {
-		return waypoints_m.empty() ? Eigen::Vector3d::Zero() : waypoints_m.front();
-	}
-
-	double loop = 0.0;
-
-	for (size_t i = 0; i < waypoints_m.size(); i++) {
-		loop += (waypoints_m[(i + 1) % waypoints_m.size()] - waypoints_m[i]).norm();
-	}
-
-	double s = std::fmod(speed_m_s * std::max(time_s, 0.0), loop);
-
-	for (size_t i = 0; i < waypoints_m.size(); i++) {
-		const Eigen::Vector3d &a = waypoints_m[i];
-		const Eigen::Vector3d &b = waypoints_m[(i + 1) % waypoints_m.size()];
-		const double length = (b - a).norm();
-
-		if (s <= length && length > 0.0) {
-			return a + (b - a) * (s / length);
-		}
-
-		s -= length;
-	}
-
-	return waypoints_m.front();
-}
-
-double ray_box(const Box &box, const Eigen::Vector3d &origin, const Eigen::Vector3d &direction, Eigen::Vector3d &normal)
-{
-	const Eigen::Vector3d o = rotate_z(origin - box.centre_m, -box.yaw_rad);
-	const Eigen::Vector3d d = rotate_z(direction, -box.yaw_rad);
-	const Eigen::Vector3d half = box.size_m / 2;
-	double t_near = -kInfinity;
-	double t_far = kInfinity;
-	int axis_near = -1;
-
-	for (int axis = 0; axis < 3; axis++) {
-		if (std::abs(d[axis]) < 1e-300) {
-			if (std::abs(o[axis]) > half[axis]) {
-				return World::kNoHit;
-			}
-
-			continue;
-		}
-
-		double t0 = (-half[axis] - o[axis]) / d[axis];
-		double t1 = (half[axis] - o[axis]) / d[axis];
-
-		if (t0 > t1) {
-			std::swap(t0, t1);
-		}
-
-		if (t0 > t_near) {
-			t_near = t0;
-			axis_near = axis;
-		}
-
-		t_far = std::min(t_far, t1);
-
-		if (t_near > t_far) {
-			return World::kNoHit;
-		}
-	}
-
-	if (t_near < 0.0 || axis_near < 0) {
-		return World::kNoHit;  // behind, or the origin is inside
-	}
-
-	Eigen::Vector3d local_normal = Eigen::Vector3d::Zero();
-	local_normal[axis_near] = d[axis_near] > 0 ? -1.0 : 1.0;
-	normal = rotate_z(local_normal, box.yaw_rad);
-	return t_near;
-}
-
-double ray_cylinder(const Cylinder &c, const Eigen::Vector3d &origin, const Eigen::Vector3d &direction, Eigen::Vector3d &normal)
-{
-	double best = kInfinity;
-	const Eigen::Vector2d o = origin.head<2>() - c.centre_m;
-	const Eigen::Vector2d d = direction.head<2>();
-	const double a = d.squaredNorm();
-
-	if (a > 1e-300) {
-		const double b = o.dot(d);
-		const double disc = b * b - a * (o.squaredNorm() - c.radius_m * c.radius_m);
-
-		if (disc >= 0.0) {
-			const double t = (-b - std::sqrt(disc)) / a;
-			const double z = origin.z() + t * direction.z();
-
-			if (t >= 0.0 && z >= c.z_min_m && z <= c.z_max_m) {
-				best = t;
-				const Eigen::Vector2d n = (o + t * d) / c.radius_m;
-				normal = {n.x(), n.y(), 0.0};
-			}
-		}
-	}
-
-	// End caps.
-	for (const double z_cap : {c.z_min_m, c.z_max_m}) {
-		if (std::abs(direction.z()) < 1e-300) {
-			break;
-		}
-
-		const double t = (z_cap - origin.z()) / direction.z();
-		const bool facing = (z_cap == c.z_max_m) ? direction.z() < 0 : direction.z() > 0;
-
-		if (facing && t >= 0.0 && t < best && (o + t * d).squaredNorm() <= c.radius_m * c.radius_m) {
-			best = t;
-			normal = {0.0, 0.0, z_cap == c.z_max_m ? 1.0 : -1.0};
-		}
-	}
-
-	return best == kInfinity ? World::kNoHit : best;
-}
-
-double ray_sphere(const Sphere &s, const Eigen::Vector3d &origin, const Eigen::Vector3d &direction, Eigen::Vector3d &normal)
-{
-	const Eigen::Vector3d o = origin - s.centre_m;
-	const double b = o.dot(direction);
-	const double disc = b * b - (o.squaredNorm() - s.radius_m * s.radius_m);
-
-	if (disc < 0.0) {
-		return World::kNoHit;
-	}
-
-	const double t = -b - std::sqrt(disc);
-
-	if (t < 0.0) {
-		return World::kNoHit;
-	}
-
-	normal = (o + t * direction) / s.radius_m;
-	return t;
-}
 
 void World::build(double cell_m)
 {
@@ -245,98 +101,100 @@ int World::cell_y(double y) const
 	return std::clamp(static_cast<int>(std::floor((y - _grid_min.y()) / _cell_m)), 0, _ny - 1);
 }
 
-bool World::hit_static(const Ref &ref, const Eigen::Vector3d &origin, const Eigen::Vector3d &direction, double max_t,
-		       RayHit &hit) const
+template <class F> bool World::any_static(F f) const
 {
-	Eigen::Vector3d normal;
-	double t = kNoHit;
-	uint8_t reflectivity = 0;
-
-	switch (ref.kind) {
-	case Kind::box: t = ray_box(_boxes[ref.index], origin, direction, normal); reflectivity = _boxes[ref.index].reflectivity; break;
-
-	case Kind::cylinder: t = ray_cylinder(_cylinders[ref.index], origin, direction, normal);
-		reflectivity = _cylinders[ref.index].reflectivity; break;
-
-	case Kind::sphere: t = ray_sphere(_spheres[ref.index], origin, direction, normal);
-		reflectivity = _spheres[ref.index].reflectivity; break;
+	for (uint32_t i = 0; i < _boxes.size(); i++) {
+		if (f(Ref{Kind::box, i, 0.f, 0.f})) {
+			return true;
+		}
 	}
 
-	if (t >= 0.0 && t < max_t) {
-		hit = {t, normal, reflectivity};
-		return true;
+	for (uint32_t i = 0; i < _cylinders.size(); i++) {
+		if (f(Ref{Kind::cylinder, i, 0.f, 0.f})) {
+			return true;
+		}
+	}
+
+	for (uint32_t i = 0; i < _spheres.size(); i++) {
+		if (f(Ref{Kind::sphere, i, 0.f, 0.f})) {
+			return true;
+		}
 	}
 
 	return false;
 }
 
+void World::cast_static(const Ref &ref, const Eigen::Vector3d &origin, const Eigen::Vector3d &direction,
+			Nearest &nearest) const
+{
+	Eigen::Vector3d normal;
+
+	switch (ref.kind) {
+	case Kind::box: {
+			const Box &box = _boxes[ref.index];
+			nearest.offer(ray_box(box, origin, direction, normal, nearest.range_m), normal, box.reflectivity);
+			break;
+		}
+
+	case Kind::cylinder: {
+			const Cylinder &cylinder = _cylinders[ref.index];
+			nearest.offer(ray_cylinder(cylinder, origin, direction, normal, nearest.range_m), normal, cylinder.reflectivity);
+			break;
+		}
+
+	case Kind::sphere: {
+			const Sphere &sphere = _spheres[ref.index];
+			nearest.offer(ray_sphere(sphere, origin, direction, normal, nearest.range_m), normal, sphere.reflectivity);
+			break;
+		}
+	}
+}
+
 bool World::raycast(const Eigen::Vector3d &origin, const Eigen::Vector3d &direction, double max_range_m, double time_s,
 		    RayHit &hit) const
 {
-	double best = max_range_m;
-	bool found = false;
+	Nearest nearest{max_range_m, hit};
+	Eigen::Vector3d normal;
 
-	if (_ground && direction.z() < 0.0 && origin.z() > 0.0) {
-		const double t = -origin.z() / direction.z();
-
-		if (t < best) {
-			best = t;
-			hit = {t, Eigen::Vector3d::UnitZ(), _ground_reflectivity};
-			found = true;
-		}
+	if (_ground) {
+		nearest.offer(ray_ground(origin, direction, normal, nearest.range_m), normal, _ground_reflectivity);
 	}
 
 	for (const MovingBox &m : _moving) {
-		Box box{m.centre_at(time_s), m.size_m, 0.0, m.reflectivity};
-		Eigen::Vector3d normal;
-		const double t = ray_box(box, origin, direction, normal);
-
-		if (t >= 0.0 && t < best) {
-			best = t;
-			hit = {t, normal, m.reflectivity};
-			found = true;
-		}
+		nearest.offer(ray_moving_box(m, time_s, origin, direction, normal, nearest.range_m), normal, m.reflectivity);
 	}
-
-	auto test = [&](const Ref & ref) {
-		if (hit_static(ref, origin, direction, best, hit)) {
-			best = hit.distance_m;
-			found = true;
-		}
-	};
 
 	if (_dirty) {
 		// Not built (a world being assembled): test everything.
-		for (uint32_t i = 0; i < _boxes.size(); i++) {
-			test({Kind::box, i, 0.f, 0.f});
-		}
+		any_static([&](const Ref & ref) {
+			cast_static(ref, origin, direction, nearest);
+			return false;
+		});
 
-		for (uint32_t i = 0; i < _cylinders.size(); i++) {
-			test({Kind::cylinder, i, 0.f, 0.f});
-		}
-
-		for (uint32_t i = 0; i < _spheres.size(); i++) {
-			test({Kind::sphere, i, 0.f, 0.f});
-		}
-
-		return found;
+	} else {
+		cast_grid(origin, direction, nearest);
 	}
 
+	return nearest.found;
+}
+
+void World::cast_grid(const Eigen::Vector3d &origin, const Eigen::Vector3d &direction, Nearest &nearest) const
+{
 	if (_cell_refs.empty()) {
-		return found;
+		return;
 	}
 
-	// Clip the ray's ground track to the grid, then walk the cells in order (Amanatides-Woo).
+	// Clip the ray's ground track to the grid, then walk the cells in order.
 	const Eigen::Vector2d o = origin.head<2>();
 	const Eigen::Vector2d d = direction.head<2>();
 	const Eigen::Vector2d grid_max = _grid_min + Eigen::Vector2d(_nx * _cell_m, _ny * _cell_m);
 	double t_enter = 0.0;
-	double t_exit = best;
+	double t_exit = nearest.range_m;
 
 	for (int axis = 0; axis < 2; axis++) {
 		if (std::abs(d[axis]) < 1e-12) {
 			if (o[axis] < _grid_min[axis] || o[axis] > grid_max[axis]) {
-				return found;
+				return;
 			}
 
 			continue;
@@ -359,7 +217,7 @@ bool World::raycast(const Eigen::Vector3d &origin, const Eigen::Vector3d &direct
 	}
 
 	if (t_enter > t_exit) {
-		return found;
+		return;
 	}
 
 	const Eigen::Vector2d start = o + d * t_enter;
@@ -381,7 +239,7 @@ bool World::raycast(const Eigen::Vector3d &origin, const Eigen::Vector3d &direct
 		const double cell_exit = std::min(t_max_x, t_max_y);
 		// The ray's height range inside this cell.
 		const double z_a = origin.z() + direction.z() * cell_enter;
-		const double z_b = origin.z() + direction.z() * std::min(cell_exit, best);
+		const double z_b = origin.z() + direction.z() * std::min(cell_exit, nearest.range_m);
 		const float z_low = static_cast<float>(std::min(z_a, z_b) - 1e-4);
 		const float z_high = static_cast<float>(std::max(z_a, z_b) + 1e-4);
 
@@ -389,14 +247,14 @@ bool World::raycast(const Eigen::Vector3d &origin, const Eigen::Vector3d &direct
 			const Ref &ref = _cell_refs[r];
 
 			if (ref.z_max_m >= z_low && ref.z_min_m <= z_high) {
-				test(ref);
+				cast_static(ref, origin, direction, nearest);
 			}
 		}
 
 		cell_enter = cell_exit;
 
-		if (best <= cell_exit || cell_exit > t_exit) {
-			return found;
+		if (nearest.range_m <= cell_exit || cell_exit > t_exit) {
+			return;
 		}
 
 		if (t_max_x < t_max_y) {
@@ -409,62 +267,36 @@ bool World::raycast(const Eigen::Vector3d &origin, const Eigen::Vector3d &direct
 		}
 
 		if (x < 0 || x >= _nx || y < 0 || y >= _ny) {
-			return found;
+			return;
 		}
 	}
 }
 
+bool World::touches_static(const Ref &ref, const Eigen::Vector3d &centre_m, double radius_m) const
+{
+	switch (ref.kind) {
+	case Kind::box: return touches_box(_boxes[ref.index], centre_m, radius_m);
+
+	case Kind::cylinder: return touches_cylinder(_cylinders[ref.index], centre_m, radius_m);
+
+	case Kind::sphere: return touches_sphere(_spheres[ref.index], centre_m, radius_m);
+	}
+
+	return false;
+}
+
 bool World::touches_obstacle(const Eigen::Vector3d &p, double radius_m, double time_s) const
 {
-	auto box_distance = [](const Box & b, const Eigen::Vector3d & point) {
-		const Eigen::Vector3d local = rotate_z(point - b.centre_m, -b.yaw_rad);
-		const Eigen::Vector3d half = b.size_m / 2;
-		return (local.cwiseAbs() - half).cwiseMax(0.0).norm();
-	};
-
 	for (const MovingBox &m : _moving) {
-		if (box_distance(Box{m.centre_at(time_s), m.size_m, 0.0, 0}, p) <= radius_m) {
+		if (touches_moving_box(m, time_s, p, radius_m)) {
 			return true;
 		}
 	}
 
-	auto touches = [&](const Ref & ref) {
-		switch (ref.kind) {
-		case Kind::box: return box_distance(_boxes[ref.index], p) <= radius_m;
-
-		case Kind::cylinder: {
-				const Cylinder &c = _cylinders[ref.index];
-				const double dxy = std::max(0.0, (p.head<2>() - c.centre_m).norm() - c.radius_m);
-				const double dz = std::max({0.0, c.z_min_m - p.z(), p.z() - c.z_max_m});
-				return std::hypot(dxy, dz) <= radius_m;
-			}
-
-		case Kind::sphere: return (p - _spheres[ref.index].centre_m).norm() <= _spheres[ref.index].radius_m + radius_m;
-		}
-
-		return false;
-	};
+	auto touches = [&](const Ref & ref) { return touches_static(ref, p, radius_m); };
 
 	if (_dirty) {
-		for (uint32_t i = 0; i < _boxes.size(); i++) {
-			if (touches({Kind::box, i, 0.f, 0.f})) {
-				return true;
-			}
-		}
-
-		for (uint32_t i = 0; i < _cylinders.size(); i++) {
-			if (touches({Kind::cylinder, i, 0.f, 0.f})) {
-				return true;
-			}
-		}
-
-		for (uint32_t i = 0; i < _spheres.size(); i++) {
-			if (touches({Kind::sphere, i, 0.f, 0.f})) {
-				return true;
-			}
-		}
-
-		return false;
+		return any_static(touches);
 	}
 
 	if (_cell_refs.empty()) {

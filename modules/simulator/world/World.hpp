@@ -7,41 +7,10 @@
 
 #include <Eigen/Core>
 
+#include "Shapes.hpp"
+
 namespace rfa::sim
 {
-
-/// A box turned by `yaw_rad` about its vertical axis; `size_m` are full edge lengths.
-struct Box {
-	Eigen::Vector3d centre_m;
-	Eigen::Vector3d size_m;
-	double yaw_rad{0.0};
-	uint8_t reflectivity{120};
-};
-
-/// A vertical cylinder (tree trunk, pillar).
-struct Cylinder {
-	Eigen::Vector2d centre_m;
-	double radius_m;
-	double z_min_m;
-	double z_max_m;
-	uint8_t reflectivity{90};
-};
-
-struct Sphere {
-	Eigen::Vector3d centre_m;
-	double radius_m;
-	uint8_t reflectivity{60};
-};
-
-/// An axis-aligned box going round a closed loop of waypoints at a constant speed.
-struct MovingBox {
-	Eigen::Vector3d size_m;
-	double speed_m_s;
-	std::vector<Eigen::Vector3d> waypoints_m;
-	uint8_t reflectivity{150};
-
-	Eigen::Vector3d centre_at(double time_s) const;
-};
 
 struct RayHit {
 	double distance_m;
@@ -56,7 +25,7 @@ struct RayHit {
 class World
 {
 public:
-	static constexpr double kNoHit = -1.0;
+	static constexpr double kNoHit = sim::kNoHit;
 
 	void add(const Box &box) { _boxes.push_back(box); _dirty = true; }
 	void add(const Cylinder &cylinder) { _cylinders.push_back(cylinder); _dirty = true; }
@@ -68,7 +37,7 @@ public:
 	/// Queries on a world changed since the last build test every obstacle instead.
 	void build(double cell_m = 2.0);
 
-	/// Closest hit along origin + t * direction (unit) with t in [0, max_range_m]; false if none.
+	/// Closest hit along origin + t * direction (unit) with t in [0, max_range_m); false if none.
 	bool raycast(const Eigen::Vector3d &origin, const Eigen::Vector3d &direction, double max_range_m, double time_s,
 		     RayHit &hit) const;
 
@@ -90,8 +59,28 @@ private:
 		float z_max_m;
 	};
 
-	bool hit_static(const Ref &ref, const Eigen::Vector3d &origin, const Eigen::Vector3d &direction, double max_t,
-			RayHit &hit) const;
+	/// The nearest hit so far: each shape is cut off at its distance.
+	struct Nearest {
+		double range_m;
+		RayHit &hit;
+		bool found{false};
+
+		void offer(double t, const Eigen::Vector3d &normal, uint8_t reflectivity)
+		{
+			if (t >= 0.0) {
+				range_m = t;
+				hit = {t, normal, reflectivity};
+				found = true;
+			}
+		}
+	};
+
+	/// Calls `f(ref)` for every static obstacle, boxes then cylinders then spheres, until it returns true.
+	template <class F> bool any_static(F f) const;
+	void cast_static(const Ref &ref, const Eigen::Vector3d &origin, const Eigen::Vector3d &direction, Nearest &nearest) const;
+	/// The cells under the ray in order (Amanatides-Woo), up to the first boundary beyond the nearest hit.
+	void cast_grid(const Eigen::Vector3d &origin, const Eigen::Vector3d &direction, Nearest &nearest) const;
+	bool touches_static(const Ref &ref, const Eigen::Vector3d &centre_m, double radius_m) const;
 	int cell_x(double x) const;
 	int cell_y(double y) const;
 
@@ -110,12 +99,5 @@ private:
 	std::vector<uint32_t> _cell_start;  ///< CSR layout: refs of cell c are _cell_refs[_cell_start[c] .. _cell_start[c+1])
 	std::vector<Ref> _cell_refs;
 };
-
-/// Analytic ray-primitive intersections: distance along a unit direction, World::kNoHit if none.
-double ray_box(const Box &box, const Eigen::Vector3d &origin, const Eigen::Vector3d &direction, Eigen::Vector3d &normal);
-double ray_cylinder(const Cylinder &cylinder, const Eigen::Vector3d &origin, const Eigen::Vector3d &direction,
-		    Eigen::Vector3d &normal);
-double ray_sphere(const Sphere &sphere, const Eigen::Vector3d &origin, const Eigen::Vector3d &direction,
-		  Eigen::Vector3d &normal);
 
 }  // namespace rfa::sim
