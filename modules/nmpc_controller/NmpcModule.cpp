@@ -328,7 +328,11 @@ void NmpcModule::Run()
 	}
 
 	const uint64_t started_ns = perf_counter_ns();
-	_solver.advance(timing::clamped_dt_s(_last_tick_us, now, kTickDt));
+	// A plan initialised in this very tick (start-up, failure) starts now: nothing to move.
+	if (now != _last_tick_us) {
+		_solver.advance(timing::clamped_dt_s(_last_tick_us, now, kTickDt));
+	}
+
 	_last_tick_us = now;
 	update_references(now, yaw_of(_odometry));
 	_solver.prepare();
