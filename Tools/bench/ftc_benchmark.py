@@ -72,6 +72,12 @@ def no_failure_job(method, seed):
             'fdd_no_failure.rfa', env)
 
 
+def yaw_manoeuvre_job(method, seed):
+    env = {'WIND_M_S': 0.5 * (seed % 5), 'GUST_M_S': 0.5 * (seed % 3)}
+    return ('no_failure', 'no failure: yaw steps of every size, gotos with heading changes, firm landing, gusts', method,
+            seed, 'fdd_yaw_manoeuvres.rfa', env)
+
+
 def evaluate(kind, result):
     detection = result.get('detection')
     fdd_time = result.get('fdd_time_s')
@@ -133,6 +139,8 @@ def main():
 
     jobs = [failure_job(row, m, s) for row in ROWS for m in methods for s in range(1, args.seeds + 1)]
     jobs += [no_failure_job(m, s) for m in methods for s in range(1, args.no_failure_runs + 1)]
+    yaw_runs = (args.no_failure_runs + 1) // 2
+    jobs += [yaw_manoeuvre_job(m, s) for m in methods for s in range(1, yaw_runs + 1)]
     print(f'FTC benchmark: {len(jobs)} scenario runs on {args.jobs} cores', flush=True)
     started = time.monotonic()
     records = []
@@ -155,7 +163,9 @@ def main():
         writer.writeheader()
         writer.writerows(records)
 
-    row_names = [row[0] for row in ROWS] + ([no_failure_job(methods[0], 1)[1]] if args.no_failure_runs else [])
+    row_names = [row[0] for row in ROWS]
+    if args.no_failure_runs:
+        row_names += [no_failure_job(methods[0], 1)[1], yaw_manoeuvre_job(methods[0], 1)[1]]
     goals = {row[0]: row[5] for row in ROWS}
     summary = {(name, m): summarise([r for r in records if r['row'] == name and r['method'] == m], m in PASSIVE)
                for name in row_names for m in methods}

@@ -104,6 +104,7 @@ int FddModule::start(const CommandArgs &args, Console &console)
 	ObserverModel model{rigid_body_params(vehicle)};
 	// The expected angular acceleration goes through the filter the sensors module applies to the measured one.
 	model.angular_acceleration_cutoff_hz = param_get<ParamId::SENS_AACC_CUTOFF>();
+	model.specific_force_cutoff_hz = param_get<ParamId::SENS_ACC_CUTOFF>();
 	const DetectorSettings settings = detector_settings_from_params(vehicle);
 
 	if (!settings.valid(&reason)) {

@@ -41,3 +41,7 @@ set_tests_properties(sitl_fdd_no_failure PROPERTIES ENVIRONMENT "RFA_SPEED=2.5")
 add_test(NAME sitl_determinism COMMAND ${RFA_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_determinism.py $<TARGET_FILE:rfa>
 	${scenarios}/failure_hover.rfa)
 set_tests_properties(sitl_determinism PROPERTIES LABELS sitl TIMEOUT 900)
+
+# No failure, manoeuvres that drive the rotors hard against each other (yaw steps, gotos with heading
+# changes): the detector must stay silent.
+rfa_add_scenario(sitl_fdd_yaw_manoeuvres fdd_yaw_manoeuvres.rfa --seed 2)

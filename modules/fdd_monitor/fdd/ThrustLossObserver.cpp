@@ -24,7 +24,8 @@ bool ThrustLossObserver::configure(const ObserverModel &model, double sample_hz,
 {
 	if (!(model.mass_kg > 0.0) || !(model.inertia_kg_m2.minCoeff() > 0.0) || !(model.thrust_coefficient_n_rpm2 > 0.0)
 	    || !filters::LowPassFilter2p::valid(sample_hz, cutoff_hz)
-	    || !filters::LowPassFilter2p::valid(sample_hz, model.angular_acceleration_cutoff_hz)) {
+	    || !filters::LowPassFilter2p::valid(sample_hz, model.angular_acceleration_cutoff_hz)
+	    || !filters::LowPassFilter2p::valid(sample_hz, model.specific_force_cutoff_hz)) {
 		return false;
 	}
 
@@ -36,6 +37,8 @@ bool ThrustLossObserver::configure(const ObserverModel &model, double sample_hz,
 	_force_filter.configure(sample_hz, cutoff_hz);
 	_torque_filter.configure(sample_hz, cutoff_hz);
 	_expected_alpha_filter.configure(sample_hz, model.angular_acceleration_cutoff_hz);
+	_expected_torque_filter.configure(sample_hz, model.angular_acceleration_cutoff_hz);
+	_expected_force_filter.configure(sample_hz, model.specific_force_cutoff_hz);
 	reset();
 	return true;
 }
@@ -76,7 +79,7 @@ bool ThrustLossObserver::update(const ObserverSample &s)
 	const Eigen::Vector3d inertia = m.inertia_kg_m2;
 
 	// Eq. 19 along z_B: expected force (thrusts less rotor drag) minus the measured m f.
-	const double force_loss = thrust.sum() - m.drag_kg_s.z() * s.body_velocity_m_s.z() - m.mass_kg * s.specific_force_m_s2.z();
+	const double expected_force = thrust.sum() - m.drag_kg_s.z() * s.body_velocity_m_s.z();
 
 	// Eq. 20: expected torque of the measured thrusts (with yaw damping, the rotors' spin-up
 	// reaction and their gyroscopic torque: the paper's A(r)) minus the measured I alpha + w x I w.
@@ -106,12 +109,17 @@ bool ThrustLossObserver::update(const ObserverSample &s)
 
 	if (first) {
 		_expected_alpha_filter.reset(expected_alpha);
+		_expected_torque_filter.reset(expected_torque);
+		_expected_force_filter.reset(Eigen::Vector3d(expected_force, 0.0, 0.0));
 	}
 
 	_unexplained_rad_s2 = s.angular_acceleration_rad_s2 - _expected_alpha_filter.apply(expected_alpha);
 
+	const double force_loss = _expected_force_filter.apply(Eigen::Vector3d(expected_force, 0.0, 0.0)).x()
+				  - m.mass_kg * s.specific_force_m_s2.z();
+	const Eigen::Vector3d torque_loss = _expected_torque_filter.apply(expected_torque) - measured_torque;
 	const double force_filtered = _force_filter.apply(Eigen::Vector3d(force_loss, 0.0, 0.0)).x();
-	const Eigen::Vector3d torque_filtered = _torque_filter.apply(expected_torque - measured_torque);
+	const Eigen::Vector3d torque_filtered = _torque_filter.apply(torque_loss);
 	const Eigen::Vector4d residual(force_filtered, torque_filtered.x(), torque_filtered.y(), torque_filtered.z());
 	_loss_n = _effectiveness_inverse * residual;
 

@@ -14,9 +14,11 @@ namespace rfa::fdd
 /// The vehicle as the observer models it (rotor inertia: the spin-up reaction and the rotors'
 /// gyroscopic torque) and the filter it shares with the sensors.
 struct ObserverModel : RigidBodyParams {
-	/// Cutoff of the angular acceleration the sensors publish (SENS_AACC_CUTOFF): the expected
-	/// angular acceleration goes through the same filter before the two are compared.
+	/// Cutoffs of what the sensors publish (SENS_AACC_CUTOFF, SENS_ACC_CUTOFF): the expected
+	/// torque and force go through the same filters before they are compared with the measured
+	/// ones, or a fast manoeuvre's lag reads as a loss (a yaw step: rotors 0/1 "lost").
 	double angular_acceleration_cutoff_hz{30.0};
+	double specific_force_cutoff_hz{60.0};
 };
 
 /// One sample of what the observer compares: measured rotor speeds, the filtered IMU (specific force
@@ -37,8 +39,8 @@ struct ObserverSample {
 /// a norm: a norm cannot tell a loss from a surplus, and the x/y components are drag-model error.
 /// The four unknown per-rotor losses t* follow from [T_a; tau_a] = M_t t* by M_t's inverse: M_t of
 /// an X quadrotor is square and invertible, so the four equations determine the four losses
-/// exactly. Both residuals are low-pass filtered (one filter on the difference filters expected and
-/// measured terms alike). P_i = t*_i / T_i: the lost fraction of the thrust rotor i should make at
+/// exactly. The expected force and torque first go through the filters the sensors applied to the
+/// measured ones (the same lag on both sides), then both residuals are low-pass filtered. P_i = t*_i / T_i: the lost fraction of the thrust rotor i should make at
 /// its measured speed (DESIGN.md section 6).
 class ThrustLossObserver
 {
@@ -63,6 +65,7 @@ private:
 	ObserverModel _model;
 	Eigen::Matrix4d _effectiveness_inverse{Eigen::Matrix4d::Identity()};
 	filters::LowPassFilter2p _force_filter, _torque_filter, _expected_alpha_filter;
+	filters::LowPassFilter2p _expected_force_filter, _expected_torque_filter;  ///< the sensors' filters
 	Eigen::Vector3d _unexplained_rad_s2{Eigen::Vector3d::Zero()};
 	Eigen::Vector4d _previous_rpm{Eigen::Vector4d::Zero()};
 	bool _started{false};

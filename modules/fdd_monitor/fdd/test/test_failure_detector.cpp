@@ -8,6 +8,7 @@
 #include <string>
 
 #include <fdd/FailureDetector.hpp>
+#include <filters/LowPassFilter2p.hpp>
 #include <fdd/FixedTimeDetector.hpp>
 #include <fdd/TakeoffDetector.hpp>
 #include <test_helpers/SimulatedPlant.hpp>
@@ -24,8 +25,14 @@ constexpr double kHoverRpm = 14142.0;
 class PlantFeed
 {
 public:
-	explicit PlantFeed(FlightPhase phase = FlightPhase::flying) : _phase(phase)
+	/// `sensor_filters`: the IMU signals go through the sensors module's filters (angular
+	/// acceleration 30 Hz, specific force 60 Hz), as on the bus.
+	explicit PlantFeed(FlightPhase phase = FlightPhase::flying, bool sensor_filters = false)
+		: _phase(phase), _sensor_filters(sensor_filters)
 	{
+		_alpha_filter.configure(kRate_hz, 30.0);
+		_force_filter.configure(kRate_hz, 60.0);
+
 		rfa::sim::PlantParams params;
 		params.ground = false;
 		_plant.set_params(params);
@@ -50,8 +57,21 @@ public:
 			_plant.step(0.001, _command);
 		}
 
-		detector.update(input());
-		fixed_time.update(input());
+		DetectorInput in = input();
+
+		if (_sensor_filters) {
+			if (!_filters_started) {
+				_alpha_filter.reset(in.angular_acceleration_rad_s2);
+				_force_filter.reset(in.specific_force_m_s2);
+				_filters_started = true;
+			}
+
+			in.angular_acceleration_rad_s2 = _alpha_filter.apply(in.angular_acceleration_rad_s2);
+			in.specific_force_m_s2 = _force_filter.apply(in.specific_force_m_s2);
+		}
+
+		detector.update(in);
+		fixed_time.update(in);
 	}
 
 	DetectorInput input() const
@@ -104,6 +124,9 @@ private:
 	rfa::sim::QuadrotorPlant _plant;
 	std::array<double, 4> _command{};
 	FlightPhase _phase;
+	bool _sensor_filters{false};
+	bool _filters_started{false};
+	rfa::filters::LowPassFilter2p _alpha_filter, _force_filter;
 };
 
 /// A hover sample as the bus would give it, without the plant.
@@ -417,6 +440,36 @@ TEST(FixedTimeDetector, FindsALostPropellerFromCommandsAlone)
 		EXPECT_EQ(feed.fixed_time.failed_rotor(), rotor);
 		EXPECT_LE(ticks * 0.005, 0.3) << "rotor " << rotor;
 		EXPECT_GT(ticks * 0.005, 0.02) << "slower than the composite detector's observer";
+	}
+}
+
+TEST(FailureDetector, YawStepsOfEverySizeDetectNothing)
+{
+	// A yaw step as the NMPC flies it: the rotors of one spin direction down, the others up, the
+	// collective kept; the body's yaw acceleration follows the rotors through their lag, and the
+	// sensors filter what the IMU measures. The observer compares like with like and stays quiet.
+	for (const double step : {0.1, 0.2, 0.3, 0.4, 0.5}) {
+		for (const double sign : {1.0, -1.0}) {
+			PlantFeed feed(FlightPhase::flying, true);
+			double largest_yaw_alpha = 0.0, largest_index = 0.0;
+
+			for (int k = 0; k < 200; k++) {
+				const double s = k >= 20 && k < 80 ? sign * step : (k >= 80 && k < 140 ? -sign * step : 0.0);
+				const double down = std::sqrt(1.0 - s), up = std::sqrt(1.0 + s);  // thrust -s / +s per rotor
+				feed.command() = {kHoverRpm * down, kHoverRpm * down, kHoverRpm * up, kHoverRpm * up};
+				feed.tick();
+				largest_yaw_alpha = std::max(largest_yaw_alpha, std::abs(feed.plant().angular_acceleration_rad_s2().z()));
+
+				for (const RotorReport &r : feed.detector.rotors()) {
+					largest_index = std::max(largest_index, r.propeller_index);
+				}
+			}
+
+			EXPECT_GT(largest_yaw_alpha, 10.0 * step) << "the step turns the airframe";
+			EXPECT_EQ(feed.detector.failed_rotor(), -1) << "yaw step " << sign * step;
+			EXPECT_LT(largest_index, DetectorSettings{}.degraded_threshold)
+				<< "yaw step " << sign * step << ": P_i stays below even the partial-loss threshold";
+		}
 	}
 }
 
