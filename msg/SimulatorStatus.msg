@@ -10,6 +10,7 @@ float32 impact_speed_m_s        # speed at the last ground contact [m/s]
 float32[4] rotor_rpm            # true rotor speeds [rpm]
 float32[4] thrust_loss          # propeller damage, 0..1 (1: propeller gone)
 uint32 failures_injected
+uint32 failures_pending       # scheduled with -t, not acted yet
 uint8[4] motor_failure          # MOTOR_*
 uint8 contact                   # CONTACT_*
 uint8 crash_reason              # CRASH_*

@@ -414,8 +414,11 @@ void rfa_register_commander(ModuleRegistry &registry)
 		{"goto", "X Y Z [YAW_DEG]", "fly to a point (COM_MAX_VEL)"},
 		{"lemniscate", "[--ax 3] [--ay 1.5] [--az 0.5] [--v 1.0] [--laps N]", "the paper's figure-eight around here"},
 	};
-	registry.add(ModuleDescriptor{"commander", "arming, flight phases, modes and failsafes", kUsage,
-		[]() -> std::unique_ptr<ModuleBase> { return std::make_unique<commander::CommanderModule>(); }});
+	registry.add(ModuleDescriptor{.command = "commander",
+		.description = "arming, flight phases, modes and failsafes",
+		.custom_commands = kUsage,
+		.create = []() -> std::unique_ptr<ModuleBase> { return std::make_unique<commander::CommanderModule>(); },
+		.flight_critical = true});
 }
 
 }  // namespace rfa

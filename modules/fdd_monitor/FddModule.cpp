@@ -367,8 +367,11 @@ void rfa_register_fdd(ModuleRegistry &registry)
 	static constexpr UsageLine kUsage[] = {
 		{"reset", "", "clear the latched detections"},
 	};
-	registry.add(ModuleDescriptor{"fdd", "rotor failure detection (motor index, propeller observer, takeoff index)", kUsage,
-		[]() -> std::unique_ptr<ModuleBase> { return std::make_unique<fdd::FddModule>(); }});
+	registry.add(ModuleDescriptor{.command = "fdd",
+		.description = "rotor failure detection (motor index, propeller observer, takeoff index)",
+		.custom_commands = kUsage,
+		.create = []() -> std::unique_ptr<ModuleBase> { return std::make_unique<fdd::FddModule>(); },
+		.flight_critical = true});
 }
 
 }  // namespace rfa

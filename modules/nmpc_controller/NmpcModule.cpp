@@ -374,8 +374,11 @@ namespace rfa
 
 void rfa_register_nmpc(ModuleRegistry &registry)
 {
-	registry.add(ModuleDescriptor{"nmpc", "nonlinear MPC on rotor thrusts, reconfigured after a rotor failure", {},
-		[]() -> std::unique_ptr<ModuleBase> { return std::make_unique<nmpc::NmpcModule>(); }});
+	registry.add(ModuleDescriptor{.command = "nmpc",
+		.description = "nonlinear MPC on rotor thrusts, reconfigured after a rotor failure",
+		.custom_commands = {},
+		.create = []() -> std::unique_ptr<ModuleBase> { return std::make_unique<nmpc::NmpcModule>(); },
+		.flight_critical = true});
 }
 
 }  // namespace rfa

@@ -151,8 +151,11 @@ namespace rfa
 
 void rfa_register_passive_ftc(ModuleRegistry &registry)
 {
-	registry.add(ModuleDescriptor{"passive_ftc", "UnifP baseline: passive fault-tolerant control without failure information", {},
-		[]() -> std::unique_ptr<ModuleBase> { return std::make_unique<ftc::PassiveFtcModule>(); }});
+	registry.add(ModuleDescriptor{.command = "passive_ftc",
+		.description = "UnifP baseline: passive fault-tolerant control without failure information",
+		.custom_commands = {},
+		.create = []() -> std::unique_ptr<ModuleBase> { return std::make_unique<ftc::PassiveFtcModule>(); },
+		.flight_critical = true});
 }
 
 }  // namespace rfa

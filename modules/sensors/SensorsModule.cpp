@@ -207,8 +207,11 @@ namespace rfa
 
 void rfa_register_sensors(ModuleRegistry &registry)
 {
-	registry.add(ModuleDescriptor{"sensors", "IMU filtering, angular acceleration and ESC telemetry decoding", {},
-		[]() -> std::unique_ptr<ModuleBase> { return std::make_unique<sensors::SensorsModule>(); }});
+	registry.add(ModuleDescriptor{.command = "sensors",
+		.description = "IMU filtering, angular acceleration and ESC telemetry decoding",
+		.custom_commands = {},
+		.create = []() -> std::unique_ptr<ModuleBase> { return std::make_unique<sensors::SensorsModule>(); },
+		.flight_critical = true});
 }
 
 }  // namespace rfa

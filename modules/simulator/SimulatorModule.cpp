@@ -207,7 +207,7 @@ int SimulatorModule::status(Console &console)
 			      motor[s.motor_failure[i] < 4 ? s.motor_failure[i] : 0], propeller);
 	}
 
-	console.print("failures injected: %u\n", s.failures_injected);
+	console.print("failures injected: %u, pending: %u\n", s.failures_injected, s.failures_pending);
 	return kCommandOk;
 }
 
@@ -284,6 +284,11 @@ void SimulatorModule::publish_oracle()
 
 void SimulatorModule::handle_commands()
 {
+	// Switching injection off also cancels what was scheduled while it was on.
+	if (_simulation->pending_failure_count() > 0 && param_get<params::ParamId::SYS_FAILURE_EN>() == 0) {
+		_simulation->cancel_pending_failures();
+	}
+
 	vehicle_command_s command{};
 
 	while (_command_sub.update(command)) {
@@ -437,6 +442,7 @@ void SimulatorModule::publish_status(bool force)
 	}
 
 	s.failures_injected = _simulation->failures_applied();
+	s.failures_pending = static_cast<uint32_t>(_simulation->pending_failure_count());
 	s.last_failure_time_s = _simulation->last_failure_time_s();
 	s.last_failure_unit = static_cast<uint8_t>(_simulation->last_failure().unit);
 	s.last_failure_type = static_cast<uint8_t>(_simulation->last_failure().type);

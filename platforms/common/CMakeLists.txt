@@ -41,7 +41,7 @@ add_library(rfa_module STATIC
 	module/ModuleRegistry.cpp
 )
 target_include_directories(rfa_module PUBLIC ${common_include})
-target_link_libraries(rfa_module PUBLIC rfa_shell rfa_work_queue rfa_uorb)
+target_link_libraries(rfa_module PUBLIC rfa_shell rfa_work_queue rfa_uorb uorb_msgs)
 
 # The daemon's shell with the system commands; needs the build's topics and parameters.
 add_library(rfa_system_shell STATIC

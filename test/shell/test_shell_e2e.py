@@ -126,6 +126,23 @@ class DaemonTest(unittest.TestCase):
         status, out = client('commander', 'goto', 'x', '1', '1')
         self.assertNotEqual(status, 0)
 
+    def test_flight_critical_modules_do_not_stop_while_armed(self):
+        self.assertEqual(client('commander', 'arm')[0], 0, client('commander', 'status')[1])
+        self.assertEqual(client('commander', 'takeoff', '1.0')[0], 0)
+        self.assertEqual(client('sleep', '5')[0], 0)
+        for module in ('nmpc', 'fdd', 'sensors', 'commander', 'sim'):
+            status, out = client(module, 'stop')
+            self.assertEqual(status, 1, (module, out))
+            self.assertIn('refused while armed', out, module)
+            self.assertEqual(client(module, 'status')[0], 0, f'{module} still runs')
+        self.assertEqual(client('logger', 'stop')[0], 0, 'the logger is not flight-critical')
+        self.assertEqual(client('sleep', '1')[0], 0)
+        self.assertIn('phase flying', client('commander', 'status')[1])
+        self.assertEqual(client('commander', 'land')[0], 0)
+        self.assertEqual(client('sleep', '8')[0], 0)
+        self.assertIn('disarmed', client('commander', 'status')[1])
+        self.assertEqual(client('nmpc', 'stop')[0], 0, 'disarmed: stopping is fine')
+
     def test_parameter_changes_in_flight(self):
         # Accepted changes take effect on the module's next tick; a set the module's checks refuse is
         # reported with the failed check, and the module keeps flying its previous settings.
@@ -177,6 +194,13 @@ class DaemonTest(unittest.TestCase):
         self.assertEqual(client('sleep', '0.2')[0], 0)
         status, out = client('sim', 'status')
         self.assertIn('failures injected: 1', out, 'the scheduled jam is still pending')
+        self.assertIn('pending: 1', out)
+        # Switching injection off cancels the scheduled jam, and nothing new is accepted.
+        self.assertEqual(client('param', 'set', 'SYS_FAILURE_EN', '0')[0], 0)
+        self.assertEqual(client('sleep', '0.1')[0], 0)
+        self.assertIn('failures injected: 1, pending: 0', client('sim', 'status')[1])
+        self.assertNotEqual(client('failure', 'motor', 'off', '-i', '3')[0], 0)
+        self.assertEqual(client('param', 'set', 'SYS_FAILURE_EN', '1')[0], 0)
         self.assertRegex(out, r'\n +2 .* lost')
         # The loss fraction and the jam duration travel in their own command fields.
         status, out = client('failure', 'propeller', 'partial', '-i', '1', '-p', '0.4')

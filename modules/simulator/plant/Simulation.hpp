@@ -84,6 +84,8 @@ public:
 	/// A checked request; applied at the step reaching `at_time_s` (or the next step if negative).
 	void schedule_failure(const FailureRequest &request);
 	size_t pending_failure_count() const { return _pending.size(); }
+	/// Drops every scheduled failure that has not acted yet (injection switched off).
+	void cancel_pending_failures() { _pending.clear(); }
 	uint32_t failures_applied() const { return _failures_applied; }
 	/// Sim time of the most recent failure applied, negative if none yet.
 	double last_failure_time_s() const { return _last_failure_time_s; }

@@ -44,6 +44,8 @@ struct ModuleDescriptor {
 	const char *description;   ///< one sentence for `help` and `<command> help`
 	std::span<const UsageLine> custom_commands;
 	std::unique_ptr<ModuleBase> (*create)();
+	/// The vehicle cannot fly without it: `stop` is refused while armed (land and disarm first).
+	bool flight_critical{false};
 };
 
 }  // namespace rfa

@@ -4,6 +4,9 @@
 #include <algorithm>
 #include <cstdio>
 
+#include <uORB/Subscription.hpp>
+#include <uORB/topics/vehicle_status.hpp>
+
 namespace rfa
 {
 
@@ -102,6 +105,14 @@ void ModuleRegistry::print_usage(const ModuleDescriptor &descriptor, Console &co
 	}
 }
 
+bool ModuleRegistry::vehicle_armed()
+{
+	// A subscription of its own: dispatch runs on the shell's thread.
+	uORB::Subscription<vehicle_status_s> status_sub{topic::vehicle_status};
+	vehicle_status_s status{};
+	return status_sub.copy(status) && status.arming_state == vehicle_status_s::ARMING_STATE_ARMED;
+}
+
 int ModuleRegistry::dispatch(Entry &entry, const CommandArgs &args, Console &console)
 {
 	const char *name = entry.descriptor.command;
@@ -157,6 +168,11 @@ int ModuleRegistry::dispatch(Entry &entry, const CommandArgs &args, Console &con
 	}
 
 	if (verb == "stop") {
+		if (entry.descriptor.flight_critical && vehicle_armed()) {
+			console.error("[%s] refused while armed: the vehicle cannot fly without it (land and disarm first)", name);
+			return kCommandFailed;
+		}
+
 		entry.instance->stop();
 		entry.instance.reset();
 		return kCommandOk;

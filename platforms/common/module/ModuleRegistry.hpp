@@ -55,6 +55,7 @@ private:
 	};
 
 	int dispatch(Entry &entry, const CommandArgs &args, Console &console);
+	static bool vehicle_armed();  ///< from vehicle_status; false before commander publishes it
 
 	CommandRegistry &_commands;
 	std::vector<std::unique_ptr<Entry>> _entries;
