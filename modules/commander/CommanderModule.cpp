@@ -72,6 +72,8 @@ CommanderSettings settings_from_params()
 	s.lemniscate_speed_max_m_s = param_get<ParamId::COM_LEM_VEL_MAX>();
 	s.lemniscate_axy_max_m = param_get<ParamId::COM_LEM_AXY_MAX>();
 	s.lemniscate_az_max_m = param_get<ParamId::COM_LEM_AZ_MAX>();
+	s.max_altitude_m = param_get<ParamId::COM_MAX_ALT>();
+	s.max_distance_m = param_get<ParamId::COM_MAX_DIST>();
 	s.prearm_max_age_us = ms_to_us(param_get<ParamId::COM_ARM_MAXAGE>());
 	s.odometry_timeout_us = ms_to_us(param_get<ParamId::COM_ODOM_TOUT>());
 	return s;
@@ -310,6 +312,18 @@ int CommanderModule::status(Console &console)
 	return kCommandOk;
 }
 
+bool CommanderModule::arguments_valid(const FlightCommand &command, Console &console)
+{
+	std::string reason;
+
+	if (FlightStateMachine::arguments_valid(command, settings_from_params(), &reason)) {
+		return true;
+	}
+
+	console.error("[commander] %s", reason.c_str());
+	return false;
+}
+
 int CommanderModule::custom_command(const CommandArgs &args, Console &console)
 {
 	Command command{};
@@ -329,10 +343,16 @@ int CommanderModule::custom_command(const CommandArgs &args, Console &console)
 	} else if (verb == "takeoff" && args.size() <= 2) {
 		double altitude = 0.0;
 
-		if (!number(1, 0.0, altitude)) {
+		if (!number(1, NAN, altitude)) {
 			console.error("[commander] takeoff [ALTITUDE_M]");
 			return kCommandUsage;
 		}
+
+		if (!arguments_valid(FlightCommand::takeoff(altitude), console)) {
+			return kCommandUsage;
+		}
+
+		altitude = std::isnan(altitude) ? 0.0 : altitude;  // 0 on the bus: COM_TKO_ALT
 
 		command.command = Command::VEHICLE_CMD_NAV_TAKEOFF;
 		command.param7 = static_cast<float>(altitude);
@@ -345,6 +365,10 @@ int CommanderModule::custom_command(const CommandArgs &args, Console &console)
 
 		if (!number(1, 0, x) || !number(2, 0, y) || !number(3, 0, z) || !number(4, NAN, yaw_deg)) {
 			console.error("[commander] goto X Y Z [YAW_DEG] (metres, degrees)");
+			return kCommandUsage;
+		}
+
+		if (!arguments_valid(FlightCommand::go_to(Eigen::Vector3d(x, y, z), yaw_deg * M_PI / 180.0), console)) {
 			return kCommandUsage;
 		}
 
@@ -369,6 +393,10 @@ int CommanderModule::custom_command(const CommandArgs &args, Console &console)
 			}
 
 			*target = value;
+		}
+
+		if (!arguments_valid(FlightCommand::lemniscate(ax, ay, az, speed, laps), console)) {
+			return kCommandUsage;
 		}
 
 		command.command = Command::VEHICLE_CMD_NAV_LEMNISCATE;

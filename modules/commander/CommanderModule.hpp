@@ -39,6 +39,8 @@ public:
 	int custom_command(const CommandArgs &args, Console &console) override;
 
 private:
+	/// The shell's check before sending: a refused argument is printed with its range.
+	static bool arguments_valid(const FlightCommand &command, Console &console);
 	void Run() override;
 	void apply_parameter_change(uint64_t now);
 	VehicleInputs vehicle_inputs() const;

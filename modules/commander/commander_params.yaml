@@ -106,6 +106,20 @@ parameters:
     max: 50.0
     unit: m
     description: Largest z half-height a lemniscate may ask for.
+  COM_MAX_ALT:
+    type: float
+    default: 30.0
+    min: 1.0
+    max: 500.0
+    unit: m
+    description: Geofence ceiling. Takeoff, goto and lemniscate commands that would fly higher are refused, with the range in the message.
+  COM_MAX_DIST:
+    type: float
+    default: 100.0
+    min: 1.0
+    max: 10000.0
+    unit: m
+    description: Geofence radius, horizontal distance from the origin. Goto and lemniscate commands that would fly farther are refused, with the range in the message.
   COM_ARM_MAXAGE:
     type: int32
     default: 100

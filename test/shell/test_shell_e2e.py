@@ -126,6 +126,23 @@ class DaemonTest(unittest.TestCase):
         status, out = client('commander', 'goto', 'x', '1', '1')
         self.assertNotEqual(status, 0)
 
+    def test_commander_arguments_outside_their_range_are_refused_with_the_range(self):
+        for args, text in ((['takeoff', '-1'], 'outside [0.2, 20] m'), (['takeoff', '0'], 'outside [0.2, 20] m'),
+                           (['takeoff', '1e39'], 'outside [0.2, 20] m'),
+                           (['goto', '0', '0', '500'], 'altitude 500 m outside [0.1, 30] m (COM_GOTO_ALT_MIN, COM_MAX_ALT)'),
+                           (['goto', '100000', '0', '1'], 'beyond the geofence of 100 m (COM_MAX_DIST)'),
+                           (['goto', '1e308', '0', '1'], 'beyond the geofence'),
+                           (['goto', '0', '0', '1', '1e308'], 'outside [-360, 360] deg'),
+                           (['lemniscate', '--laps', '-3'], '--laps -3 outside [0, 1e6]'),
+                           (['lemniscate', '--ax', '1e-40'], 'outside [0.1, 50] m (COM_LEM_AXY_MAX)')):
+            status, out = client('commander', *args)
+            self.assertEqual(status, 2, (args, out))
+            self.assertIn(text, out, args)
+        self.assertNotEqual(client('param', 'set', 'COM_MAX_ALT', '600')[0], 0, 'outside the parameter range itself')
+        self.assertEqual(client('param', 'set', 'COM_MAX_ALT', '400')[0], 0)
+        status, out = client('commander', 'goto', '0', '0', '500')
+        self.assertIn('outside [0.1, 400] m', out, 'the range follows the parameter')
+
     def test_flight_critical_modules_do_not_stop_while_armed(self):
         self.assertEqual(client('commander', 'arm')[0], 0, client('commander', 'status')[1])
         self.assertEqual(client('commander', 'takeoff', '1.0')[0], 0)

@@ -27,6 +27,8 @@ struct CommanderSettings {
 	double lemniscate_speed_max_m_s{5.0};    ///< COM_LEM_VEL_MAX
 	double lemniscate_axy_max_m{50.0};       ///< COM_LEM_AXY_MAX: largest x and y half-width
 	double lemniscate_az_max_m{10.0};        ///< COM_LEM_AZ_MAX: largest z half-height
+	double max_altitude_m{30.0};             ///< COM_MAX_ALT: geofence ceiling
+	double max_distance_m{100.0};            ///< COM_MAX_DIST: geofence radius about the origin (horizontal)
 	uint64_t prearm_max_age_us{100000};      ///< COM_ARM_MAXAGE: pre-arm data younger than this
 	uint64_t odometry_timeout_us{500000};    ///< COM_ODOM_TOUT: in flight, older odometry lands
 

@@ -1,6 +1,10 @@
 // SPDX-License-Identifier: MIT
 #include "FlightStateMachine.hpp"
 
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
 #include <timing/SampleTiming.hpp>
 
 namespace rfa::commander
@@ -184,6 +188,87 @@ Refusal FlightStateMachine::disarm(bool force)
 	return Refusal::none;
 }
 
+bool FlightStateMachine::arguments_valid(const FlightCommand &command, const CommanderSettings &settings, std::string *reason)
+{
+	char text[160];
+	const auto fail = [&](int length) {
+		if (reason != nullptr && length > 0) {
+			*reason = text;
+		}
+
+		return false;
+	};
+	const auto within = [](double v, double lo, double hi) { return v >= lo && v <= hi; };  // NaN fails
+	const CommanderSettings &s = settings;
+
+	switch (command.type) {
+	case FlightCommand::Type::takeoff: {
+			const double ceiling = std::min(s.takeoff_altitude_max_m, s.max_altitude_m);
+
+			if (!std::isnan(command.altitude_m) && !within(command.altitude_m, s.takeoff_altitude_min_m, ceiling)) {
+				return fail(std::snprintf(text, sizeof(text), "takeoff: altitude %g m outside [%g, %g] m (COM_TKO_ALT_MIN, %s)",
+							  command.altitude_m, s.takeoff_altitude_min_m, ceiling,
+							  ceiling == s.max_altitude_m ? "COM_MAX_ALT" : "COM_TKO_ALT_MAX"));
+			}
+
+			return true;
+		}
+
+	case FlightCommand::Type::goto_position: {
+			const Eigen::Vector3d &t = command.target_m;
+
+			if (!t.allFinite()) {
+				return fail(std::snprintf(text, sizeof(text), "goto: the target must be finite"));
+			}
+
+			if (!within(t.z(), s.goto_altitude_min_m, s.max_altitude_m)) {
+				return fail(std::snprintf(text, sizeof(text), "goto: altitude %g m outside [%g, %g] m (COM_GOTO_ALT_MIN, COM_MAX_ALT)",
+							  t.z(), s.goto_altitude_min_m, s.max_altitude_m));
+			}
+
+			if (!(t.head<2>().norm() <= s.max_distance_m)) {
+				return fail(std::snprintf(text, sizeof(text), "goto: %g m from the origin, beyond the geofence of %g m (COM_MAX_DIST)",
+							  t.head<2>().norm(), s.max_distance_m));
+			}
+
+			if (!std::isnan(command.yaw_rad) && !within(command.yaw_rad, -2.0 * M_PI, 2.0 * M_PI)) {
+				return fail(std::snprintf(text, sizeof(text), "goto: yaw %g deg outside [-360, 360] deg", command.yaw_rad * 180.0 / M_PI));
+			}
+
+			return true;
+		}
+
+	case FlightCommand::Type::lemniscate: {
+			constexpr double kSmallest_m = 0.1;  // a narrower curve is no manoeuvre
+
+			if (!within(command.ax_m, kSmallest_m, s.lemniscate_axy_max_m) || !within(command.ay_m, kSmallest_m, s.lemniscate_axy_max_m)) {
+				return fail(std::snprintf(text, sizeof(text), "lemniscate: --ax %g, --ay %g m outside [%g, %g] m (COM_LEM_AXY_MAX)",
+							  command.ax_m, command.ay_m, kSmallest_m, s.lemniscate_axy_max_m));
+			}
+
+			if (!within(command.az_m, 0.0, s.lemniscate_az_max_m)) {
+				return fail(std::snprintf(text, sizeof(text), "lemniscate: --az %g m outside [0, %g] m (COM_LEM_AZ_MAX)", command.az_m,
+							  s.lemniscate_az_max_m));
+			}
+
+			if (!(command.speed_m_s > 0.0 && command.speed_m_s <= s.lemniscate_speed_max_m_s)) {
+				return fail(std::snprintf(text, sizeof(text), "lemniscate: --v %g m/s outside (0, %g] m/s (COM_LEM_VEL_MAX)",
+							  command.speed_m_s, s.lemniscate_speed_max_m_s));
+			}
+
+			if (!within(command.laps, 0.0, 1e6)) {
+				return fail(std::snprintf(text, sizeof(text), "lemniscate: --laps %g outside [0, 1e6] (0: until the next command)",
+							  command.laps));
+			}
+
+			return true;
+		}
+
+	default:
+		return true;
+	}
+}
+
 Refusal FlightStateMachine::takeoff(double altitude_m, const VehicleInputs &vehicle, uint64_t now_us)
 {
 	const double altitude = std::isfinite(altitude_m) && altitude_m > 0.0 ? altitude_m : _settings.takeoff_altitude_m;
@@ -196,7 +281,7 @@ Refusal FlightStateMachine::takeoff(double altitude_m, const VehicleInputs &vehi
 		return Refusal::not_landed;
 	}
 
-	if (altitude < _settings.takeoff_altitude_min_m || altitude > _settings.takeoff_altitude_max_m) {
+	if (!arguments_valid(FlightCommand::takeoff(altitude), _settings)) {
 		return Refusal::bad_argument;
 	}
 
@@ -222,7 +307,7 @@ Refusal FlightStateMachine::fly(const FlightCommand &command, const VehicleInput
 		follow<trajectory::HoldCurve>(NavState::hold, now_us, from, _yaw_rad);
 
 	} else if (command.type == FlightCommand::Type::goto_position) {
-		if (!command.target_m.allFinite() || command.target_m.z() < _settings.goto_altitude_min_m) {
+		if (!arguments_valid(command, _settings)) {
 			return Refusal::bad_argument;
 		}
 
@@ -236,9 +321,9 @@ Refusal FlightStateMachine::fly(const FlightCommand &command, const VehicleInput
 	} else {
 		const double ax = command.ax_m, ay = command.ay_m, az = command.az_m, speed = command.speed_m_s;
 
-		// Written so that NaN fails.
-		if (!(ax > 0 && ay > 0 && az >= 0 && speed > 0 && speed <= _settings.lemniscate_speed_max_m_s)
-		    || ax > _settings.lemniscate_axy_max_m || ay > _settings.lemniscate_axy_max_m || az > _settings.lemniscate_az_max_m) {
+		// The curve about the reference must stay inside the geofence too.
+		if (!arguments_valid(command, _settings) || from.z() + az > _settings.max_altitude_m
+		    || from.head<2>().norm() + std::max(ax, ay) > _settings.max_distance_m) {
 			return Refusal::bad_argument;
 		}
 

@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <cstdint>
+#include <string>
 #include <limits>
 #include <type_traits>
 #include <utility>
@@ -113,6 +114,12 @@ public:
 	const CommanderSettings &settings() const { return _settings; }
 
 	Refusal handle(const FlightCommand &command, const VehicleInputs &vehicle, uint64_t now_us);
+
+	/// The command's own arguments against the limits and the geofence, whatever the vehicle's
+	/// state: false with the range in `reason` ("goto: altitude 500 m outside [0.1, 30] m
+	/// (COM_GOTO_ALT_MIN, COM_MAX_ALT)"). handle() refuses the same commands as bad_argument; the
+	/// shell asks first, to say why.
+	static bool arguments_valid(const FlightCommand &command, const CommanderSettings &settings, std::string *reason = nullptr);
 
 	/// Odometry-lost failsafe, end of takeoff, touchdown and the disarm after it.
 	void update(const VehicleInputs &vehicle, uint64_t now_us);

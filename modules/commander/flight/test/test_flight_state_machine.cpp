@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include <string>
+
 #include <flight/FlightStateMachine.hpp>
 
 namespace rfa::commander
@@ -564,10 +566,51 @@ TEST_F(FlightStateMachineTest, LemniscateLapsOrEndless)
 	ASSERT_EQ(send(FlightCommand::lemniscate(ax, ay, az, speed, 2)), Refusal::none);
 	EXPECT_NEAR(fsm.curve()->duration_s(), 2 * 2 * M_PI / omega_rad_s + ramp_s, 1e-9);
 
-	for (double endless : {0.0, -1.0, kNaN}) {
-		ASSERT_EQ(send(FlightCommand::lemniscate(ax, ay, az, speed, endless)), Refusal::none);
-		EXPECT_NEAR(fsm.curve()->duration_s(), 1e6 * 2 * M_PI / omega_rad_s + ramp_s, 1e-3) << endless;
+	ASSERT_EQ(send(FlightCommand::lemniscate(ax, ay, az, speed, 0.0)), Refusal::none);
+	EXPECT_NEAR(fsm.curve()->duration_s(), 1e6 * 2 * M_PI / omega_rad_s + ramp_s, 1e-3) << "0: until the next command";
+
+	for (double bad : {-3.0, kNaN, 1e9}) {
+		EXPECT_EQ(send(FlightCommand::lemniscate(ax, ay, az, speed, bad)), Refusal::bad_argument) << bad;
 	}
+}
+
+TEST(FlightStateMachineArguments, RefusalsNameTheRangeAndItsParameters)
+{
+	const CommanderSettings s;
+	std::string reason;
+	const auto refused = [&](const FlightCommand &c) { return !FlightStateMachine::arguments_valid(c, s, &reason); };
+
+	EXPECT_TRUE(refused(FlightCommand::takeoff(-1)));
+	EXPECT_EQ(reason, "takeoff: altitude -1 m outside [0.2, 20] m (COM_TKO_ALT_MIN, COM_TKO_ALT_MAX)");
+	EXPECT_TRUE(refused(FlightCommand::takeoff(0)));
+	EXPECT_TRUE(refused(FlightCommand::takeoff(1e39)));
+	EXPECT_FALSE(refused(FlightCommand::takeoff())) << "no altitude: COM_TKO_ALT";
+
+	EXPECT_TRUE(refused(FlightCommand::go_to(Eigen::Vector3d(0, 0, 500))));
+	EXPECT_EQ(reason, "goto: altitude 500 m outside [0.1, 30] m (COM_GOTO_ALT_MIN, COM_MAX_ALT)");
+	EXPECT_TRUE(refused(FlightCommand::go_to(Eigen::Vector3d(100000, 0, 1))));
+	EXPECT_EQ(reason, "goto: 100000 m from the origin, beyond the geofence of 100 m (COM_MAX_DIST)");
+	EXPECT_TRUE(refused(FlightCommand::go_to(Eigen::Vector3d(1e308, 0, 1))));
+	EXPECT_TRUE(refused(FlightCommand::go_to(Eigen::Vector3d(0, 0, 1), 1e308)));
+	EXPECT_EQ(reason, "goto: yaw inf deg outside [-360, 360] deg");
+	EXPECT_FALSE(refused(FlightCommand::go_to(Eigen::Vector3d(70, 70, 30), -M_PI))) << "99 m away, at the ceiling";
+
+	EXPECT_TRUE(refused(FlightCommand::lemniscate(1e-40, 1.5, 0.5, 1.0)));
+	EXPECT_EQ(reason, "lemniscate: --ax 1e-40, --ay 1.5 m outside [0.1, 50] m (COM_LEM_AXY_MAX)");
+	EXPECT_TRUE(refused(FlightCommand::lemniscate(3, 1.5, 0.5, 1.0, -3)));
+	EXPECT_EQ(reason, "lemniscate: --laps -3 outside [0, 1e6] (0: until the next command)");
+}
+
+TEST_F(FlightStateMachineTest, LemniscateLeavingTheGeofenceRefused)
+{
+	CommanderSettings low;
+	low.max_altitude_m = 2.5;
+	low.max_distance_m = 6.0;
+	ASSERT_TRUE(fsm.set_settings(low));
+	fly(1.5);  // at (1, 2): 2.24 m from the origin
+	EXPECT_EQ(send(FlightCommand::lemniscate(3, 1.5, 2.0, 1.0)), Refusal::bad_argument) << "1.5 m + 2 m above the 2.5 m ceiling";
+	EXPECT_EQ(send(FlightCommand::lemniscate(4.0, 1.5, 0.5, 1.0)), Refusal::bad_argument) << "2.24 m + 4 m, beyond 6 m";
+	EXPECT_EQ(send(FlightCommand::lemniscate(3, 1.5, 0.5, 1.0)), Refusal::none);
 }
 
 // --- odometry-lost failsafe --------------------------------------------------------------------
