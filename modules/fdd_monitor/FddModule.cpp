@@ -136,6 +136,7 @@ int FddModule::start(const CommandArgs &args, Console &console)
 
 	_failure_pub.advertise();
 	_log_pub.advertise();
+	_rejection.advertise();
 	ScheduleOnInterval(kInterval_us);
 	return kCommandOk;
 }
@@ -152,17 +153,7 @@ void FddModule::apply_parameter_changes(uint64_t now_us)
 		return;
 	}
 
-	{
-		std::lock_guard<std::mutex> lock(_rejection_mutex);
-		_rejection = reason;
-	}
-
-	log_message_s message{};
-	message.timestamp = now_us;
-	message.severity = log_message_s::LEVEL_WARNING;
-	std::snprintf(message.text, sizeof(message.text), "fdd: parameter change rejected: %s; previous settings kept",
-		      reason.c_str());
-	_log_pub.publish(message);
+	_rejection.report(reason, now_us);
 }
 
 void FddModule::stop()
@@ -187,13 +178,7 @@ int FddModule::status(Console &console)
 		      ? "FixedA baseline (fixed-time fault observer on the commanded thrusts)"
 		      : s.method == rotor_failure_status_s::METHOD_ORACLE ? "oracle (the simulator's truth, SITL tests)"
 		      : "composite (motor index, motor response, propeller observer, takeoff index)");
-	{
-		std::lock_guard<std::mutex> lock(_rejection_mutex);
-
-		if (!_rejection.empty()) {
-			console.print("last parameter change rejected: %s\n", _rejection.c_str());
-		}
-	}
+	_rejection.print(console);
 
 	console.print("rotor  state              M_i     P_i     loss   detector             time [s]\n");
 

@@ -6,6 +6,7 @@
 #include <string>
 
 #include <module/ModuleBase.hpp>
+#include <module/SettingsRejection.hpp>
 #include <uORB/Publication.hpp>
 #include <uORB/Subscription.hpp>
 #include <uORB/topics/actuator_motors.hpp>
@@ -57,8 +58,7 @@ private:
 	bool _was_armed{false};
 	std::array<RotorState, 4> _announced{};
 	VehicleModel _vehicle{};
-	std::mutex _rejection_mutex;  ///< guards _rejection between Run() and `fdd status`
-	std::string _rejection;
+	SettingsRejection _rejection{"fdd"};
 
 	uORB::Subscription<vehicle_imu_s> _imu_sub{topic::vehicle_imu};
 	uORB::Subscription<vehicle_angular_acceleration_s> _angular_acceleration_sub{topic::vehicle_angular_acceleration};

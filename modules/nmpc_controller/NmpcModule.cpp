@@ -80,7 +80,7 @@ int NmpcModule::start(const CommandArgs &args, Console &console)
 
 	_motors_pub.advertise();
 	_nmpc_status_pub.advertise();
-	_log_pub.advertise();
+	_rejection.advertise();
 	ScheduleOnInterval(kInterval_us);
 	return kCommandOk;
 }
@@ -121,17 +121,7 @@ void NmpcModule::apply_parameter_changes(uint64_t now_us)
 		return;
 	}
 
-	{
-		std::lock_guard<std::mutex> lock(_rejection_mutex);
-		_rejection = reason;
-	}
-
-	log_message_s message{};
-	message.timestamp = now_us;
-	message.severity = log_message_s::LEVEL_WARNING;
-	std::snprintf(message.text, sizeof(message.text), "nmpc: parameter change rejected: %s; previous settings kept",
-		      reason.c_str());
-	_log_pub.publish(message);
+	_rejection.report(reason, now_us);
 }
 
 void NmpcModule::stop()
@@ -155,13 +145,7 @@ int NmpcModule::status(Console &console)
 		      failed >= 0 ? std::to_string(failed).c_str() : "none", static_cast<unsigned long long>(_solves.load()),
 		      static_cast<unsigned long long>(_failed_solves.load()));
 
-	{
-		std::lock_guard<std::mutex> lock(_rejection_mutex);
-
-		if (!_rejection.empty()) {
-			console.print("last parameter change rejected: %s\n", _rejection.c_str());
-		}
-	}
+	_rejection.print(console);
 
 	if (times.empty()) {
 		console.print("no solve yet\n");

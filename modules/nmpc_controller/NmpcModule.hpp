@@ -7,6 +7,7 @@
 #include <string>
 
 #include <module/ModuleBase.hpp>
+#include <module/SettingsRejection.hpp>
 #include <uORB/Publication.hpp>
 #include <uORB/Subscription.hpp>
 #include <uORB/topics/actuator_motors.hpp>
@@ -58,8 +59,7 @@ private:
 	double _rpm_max{25000.0};
 	uint64_t _odometry_timeout_us{100000};
 	VehicleModel _vehicle{};
-	std::mutex _rejection_mutex;  ///< guards _rejection between Run() and `nmpc status`
-	std::string _rejection;
+	SettingsRejection _rejection{"nmpc"};
 	bool _active{false};
 	uint64_t _last_tick_us{0};
 	trajectory::PolynomialTrajectory _trajectory{};
@@ -79,7 +79,6 @@ private:
 	uORB::Subscription<vehicle_status_s> _status_sub{topic::vehicle_status};
 	uORB::Publication<actuator_motors_s> _motors_pub{topic::actuator_motors};
 	uORB::Publication<nmpc_status_s> _nmpc_status_pub{topic::nmpc_status};
-	uORB::Publication<log_message_s> _log_pub{topic::log_message};
 	uORB::Subscription<parameter_update_s> _parameter_update_sub{topic::parameter_update};
 	vehicle_odometry_s _odometry{};
 	esc_status_s _esc{};

@@ -37,7 +37,7 @@ int SensorsModule::start(const CommandArgs &args, Console &console)
 	_esc.configure(static_cast<uint32_t>(param_get<ParamId::VEH_MOT_POLES>()),
 		       static_cast<uint64_t>(param_get<ParamId::SENS_ESC_TOUT>()) * 1000);
 	_vehicle_imu_pub.advertise();
-	_log_pub.advertise();
+	_rejection.advertise();
 	_angular_acceleration_pub.advertise();
 	_esc_status_pub.advertise();
 
@@ -73,17 +73,7 @@ void SensorsModule::apply_parameter_changes()
 		return;
 	}
 
-	{
-		std::lock_guard<std::mutex> lock(_rejection_mutex);
-		_rejection = reason;
-	}
-
-	log_message_s message{};
-	message.timestamp = hrt_absolute_time();
-	message.severity = log_message_s::LEVEL_WARNING;
-	std::snprintf(message.text, sizeof(message.text), "sensors: parameter change rejected: %s; previous settings kept",
-		      reason.c_str());
-	_log_pub.publish(message);
+	_rejection.report(reason, hrt_absolute_time());
 }
 
 void SensorsModule::stop()
@@ -98,13 +88,7 @@ int SensorsModule::status(Console &console)
 	console.print("vehicle_imu published %llu, raw samples refused: not finite %u, out of range %u, not newer %u\n",
 		      static_cast<unsigned long long>(_imu_published.load()), _imu_rejects_by_reason[1].load(),
 		      _imu_rejects_by_reason[2].load(), _imu_rejects_by_reason[3].load());
-	{
-		std::lock_guard<std::mutex> lock(_rejection_mutex);
-
-		if (!_rejection.empty()) {
-			console.print("last parameter change rejected: %s\n", _rejection.c_str());
-		}
-	}
+	_rejection.print(console);
 
 	esc_status_s esc{};
 	_esc_status_sub.copy(esc);

@@ -6,6 +6,7 @@
 #include <string>
 
 #include <module/ModuleBase.hpp>
+#include <module/SettingsRejection.hpp>
 #include <uORB/Publication.hpp>
 #include <uORB/Subscription.hpp>
 #include <uORB/SubscriptionCallbackWorkItem.hpp>
@@ -57,10 +58,8 @@ private:
 	uORB::Publication<vehicle_imu_s> _vehicle_imu_pub{topic::vehicle_imu};
 	uORB::Publication<vehicle_angular_acceleration_s> _angular_acceleration_pub{topic::vehicle_angular_acceleration};
 	uORB::Publication<esc_status_s> _esc_status_pub{topic::esc_status};
-	uORB::Publication<log_message_s> _log_pub{topic::log_message};
 	uORB::Subscription<parameter_update_s> _parameter_update_sub{topic::parameter_update};
-	std::mutex _rejection_mutex;  ///< guards _rejection between Run() and `sensors status`
-	std::string _rejection;
+	SettingsRejection _rejection{"sensors"};
 };
 
 }  // namespace rfa::sensors
