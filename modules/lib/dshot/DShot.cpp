@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "DShot.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace dshot
@@ -62,7 +63,8 @@ uint16_t encode_rpm(double mechanical_rpm, uint32_t pole_pairs)
 		return encode_period_us(UINT32_MAX);
 	}
 
-	const double period = std::round(60e6 / erpm);
+	// At least 1 us: a period of 0 is the word for "stopped", the opposite of a very fast rotor.
+	const double period = std::max(1.0, std::round(60e6 / erpm));
 	return encode_period_us(period >= UINT32_MAX ? UINT32_MAX : static_cast<uint32_t>(period));
 }
 

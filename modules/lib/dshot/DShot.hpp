@@ -31,7 +31,8 @@ std::optional<Frame> decode_frame(uint16_t frame, bool bidirectional);
 /// largest representable one (0xFFF) are reported as "stopped".
 uint16_t encode_period_us(uint32_t period_us);
 
-/// Telemetry word for a mechanical speed; 0 rpm (or below the slowest period) is "stopped".
+/// Telemetry word for a mechanical speed; 0 rpm (or below the slowest period) is "stopped", and a
+/// speed above the fastest one reads as the shortest period, 1 us.
 uint16_t encode_rpm(double mechanical_rpm, uint32_t pole_pairs);
 
 struct Telemetry {

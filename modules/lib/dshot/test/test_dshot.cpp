@@ -2,6 +2,8 @@
 // Against the vectors of shared/reference/dshot.md.
 #include <gtest/gtest.h>
 
+#include <limits>
+
 #include <dshot/DShot.hpp>
 
 namespace
@@ -89,6 +91,17 @@ TEST(DShot, RpmRoundTripWithinQuantisation)
 		const double decoded = dshot::telemetry_rpm(*dshot::decode_telemetry(dshot::encode_rpm(rpm, 7)), 7);
 		EXPECT_NEAR(decoded, rpm, rpm * 0.004) << rpm;
 	}
+}
+
+TEST(DShot, FasterThanTheShortestPeriodIsNotStopped)
+{
+	// 7e8 eRPM is a period of 0.09 us: it rounds to 0, which the word would read as "stopped".
+	const auto telemetry = dshot::decode_telemetry(dshot::encode_rpm(1e6, 700));
+	ASSERT_TRUE(telemetry);
+	EXPECT_FALSE(telemetry->stopped);
+	EXPECT_EQ(telemetry->period_us, 1u) << "the shortest period the word holds";
+	EXPECT_EQ(dshot::telemetry_rpm(*telemetry, 700), 60e6 / 700);
+	EXPECT_FALSE(dshot::decode_telemetry(dshot::encode_rpm(std::numeric_limits<double>::infinity(), 7))->stopped);
 }
 
 }  // namespace
