@@ -35,7 +35,8 @@ uint8_t EscTelemetryDecoder::online_mask(uint64_t now_us) const
 	uint8_t mask = 0;
 
 	for (int i = 0; i < kEscCount; i++) {
-		if (_seen[i] && now_us <= _last_good_us[i] + _timeout_us) {
+		// A difference, not last + timeout: that sum wraps for a timeout near the top of the clock.
+		if (_seen[i] && (now_us <= _last_good_us[i] || now_us - _last_good_us[i] <= _timeout_us)) {
 			mask |= static_cast<uint8_t>(1u << i);
 		}
 	}

@@ -125,4 +125,16 @@ TEST(ImuProcessor, RefusedParamsAreNamedAndChangeNothing)
 	EXPECT_DOUBLE_EQ(imu.params().sample_rate_hz, before.sample_rate_hz);
 }
 
+TEST(EscTelemetryDecoder, AnyTimeoutKeepsAFreshAnswerOnline)
+{
+	// A timeout near the top of the clock must not wrap round to "timed out at once".
+	const uint64_t forever = std::numeric_limits<uint64_t>::max();
+	rfa::sensors::EscTelemetryDecoder decoder(14, forever);
+	decoder.update(0, dshot::encode_rpm(10000, 7), 5000);
+	EXPECT_EQ(decoder.online_mask(5000), 0x01);
+	EXPECT_EQ(decoder.online_mask(forever), 0x01);
+	decoder.configure(14, forever - 100);
+	EXPECT_EQ(decoder.online_mask(6000), 0x01);
+}
+
 }  // namespace
