@@ -148,4 +148,20 @@ TEST_F(ParamStoreTest, LoadWithABadLineChangesNothing)
 	EXPECT_EQ(notifications, 0u);
 }
 
+TEST_F(ParamStoreTest, LoadCountsEachChangedValueOnce)
+{
+	// A name given twice is one value: the listener hears what changed, not how many lines.
+	const std::string file = (dir / "twice.txt").string();
+	std::ofstream(file) << "TST_GAIN 1.5\nTST_GAIN 0.5\n";
+	ASSERT_TRUE(store.load(file).ok);
+	EXPECT_EQ(store.get_float(1), 0.5f) << "the last line wins";
+	EXPECT_EQ(changed, 0u) << "back at its value before the load";
+
+	std::ofstream(file) << "TST_GAIN 1.5\nTST_COUNT 4\nTST_GAIN 1.25\n";
+	ASSERT_TRUE(store.load(file).ok);
+	EXPECT_EQ(store.get_float(1), 1.25f);
+	EXPECT_EQ(changed, 2u);
+	EXPECT_EQ(notifications, 1u);
+}
+
 }  // namespace

@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
+#include <optional>
 #include <sstream>
 #include <vector>
 
@@ -238,7 +239,8 @@ ParamResult ParamStore::load(const std::string &path)
 		return ParamResult::failure("cannot read " + path);
 	}
 
-	std::vector<std::pair<size_t, ParamValue>> pending;
+	// One slot per parameter: a name given twice is one change, and the last line wins.
+	std::vector<std::optional<ParamValue>> pending(_table.size());
 	std::string line;
 	int line_number = 0;
 
@@ -272,13 +274,15 @@ ParamResult ParamStore::load(const std::string &path)
 			return ParamResult::failure(where + result.message);
 		}
 
-		pending.emplace_back(index, parsed);
+		pending[index] = parsed;
 	}
 
 	uint32_t changed = 0;
 
-	for (const auto &[index, parsed] : pending) {
-		changed += _values[index].exchange(parsed.bits, std::memory_order_acq_rel) != parsed.bits ? 1 : 0;
+	for (size_t index = 0; index < pending.size(); index++) {
+		if (pending[index]) {
+			changed += _values[index].exchange(pending[index]->bits, std::memory_order_acq_rel) != pending[index]->bits ? 1 : 0;
+		}
 	}
 
 	if (changed > 0) {
