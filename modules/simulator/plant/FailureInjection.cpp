@@ -14,7 +14,7 @@ bool parse_number(const std::string &text, double &out)
 {
 	char *end = nullptr;
 	out = std::strtod(text.c_str(), &end);
-	return !text.empty() && *end == '\0' && std::isfinite(out);
+	return !text.empty() && end == text.c_str() + text.size() && std::isfinite(out);  // the whole word, even past a NUL
 }
 
 const char *unit_name(FailureRequest::Unit unit)
@@ -137,7 +137,8 @@ FailureParse parse_failure_args(const std::vector<std::string> &args)
 		}
 
 		if (args[i] == "-i" && value == std::floor(value)) {
-			r.rotor = static_cast<int>(value);
+			// Only a value an int holds is converted; any other is no rotor, which check() names.
+			r.rotor = std::abs(value) <= 1e6 ? static_cast<int>(value) : -1;
 
 		} else if (args[i] == "-d") {
 			r.duration_s = value;

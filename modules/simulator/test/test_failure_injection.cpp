@@ -69,4 +69,13 @@ TEST(FailureInjection, BadInputIsRefusedWithAReason)
 	}
 }
 
+TEST(FailureInjection, AHugeRotorIndexIsRefusedNotConverted)
+{
+	// 1e104 is an integer as a double, but no int: converting it was undefined behaviour.
+	const rfa::sim::FailureParse r = parse_failure_args({"motor", "off", "-i", "6.5e104"});
+	EXPECT_FALSE(r.ok);
+	EXPECT_NE(r.error.find("rotor index"), std::string::npos) << r.error;
+	EXPECT_FALSE(parse_failure_args({"motor", "off", "-i", "-3e9"}).ok);
+}
+
 }  // namespace
