@@ -124,6 +124,13 @@ TEST(World, FilesLoadAndErrorsNameTheLine)
 		{"\n\nmoving_box 1 1 1 1 0 0 0\n", "test.world:3: moving_box"},
 		{"wall 0 0 0 0 3\n", "test.world:1: a wall needs"},
 		{"forest 0 0 10 10 5 1\n", "test.world:1: forest"},
+		// Past the world's limits: the grid would need more cells than an int counts, or gigabytes.
+		{"cylinder 0 0 1e99 1.2 1.5\n", "test.world:1: cylinder"},
+		{"box 0 0 0 1 1 1\nsphere 1e9 0 0 1\n", "test.world:2: sphere"},
+		{"wall -600 0 400 0 3\n", "test.world:1: wall"},
+		{"moving_box 1 1 1 1 0 0 0 1e7 0 0\n", "test.world:1: moving_box"},
+		{"forest -100 -100 100 100 1 1\n", "test.world:1: forest"},
+		{"forest 0 0 10 10 0.3 1e300\n", "test.world:1: forest"},
 	};
 
 	for (const auto &[text, message] : bad) {

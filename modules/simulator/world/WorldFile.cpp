@@ -15,6 +15,12 @@ namespace rfa::sim
 namespace
 {
 
+/// Obstacles stay within this distance of the origin: the world's grid grows with the area
+/// (2 m cells), and past it would take gigabytes and overflow its cell indices.
+constexpr double kWorldLimit_m = 500.0;
+/// The forest generator tests each new trunk against all placed ones (quadratic).
+constexpr int kMaxForestTrees = 2000;
+
 bool parse_numbers(std::istringstream &words, std::vector<double> &out)
 {
 	std::string word;
@@ -23,7 +29,7 @@ bool parse_numbers(std::istringstream &words, std::vector<double> &out)
 		char *end = nullptr;
 		const double value = std::strtod(word.c_str(), &end);
 
-		if (*end != '\0' || !std::isfinite(value)) {
+		if (end != word.c_str() + word.size() || !std::isfinite(value)) {  // the whole word, even past a NUL
 			return false;
 		}
 
@@ -122,18 +128,29 @@ WorldLoad load_world_text(const std::string &text, const std::string &name, Worl
 		}
 
 		auto count_between = [&](size_t low, size_t high) { return v.size() >= low && v.size() <= high; };
+		// Lengths and coordinates v[first, last) inside the world's limit.
+		auto within = [&](size_t first, size_t last) {
+			for (size_t i = first; i < std::min(last, v.size()); i++) {
+				if (std::abs(v[i]) > kWorldLimit_m) {
+					return false;
+				}
+			}
+
+			return true;
+		};
+		const std::string limit = " and lengths and coordinates within +-" + std::to_string(static_cast<int>(kWorldLimit_m)) + " m";
 		constexpr double kDegree = M_PI / 180.0;
 
 		if (directive == "box") {
-			if (!count_between(6, 8) || v[3] <= 0 || v[4] <= 0 || v[5] <= 0) {
-				return fail("box CX CY CZ SX SY SZ [YAW_DEG [REFL]] with positive sizes");
+			if (!count_between(6, 8) || v[3] <= 0 || v[4] <= 0 || v[5] <= 0 || !within(0, 6)) {
+				return fail("box CX CY CZ SX SY SZ [YAW_DEG [REFL]] with positive sizes" + limit);
 			}
 
 			loaded.add(Box{{v[0], v[1], v[2]}, {v[3], v[4], v[5]}, v.size() > 6 ? v[6] * kDegree : 0.0, reflectivity(v, 7, 120)});
 
 		} else if (directive == "wall") {
-			if (!count_between(5, 7) || v[4] <= 0 || (v.size() > 5 && v[5] <= 0)) {
-				return fail("wall X0 Y0 X1 Y1 HEIGHT [THICKNESS [REFL]] with positive height and thickness");
+			if (!count_between(5, 7) || v[4] <= 0 || (v.size() > 5 && v[5] <= 0) || !within(0, 6)) {
+				return fail("wall X0 Y0 X1 Y1 HEIGHT [THICKNESS [REFL]] with positive height and thickness" + limit);
 			}
 
 			const Eigen::Vector2d a(v[0], v[1]);
@@ -150,22 +167,23 @@ WorldLoad load_world_text(const std::string &text, const std::string &name, Worl
 				       reflectivity(v, 6, 150)});
 
 		} else if (directive == "cylinder") {
-			if (!count_between(5, 6) || v[2] <= 0 || v[4] <= v[3]) {
-				return fail("cylinder CX CY RADIUS Z_MIN Z_MAX [REFL] with positive radius and Z_MAX > Z_MIN");
+			if (!count_between(5, 6) || v[2] <= 0 || v[4] <= v[3] || !within(0, 5)) {
+				return fail("cylinder CX CY RADIUS Z_MIN Z_MAX [REFL] with positive radius and Z_MAX > Z_MIN" + limit);
 			}
 
 			loaded.add(Cylinder{{v[0], v[1]}, v[2], v[3], v[4], reflectivity(v, 5, 90)});
 
 		} else if (directive == "sphere") {
-			if (!count_between(4, 5) || v[3] <= 0) {
-				return fail("sphere CX CY CZ RADIUS [REFL] with positive radius");
+			if (!count_between(4, 5) || v[3] <= 0 || !within(0, 4)) {
+				return fail("sphere CX CY CZ RADIUS [REFL] with positive radius" + limit);
 			}
 
 			loaded.add(Sphere{{v[0], v[1], v[2]}, v[3], reflectivity(v, 4, 60)});
 
 		} else if (directive == "moving_box") {
-			if (v.size() < 10 || (v.size() - 4) % 3 != 0 || v[0] <= 0 || v[1] <= 0 || v[2] <= 0 || v[3] <= 0) {
-				return fail("moving_box SX SY SZ SPEED X0 Y0 Z0 X1 Y1 Z1 [...] with positive sizes and speed");
+			if (v.size() < 10 || (v.size() - 4) % 3 != 0 || v[0] <= 0 || v[1] <= 0 || v[2] <= 0 || v[3] <= 0 || !within(0, 3)
+			    || !within(4, v.size())) {
+				return fail("moving_box SX SY SZ SPEED X0 Y0 Z0 X1 Y1 Z1 [...] with positive sizes and speed" + limit);
 			}
 
 			MovingBox box{{v[0], v[1], v[2]}, v[3], {}, 150};
@@ -177,8 +195,17 @@ WorldLoad load_world_text(const std::string &text, const std::string &name, Worl
 			loaded.add(box);
 
 		} else if (directive == "forest") {
-			if (!count_between(6, 7) || v[2] <= v[0] || v[3] <= v[1] || v[4] <= 0 || v[4] > 2 || v[5] < 0) {
-				return fail("forest X_MIN Y_MIN X_MAX Y_MAX DENSITY SEED [MIN_GAP] with a non-empty area and density in (0, 2]");
+			if (!count_between(6, 7) || v[2] <= v[0] || v[3] <= v[1] || v[4] <= 0 || v[4] > 2 || !within(0, 4) || !within(6, 7)) {
+				return fail("forest X_MIN Y_MIN X_MAX Y_MAX DENSITY SEED [MIN_GAP] with a non-empty area and density in (0, 2]" + limit);
+			}
+
+			if (v[4] * (v[2] - v[0]) * (v[3] - v[1]) > kMaxForestTrees) {
+				return fail("forest of more than " + std::to_string(kMaxForestTrees) + " trees (DENSITY times the area)");
+			}
+
+			// Every integer up to 2^53 is a double; past that the seed is not the one written.
+			if (v[5] < 0 || v[5] > 9007199254740992.0 || v[5] != std::floor(v[5])) {
+				return fail("forest SEED is an integer 0..2^53");
 			}
 
 			generate_forest(loaded, {v[0], v[1]}, {v[2], v[3]}, v[4], static_cast<uint64_t>(v[5]), v.size() > 6 ? v[6] : 0.6);
