@@ -23,15 +23,20 @@ rfa_add_module(NAME simulator COMMAND sim REGISTER rfa_register_simulator
 	DEPENDS sim_plant vehicle_model_params timing)
 set_property(GLOBAL APPEND PROPERTY RFA_SHELL_COMMANDS failure)
 
+# The line parser of rfa_plant_replay, a library of its own for the tests and the fuzzer.
+add_library(sim_replay_csv STATIC tools/ReplayCsv.cpp)
+target_include_directories(sim_replay_csv PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/tools)
+target_link_libraries(sim_replay_csv PUBLIC sim_plant)
+
 if(BUILD_TESTING AND NOT CMAKE_CROSSCOMPILING)
 	rfa_add_test(NAME test_plant SRCS test/test_plant.cpp test/test_simulation.cpp test/test_failure_injection.cpp
-		test/test_world.cpp test/test_shapes.cpp test/test_lidar.cpp LIBS sim_plant)
+		test/test_world.cpp test/test_shapes.cpp test/test_lidar.cpp test/test_replay_csv.cpp LIBS sim_replay_csv)
 	target_compile_definitions(test_plant PRIVATE RFA_ROMFS_DIR="${PROJECT_SOURCE_DIR}/ROMFS")
 endif()
 
 # System identification and model checks: the plant alone from a CSV of rpm setpoints.
 add_executable(rfa_plant_replay tools/plant_replay.cpp simulator_params.cpp)
-target_link_libraries(rfa_plant_replay PRIVATE sim_plant vehicle_model_params)
+target_link_libraries(rfa_plant_replay PRIVATE sim_replay_csv vehicle_model_params)
 set_target_properties(rfa_plant_replay PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 
 if(BUILD_TESTING AND NOT CMAKE_CROSSCOMPILING)

@@ -21,6 +21,8 @@
 #include <param/param.hpp>
 #include <plant/Simulation.hpp>
 
+#include "ReplayCsv.hpp"
+
 #include "../simulator_params.hpp"
 
 namespace
@@ -171,48 +173,22 @@ int main(int argc, char *argv[])
 	while (std::getline(file, line)) {
 		number++;
 		const std::string where = input + ":" + std::to_string(number) + ": ";
-		const std::string content = line.substr(0, line.find('#'));
-		const std::vector<std::string> words = split_words(content);
+		const rfa::sim::ReplayLine parsed = rfa::sim::parse_replay_line(line);
 
-		if (words.empty() || words[0][0] == 't') {
-			continue;  // blank, comment or header
+		if (parsed.kind == rfa::sim::ReplayLine::Kind::error) {
+			return fail(where + parsed.error);
 		}
 
-		if (words[0] == "failure") {
-			const rfa::sim::FailureParse parsed = rfa::sim::parse_failure_args(std::vector<std::string>(words.begin() + 1, words.end()));
-
-			if (!parsed.ok) {
-				return fail(where + parsed.error);
-			}
-
-			sim.schedule_failure(parsed.request);
+		if (parsed.kind == rfa::sim::ReplayLine::Kind::failure) {
+			sim.schedule_failure(parsed.failure);
 			continue;
 		}
 
-		Row row{};
-		std::istringstream fields(content);
-		std::string field;
-		int column = 0;
-
-		while (std::getline(fields, field, ',')) {
-			char *end = nullptr;
-			const double value = std::strtod(field.c_str(), &end);
-
-			while (*end == ' ' || *end == '\t' || *end == '\r') {
-				end++;
-			}
-
-			if (field.empty() || *end != '\0' || !std::isfinite(value) || column > 4) {
-				return fail(where + "expected t,rpm0,rpm1,rpm2,rpm3");
-			}
-
-			(column == 0 ? row.time_s : row.rpm[column - 1]) = value;
-			column++;
+		if (parsed.kind == rfa::sim::ReplayLine::Kind::skip) {
+			continue;
 		}
 
-		if (column != 5) {
-			return fail(where + "expected 5 columns");
-		}
+		const Row row{parsed.time_s, parsed.rpm};
 
 		if (!rows.empty() && row.time_s <= rows.back().time_s) {
 			return fail(where + "times must increase");
