@@ -18,7 +18,11 @@ target_link_libraries(scenario_report PUBLIC scenario_metrics)
 add_library(scenario_options STATIC options/ScenarioOptions.cpp)
 target_include_directories(scenario_options PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 
+# The arguments of the builtins, apart from the run they act on.
+add_library(scenario_syntax STATIC script/CommandSyntax.cpp)
+target_link_libraries(scenario_syntax PUBLIC scenario_metrics)
+
 # A program of the `rfa` binary, no shell command.
 rfa_add_module(NAME scenario REGISTER rfa_register_scenario
 	SRCS Observer.cpp ScenarioBuiltins.cpp scenario_main.cpp
-	DEPENDS scenario_report scenario_options trajectory_message)
+	DEPENDS scenario_report scenario_options scenario_syntax trajectory_message)

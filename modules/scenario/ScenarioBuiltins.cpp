@@ -1,11 +1,12 @@
 // SPDX-License-Identifier: MIT
 #include "ScenarioBuiltins.hpp"
 
-#include <cstdlib>
 #include <functional>
 #include <string>
 
 #include <time/TimePump.hpp>
+
+#include <script/CommandSyntax.hpp>
 
 namespace rfa::scenario
 {
@@ -44,47 +45,11 @@ int boot(ScenarioRun &run, ScriptInterpreter &interpreter, const std::filesystem
 
 int wait_until(ScenarioRun &run, const CommandArgs &args, Console &out)
 {
-	double timeout_s = 60.0;
-	std::vector<std::string> words(args.begin() + 1, args.end());
+	WaitUntil wait;
+	std::string error;
 
-	if (words.size() >= 2 && words[words.size() - 2] == "--timeout") {
-		char *end = nullptr;
-		timeout_s = std::strtod(words.back().c_str(), &end);
-
-		if (*end != '\0' || !(timeout_s > 0)) {
-			out.error("[scenario] --timeout needs seconds");
-			return kCommandUsage;
-		}
-
-		words.resize(words.size() - 2);
-	}
-
-	Observer &observer = run.observer;
-	std::function<bool()> condition;
-	double probe = 0.0;
-	bool flag = false;
-	const std::optional<Comparison> comparison = words.size() == 3 ? parse_comparison(words[1]) : std::nullopt;
-
-	if (words.size() == 1 && observer.keyword(words[0], flag)) {
-		const std::string name = words[0];
-		condition = [&observer, name] { bool v = false; observer.keyword(name, v); return v; };
-
-	} else if (words.size() == 3 && observer.quantity(words[0], probe) && comparison) {
-		char *end = nullptr;
-		const double value = std::strtod(words[2].c_str(), &end);
-
-		if (*end != '\0') {
-			out.error("[scenario] wait_until: '%s' is not a number", words[2].c_str());
-			return kCommandUsage;
-		}
-
-		const std::string name = words[0];
-		const Comparison op = *comparison;
-		condition = [&observer, name, op, value] { double v = 0; observer.quantity(name, v); return holds(v, op, value); };
-
-	} else {
-		out.error("[scenario] wait_until QUANTITY OP NUMBER | armed | disarmed | landed | flying | crashed [--timeout S]"
-			  " (quantities: time altitude x y z speed spin error)");
+	if (!parse_wait_until(std::span(args).subspan(1), wait, error)) {
+		out.error("[scenario] %s", error.c_str());
 		return kCommandUsage;
 	}
 
@@ -93,8 +58,18 @@ int wait_until(ScenarioRun &run, const CommandArgs &args, Console &out)
 		return kCommandUsage;
 	}
 
-	if (!pump_until(condition, static_cast<hrt_abstime>(timeout_s * 1e6))) {
-		out.error("[scenario] wait_until timed out after %.1f s", timeout_s);
+	Observer &observer = run.observer;
+	std::function<bool()> condition;
+
+	if (wait.comparison) {
+		condition = [&observer, wait] { double v = 0; observer.quantity(wait.name, v); return holds(v, *wait.comparison, wait.value); };
+
+	} else {
+		condition = [&observer, wait] { bool v = false; observer.keyword(wait.name, v); return v; };
+	}
+
+	if (!pump_until(condition, static_cast<hrt_abstime>(wait.timeout_s * 1e6))) {
+		out.error("[scenario] wait_until timed out after %.1f s", wait.timeout_s);
 		run.timed_out = true;
 		return kCommandFailed;
 	}
@@ -143,23 +118,15 @@ int must_fail(ScriptInterpreter &interpreter, const CommandArgs &args, Console &
 
 int expect(ScenarioRun &run, const CommandArgs &args, Console &out)
 {
-	const std::string names = metric_names();
+	Expectation expectation{};
+	std::string error;
 
-	if (args.size() == 4 && find_metric(args[1]) == nullptr) {
-		out.error("[scenario] expect: unknown metric '%s' (metrics: %s)", args[1].c_str(), names.c_str());
+	if (!parse_expect(std::span(args).subspan(1), expectation, error)) {
+		out.error("[scenario] %s", error.c_str());
 		return kCommandUsage;
 	}
 
-	char *end = nullptr;
-	const double value = args.size() == 4 ? std::strtod(args[3].c_str(), &end) : 0.0;
-	const std::optional<Comparison> comparison = args.size() == 4 ? parse_comparison(args[2]) : std::nullopt;
-
-	if (args.size() != 4 || !comparison || *end != '\0') {
-		out.error("[scenario] expect METRIC OP NUMBER (metrics: %s)", names.c_str());
-		return kCommandUsage;
-	}
-
-	run.expectations.push_back({find_metric(args[1]), *comparison, value});
+	run.expectations.push_back(expectation);
 	return kCommandOk;
 }
 

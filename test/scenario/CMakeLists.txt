@@ -9,7 +9,7 @@ target_compile_definitions(test_scenario_metrics PRIVATE
 	RFA_SCENARIO_README="${PROJECT_SOURCE_DIR}/test/sitl/scenarios/README.md")
 
 rfa_add_test(NAME test_scenario_report SRCS test_json_writer.cpp test_scenario_summary.cpp LIBS scenario_report)
-rfa_add_test(NAME test_scenario_program SRCS test_scenario_program.cpp LIBS modules__scenario)
+rfa_add_test(NAME test_scenario_program SRCS test_scenario_program.cpp test_command_syntax.cpp LIBS modules__scenario)
 
 # A large summary read back by Python's json module, a second opinion on the validator of the tests.
 add_executable(scenario_summary_example scenario_summary_example.cpp)
