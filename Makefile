@@ -2,7 +2,7 @@
 # Thin wrapper around CMake + Ninja, PX4 style:
 #   make rfa_sitl_default     build the SITL board (build/rfa_sitl_default)
 #   make run                  set up, build, fly the headline SITL scenario headless
-#   make test                 set up, build, run every test (plus sanitizer trees)
+#   make test                 set up, build, run every test (plus sanitizer trees and fuzzers)
 #   make bench                benchmarks
 #   make <vendor>_<model>_<label>   any board in boards/
 #   make clean | distclean
@@ -13,8 +13,9 @@ BOARDS := $(patsubst boards/%.cmake,%,$(wildcard boards/*/*/*.cmake))
 BOARD_TARGETS := $(subst /,_,$(BOARDS))
 SITL := build/rfa_sitl_default
 JOBS ?= $(shell nproc)
+FUZZ_SECONDS ?= 15
 
-.PHONY: all deps run test test_asan test_tsan bench clean distclean $(BOARD_TARGETS)
+.PHONY: all deps run test test_asan test_tsan test_fuzz bench clean distclean $(BOARD_TARGETS)
 all: rfa_sitl_default
 
 deps:
@@ -41,7 +42,7 @@ test: deps
 	@mkdir -p build
 	$(call configure_and_build,$(SITL),rfa/sitl/default,,)
 	@cd $(SITL) && ctest --output-on-failure -j $(JOBS) --timeout 600
-	@$(MAKE) --no-print-directory test_asan test_tsan
+	@$(MAKE) --no-print-directory test_asan test_tsan test_fuzz
 
 # Every test again under AddressSanitizer + UndefinedBehaviorSanitizer.
 test_asan: deps
@@ -55,6 +56,13 @@ test_tsan: deps
 	$(call configure_and_build,build/rfa_sitl_tsan,rfa/sitl/default,-DRFA_SANITIZER=thread,test_uorb_stress test_work_queue_threaded rfa romfs)
 	@cd build/rfa_sitl_tsan && TSAN_OPTIONS="halt_on_error=1 second_deadlock_stack=1" \
 		ctest --output-on-failure -L "stress|shell" --timeout 600
+
+# The parsers of outside input under libFuzzer (clang, ASan + UBSan), FUZZ_SECONDS each from a
+# copy of their seed corpus in test/fuzz/.
+test_fuzz: deps
+	@mkdir -p build
+	$(call configure_and_build,build/rfa_sitl_fuzz,rfa/sitl/default,-DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ -DRFA_FUZZ=ON,fuzzers)
+	@test/fuzz/run.sh build/rfa_sitl_fuzz $(FUZZ_SECONDS)
 
 bench: rfa_sitl_default
 	@Tools/bench/run_benchmarks.sh $(SITL)

@@ -11,3 +11,14 @@ elseif(RFA_SANITIZER STREQUAL "thread")
 elseif(NOT RFA_SANITIZER STREQUAL "")
 	message(FATAL_ERROR "RFA_SANITIZER must be address, thread or empty, not '${RFA_SANITIZER}'")
 endif()
+
+# RFA_FUZZ=ON (clang only): the libFuzzer targets of test/fuzz. Every library gets coverage
+# feedback and ASan + UBSan; only the targets link the fuzzer's main.
+option(RFA_FUZZ "build the libFuzzer targets of test/fuzz (needs clang)" OFF)
+if(RFA_FUZZ)
+	if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang" OR NOT RFA_SANITIZER STREQUAL "")
+		message(FATAL_ERROR "RFA_FUZZ needs -DCMAKE_CXX_COMPILER=clang++ and no RFA_SANITIZER")
+	endif()
+	add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+	add_link_options(-fsanitize=address,undefined)
+endif()

@@ -11,6 +11,7 @@ packages=(
   libeigen3-dev libfastrtps-dev liboctomap-dev libnlopt-cxx-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   libasan8 libubsan1 libtsan2
+  clang libclang-rt-14-dev
   python3 python3-yaml python3-numpy python3-matplotlib
 )
 
