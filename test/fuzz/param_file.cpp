@@ -2,8 +2,6 @@
 // ParamStore::load on any file: a rejected file changes nothing and names FILE:LINE; an accepted
 // one leaves every value in range, each value formats to text that parses to the same bits, and
 // save() then load() into a fresh store reproduces every value.
-#include <unistd.h>
-
 #include <cfloat>
 #include <cstdint>
 #include <fstream>
@@ -42,10 +40,9 @@ bool in_range(const rfa::ParamStore &store, size_t i)
 
 extern "C" int LLVMFuzzerInitialize(int *, char ***)
 {
-	char directory[] = "/tmp/rfa-fuzz-param-XXXXXX";
-	FUZZ_CHECK(mkdtemp(directory) != nullptr);
-	g_loaded = std::string(directory) + "/loaded.txt";
-	g_saved = std::string(directory) + "/saved.txt";
+	const std::string directory = fuzz_temp_dir("param");
+	g_loaded = directory + "/loaded.txt";
+	g_saved = directory + "/saved.txt";
 	return 0;
 }
 

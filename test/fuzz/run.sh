@@ -13,6 +13,10 @@ work="$build/fuzz/run"
 failed=0
 
 rm -rf "$work"
+# The targets that write files do so on every input: in memory that is a hundred times faster.
+TMPDIR=$(mktemp -d /dev/shm/rfa-fuzz.XXXXXX 2>/dev/null || mktemp -d)
+export TMPDIR
+trap 'rm -rf "$TMPDIR"' EXIT
 for target in "$build"/fuzz/fuzz_*; do
   name=${target##*/fuzz_}
   mkdir -p "$work/$name/corpus" "$work/$name/artifacts"

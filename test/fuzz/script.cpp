@@ -44,8 +44,7 @@ const char *const kScript = "script.rfa";
 extern "C" int LLVMFuzzerInitialize(int *, char ***)
 {
 	// `source` of a relative path finds the script itself or nothing.
-	char directory[] = "/tmp/rfa-fuzz-script-XXXXXX";
-	FUZZ_CHECK(mkdtemp(directory) != nullptr && chdir(directory) == 0);
+	FUZZ_CHECK(chdir(fuzz_temp_dir("script").c_str()) == 0);
 	return 0;
 }
 
