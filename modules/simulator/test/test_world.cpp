@@ -131,6 +131,7 @@ TEST(World, FilesLoadAndErrorsNameTheLine)
 		{"moving_box 1 1 1 1 0 0 0 1e7 0 0\n", "test.world:1: moving_box"},
 		{"forest -100 -100 100 100 1 1\n", "test.world:1: forest"},
 		{"forest 0 0 10 10 0.3 1e300\n", "test.world:1: forest"},
+		{"forest 0 0 30 25 2 1\nforest 40 0 70 25 2 1\n", "test.world:2: forests of more than 2000 trees"},
 	};
 
 	for (const auto &[text, message] : bad) {

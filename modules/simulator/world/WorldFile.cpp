@@ -18,7 +18,8 @@ namespace
 /// Obstacles stay within this distance of the origin: the world's grid grows with the area
 /// (2 m cells), and past it would take gigabytes and overflow its cell indices.
 constexpr double kWorldLimit_m = 500.0;
-/// The forest generator tests each new trunk against all placed ones (quadratic).
+/// Trees of all the file's forests: the generator tests each new trunk against all placed ones
+/// (quadratic), so this bounds the time a file takes to load to well under a second.
 constexpr int kMaxForestTrees = 2000;
 
 bool parse_numbers(std::istringstream &words, std::vector<double> &out)
@@ -88,6 +89,7 @@ WorldLoad load_world_text(const std::string &text, const std::string &name, Worl
 	std::istringstream lines(text);
 	std::string line;
 	int line_number = 0;
+	double forest_trees = 0.0;
 
 	auto fail = [&](const std::string & what) {
 		world = World();
@@ -199,8 +201,10 @@ WorldLoad load_world_text(const std::string &text, const std::string &name, Worl
 				return fail("forest X_MIN Y_MIN X_MAX Y_MAX DENSITY SEED [MIN_GAP] with a non-empty area and density in (0, 2]" + limit);
 			}
 
-			if (v[4] * (v[2] - v[0]) * (v[3] - v[1]) > kMaxForestTrees) {
-				return fail("forest of more than " + std::to_string(kMaxForestTrees) + " trees (DENSITY times the area)");
+			forest_trees += v[4] * (v[2] - v[0]) * (v[3] - v[1]);
+
+			if (forest_trees > kMaxForestTrees) {
+				return fail("forests of more than " + std::to_string(kMaxForestTrees) + " trees in all (DENSITY times the area)");
 			}
 
 			// Every integer up to 2^53 is a double; past that the seed is not the one written.

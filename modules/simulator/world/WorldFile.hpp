@@ -10,8 +10,8 @@ namespace rfa::sim
 {
 
 /// World files: one directive per line, '#' comments, lengths in metres, angles in degrees,
-/// reflectivity 0-255 (optional, last), lengths and coordinates within +-500 m, a forest of at most
-/// 2000 trees. See ROMFS/worlds/README.md.
+/// reflectivity 0-255 (optional, last), lengths and coordinates within +-500 m, forests of at most
+/// 2000 trees in all. See ROMFS/worlds/README.md.
 ///
 ///   ground on|off
 ///   box CX CY CZ SX SY SZ [YAW_DEG [REFL]]          centre and full sizes
