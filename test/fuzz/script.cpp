@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 // The script interpreter on any file: its status is one the shell defines, and running the file
-// gives the same commands, output and status as running its lines one by one (files that
-// `source` are only run: their nesting differs between the two).
+// gives the same commands, output and status as running its lines one by one, unless it sources
+// itself: the file run starts one level deeper, so it reaches the nesting limit one level sooner.
 #include <unistd.h>
 
 #include <cstdint>
@@ -60,10 +60,6 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 	FUZZ_CHECK(status == rfa::kCommandOk || status == rfa::kCommandFailed || status == rfa::kCommandUsage
 		   || status == rfa::kCommandNotFound);
 
-	if (text.find("source") != std::string::npos) {
-		return 0;
-	}
-
 	Recorder line_recorder;
 	rfa::ScriptInterpreter line_interpreter(line_recorder.commands);
 	rfa::StringConsole line_console;
@@ -77,6 +73,12 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 		line_status = line_interpreter.run_line(std::string_view(text).substr(start, end - start), line_console, kScript,
 							++number);
 		start = end + 1;
+	}
+
+	const std::string_view kNested = "nested deeper than";
+
+	if (file_console.text().find(kNested) != std::string::npos || line_console.text().find(kNested) != std::string::npos) {
+		return 0;
 	}
 
 	FUZZ_CHECK(line_status == status);
