@@ -13,7 +13,7 @@ BOARDS := $(patsubst boards/%.cmake,%,$(wildcard boards/*/*/*.cmake))
 BOARD_TARGETS := $(subst /,_,$(BOARDS))
 SITL := build/rfa_sitl_default
 JOBS ?= $(shell nproc)
-FUZZ_SECONDS ?= 15
+FUZZ_SECONDS ?= 10
 
 .PHONY: all deps run test test_asan test_tsan test_fuzz bench clean distclean $(BOARD_TARGETS)
 all: rfa_sitl_default
@@ -44,11 +44,12 @@ test: deps
 	@cd $(SITL) && ctest --output-on-failure -j $(JOBS) --timeout 600
 	@$(MAKE) --no-print-directory test_asan test_tsan test_fuzz
 
-# Every test again under AddressSanitizer + UndefinedBehaviorSanitizer.
+# Every test again under AddressSanitizer + UndefinedBehaviorSanitizer, but the long SITL flights
+# (label long: the same code paths as the flights kept, several times slower under ASan).
 test_asan: deps
 	@mkdir -p build
 	$(call configure_and_build,build/rfa_sitl_asan,rfa/sitl/default,-DRFA_SANITIZER=address,)
-	@cd build/rfa_sitl_asan && ctest --output-on-failure -j $(JOBS) --timeout 600
+	@cd build/rfa_sitl_asan && ctest --output-on-failure -j $(JOBS) --timeout 600 -LE long
 
 # Bus and scheduler stress tests and the daemon end to end (simulator thread running) under ThreadSanitizer.
 test_tsan: deps

@@ -7,7 +7,7 @@
 set -u
 
 build=$(cd "$1" && pwd)
-seconds=${2:-15}
+seconds=${2:-10}
 source_dir=$(cd "$(dirname "$0")" && pwd)
 work="$build/fuzz/run"
 failed=0

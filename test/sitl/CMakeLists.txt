@@ -45,3 +45,9 @@ set_tests_properties(sitl_determinism PROPERTIES LABELS sitl TIMEOUT 900)
 # No failure, manoeuvres that drive the rotors hard against each other (yaw steps, gotos with heading
 # changes): the detector must stay silent.
 rfa_add_scenario(sitl_fdd_yaw_manoeuvres fdd_yaw_manoeuvres.rfa --seed 2)
+
+# Long flights that repeat the code paths of shorter ones: the ASan tree leaves them out (Makefile).
+set_tests_properties(sitl_fdd_yaw_manoeuvres sitl_fdd_no_failure sitl_determinism
+	sitl_failure_hover_rotor1 sitl_failure_hover_rotor2 sitl_failure_hover_rotor3
+	sitl_failure_lemniscate_rotor1 sitl_failure_lemniscate_rotor2 sitl_failure_lemniscate_rotor3
+	PROPERTIES LABELS "sitl;long")
