@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "FddModule.hpp"
 
+#include <algorithm>
 #include <cstdio>
 #include <cstring>
 
@@ -103,8 +104,11 @@ int FddModule::start(const CommandArgs &args, Console &console)
 	_vehicle = vehicle;
 	ObserverModel model{rigid_body_params(vehicle)};
 	// The expected angular acceleration goes through the filter the sensors module applies to the measured one.
-	model.angular_acceleration_cutoff_hz = param_get<ParamId::SENS_AACC_CUTOFF>();
-	model.specific_force_cutoff_hz = param_get<ParamId::SENS_ACC_CUTOFF>();
+	// The sensors filter at 333 Hz and may cut above this module's Nyquist frequency; such a filter's
+	// lag is under a millisecond, so its copy here is bounded just below 100 Hz.
+	const double highest_hz = 0.45 * kRate_hz;
+	model.angular_acceleration_cutoff_hz = std::min<double>(param_get<ParamId::SENS_AACC_CUTOFF>(), highest_hz);
+	model.specific_force_cutoff_hz = std::min<double>(param_get<ParamId::SENS_ACC_CUTOFF>(), highest_hz);
 	const DetectorSettings settings = detector_settings_from_params(vehicle);
 
 	if (!settings.valid(&reason)) {

@@ -108,7 +108,7 @@ TEST(ScenarioSummary, ManyWindowsAndFailuresAndOddTextStayValid)
 	info.log_file = "/tmp/log\\2024.ulg";
 	info.unmet = "rmse_m < 0.05 (is 0.07); crashed == 0 (is 1)";
 	const std::string json = summary_json(info, m);
-	EXPECT_GT(json.size(), 4095u) << "longer than the summary used to be cut at";
+	EXPECT_GT(json.size(), 4095u) << "longer than a 4 KiB buffer holds";
 	EXPECT_TRUE(JsonValidator::valid(json)) << json;
 	EXPECT_NE(json.find(R"("window \"299\"\u0009\\":{"rmse_m":2.9900,)"), std::string::npos);
 	EXPECT_NE(json.find(R"("type":"off\u000a","rotor":3}],"detection":null,)"), std::string::npos);
