@@ -11,7 +11,11 @@ float32 residual
 uint16 qp_iterations
 uint8 mode                # MODE_*
 uint8 failed_rotor        # 255: none
+uint8 odometry_source     # ODOMETRY_*: the state the tick flew on
 bool solve_ok
 uint8 MODE_NOMINAL = 0
 uint8 MODE_THREE_ROTORS = 1
 uint8 MODE_HOLD_LAST = 2
+uint8 ODOMETRY_PRIMARY = 0   # vehicle_odometry
+uint8 ODOMETRY_INERTIAL = 1  # vehicle_odometry_inertial: IMU dead reckoning, the odometry is lost
+uint8 ODOMETRY_NONE = 2

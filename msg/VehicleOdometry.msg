@@ -9,5 +9,5 @@ float32[3] position_variance_m2
 float32[3] orientation_variance_rad2
 float32[3] velocity_variance_m2_s2
 bool valid                      # false: the estimator has lost track
-# TOPICS vehicle_odometry vehicle_odometry_groundtruth
+# TOPICS vehicle_odometry vehicle_odometry_groundtruth vehicle_odometry_inertial
 uint8 ORB_QUEUE_LENGTH = 4

@@ -5,6 +5,7 @@ uint8 arming_state      # ARMING_STATE_*
 uint8 nav_state         # NAV_STATE_*
 uint8 flight_phase      # PHASE_*
 bool failsafe
+uint8 disarm_reason     # DISARM_REASON_*: why it last disarmed
 uint8 ARMING_STATE_DISARMED = 0
 uint8 ARMING_STATE_ARMED = 1
 uint8 NAV_STATE_IDLE = 0
@@ -17,3 +18,8 @@ uint8 PHASE_LANDED = 0
 uint8 PHASE_TAKEOFF = 1
 uint8 PHASE_FLYING = 2
 uint8 PHASE_LANDING = 3
+uint8 DISARM_REASON_NONE = 0
+uint8 DISARM_REASON_COMMAND = 1
+uint8 DISARM_REASON_LANDED = 2
+uint8 DISARM_REASON_CRASH_TILT = 3
+uint8 DISARM_REASON_CRASH_GROUND = 4

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "CommanderModule.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -10,6 +11,7 @@
 #include <param/param.hpp>
 #include <shell/VehicleCommandClient.hpp>
 #include <time/hrt.hpp>
+#include <timing/SampleTiming.hpp>
 
 #include <trajectory/TrajectoryMessage.hpp>
 
@@ -66,6 +68,10 @@ CommanderSettings settings_from_params()
 	s.land_depth_m = param_get<ParamId::COM_LAND_DEPTH>();
 	s.touchdown_altitude_m = param_get<ParamId::COM_TD_ALT_MAX>();
 	s.touchdown_speed_m_s = param_get<ParamId::COM_TD_VEL_MAX>();
+	s.touchdown_lag_m = param_get<ParamId::COM_TD_LAG>();
+	s.dead_reckoning_land_depth_m = param_get<ParamId::COM_DR_LAND_DEP>();
+	s.crash_tilt_rad = param_get<ParamId::COM_CRASH_TILT>() * M_PI / 180.0;
+	s.crash_time_us = ms_to_us(param_get<ParamId::COM_CRASH_TIME>());
 	s.disarm_delay_us = disarm_delay_s > 0.f ? static_cast<uint64_t>(std::llround(disarm_delay_s * 1e6)) : 0;
 	s.goto_speed_m_s = param_get<ParamId::COM_MAX_VEL>();
 	s.goto_altitude_min_m = param_get<ParamId::COM_GOTO_ALT_MIN>();
@@ -196,15 +202,23 @@ void CommanderModule::apply_parameter_change(uint64_t now)
 	_log_pub.publish(message);
 }
 
-VehicleInputs CommanderModule::vehicle_inputs() const
+VehicleInputs CommanderModule::vehicle_inputs(uint64_t now_us) const
 {
-	const vehicle_odometry_s &o = _odometry;
 	VehicleInputs v;
-	v.odometry_us = o.timestamp;
-	v.odometry_valid = o.valid;
+	v.odometry_us = _odometry.timestamp;
+	v.odometry_valid = _odometry.valid;
+	// Past the odometry timeout the state is the IMU dead reckoning, while that is valid.
+	const bool odometry_fresh = _odometry.valid && timing::fresh(_odometry.timestamp, now_us, _machine.settings().odometry_timeout_us);
+	v.dead_reckoning = !odometry_fresh && _inertial.valid
+			   && timing::fresh(_inertial.timestamp, now_us, _machine.settings().odometry_timeout_us);
+	const vehicle_odometry_s &o = v.dead_reckoning ? _inertial : _odometry;
 	v.position_m = Eigen::Vector3d(o.position_m[0], o.position_m[1], o.position_m[2]);
 	v.velocity_m_s = Eigen::Vector3d(o.velocity_m_s[0], o.velocity_m_s[1], o.velocity_m_s[2]);
 	v.yaw_rad = std::atan2(2.0 * (o.q[0] * o.q[3] + o.q[1] * o.q[2]), 1.0 - 2.0 * (o.q[2] * o.q[2] + o.q[3] * o.q[3]));
+	// Body z in the world: its z component is 1 - 2 (qx^2 + qy^2) for a unit quaternion.
+	const double norm2 = static_cast<double>(o.q[0]) * o.q[0] + o.q[1] * o.q[1] + o.q[2] * o.q[2] + o.q[3] * o.q[3];
+	const double cos_tilt = norm2 > 0.25 ? 1.0 - 2.0 * (o.q[1] * o.q[1] + o.q[2] * o.q[2]) / norm2 : std::nan("");
+	v.tilt_rad = std::acos(std::clamp(cos_tilt, -1.0, 1.0));
 	v.imu_us = _imu.timestamp;
 	v.esc_us = _esc.timestamp;
 	v.esc_online_mask = _esc.online_mask;
@@ -227,6 +241,30 @@ void CommanderModule::handle_command(const Command &command, const VehicleInputs
 	ack.result = refusal == Refusal::none ? Ack::RESULT_ACCEPTED : Ack::RESULT_DENIED;
 	ack.reason = static_cast<uint8_t>(refusal);
 	_ack_pub.publish(ack);
+}
+
+void CommanderModule::report_events(const VehicleInputs &vehicle, uint64_t now)
+{
+	const FlightStatus &flight = _machine.status();
+	log_message_s message{};
+	message.timestamp = now;
+
+	if (flight.failsafe && !_reported_failsafe) {
+		message.severity = log_message_s::LEVEL_WARNING;
+		std::snprintf(message.text, sizeof(message.text), "commander: odometry lost, landing %s",
+			      vehicle.dead_reckoning ? "on the IMU dead reckoning" : "without a state estimate");
+		_log_pub.publish(message);
+	}
+
+	if (flight.disarm_reason != _reported_disarm && flight.disarm_reason != DisarmReason::none) {
+		const bool crash = flight.disarm_reason == DisarmReason::crash_tilt || flight.disarm_reason == DisarmReason::crash_ground;
+		message.severity = crash ? log_message_s::LEVEL_ERROR : log_message_s::LEVEL_INFO;
+		std::snprintf(message.text, sizeof(message.text), "commander: disarmed (%s)", to_string(flight.disarm_reason));
+		_log_pub.publish(message);
+	}
+
+	_reported_failsafe = flight.failsafe;
+	_reported_disarm = flight.disarm_reason;
 }
 
 void CommanderModule::publish_trajectory(uint64_t now)
@@ -252,6 +290,7 @@ void CommanderModule::publish_status(uint64_t now, bool force)
 	_status.nav_state = static_cast<uint8_t>(flight.nav);
 	_status.flight_phase = static_cast<uint8_t>(flight.phase);
 	_status.failsafe = flight.failsafe;
+	_status.disarm_reason = static_cast<uint8_t>(flight.disarm_reason);
 	_status.armed_time_us = flight.armed_time_us;
 	const bool changed = _status.arming_state != _published.arming_state || _status.flight_phase != _published.flight_phase
 			     || _status.nav_state != _published.nav_state || _status.failsafe != _published.failsafe;
@@ -268,6 +307,7 @@ void CommanderModule::Run()
 {
 	const uint64_t now = hrt_absolute_time();
 	_odometry_sub.copy(_odometry);
+	_inertial_sub.copy(_inertial);
 	_imu_sub.copy(_imu);
 	_esc_sub.copy(_esc);
 
@@ -277,7 +317,7 @@ void CommanderModule::Run()
 		apply_parameter_change(now);
 	}
 
-	const VehicleInputs vehicle = vehicle_inputs();
+	const VehicleInputs vehicle = vehicle_inputs(now);
 	vehicle_command_s command{};
 
 	while (_command_sub.update(command)) {
@@ -285,6 +325,7 @@ void CommanderModule::Run()
 	}
 
 	_machine.update(vehicle, now);
+	report_events(vehicle, now);
 	publish_trajectory(now);
 	publish_status(now, false);
 }
@@ -296,6 +337,10 @@ int CommanderModule::status(Console &console)
 	console.print("%s, phase %s, mode %s%s\n", to_string(static_cast<ArmingState>(s.arming_state)),
 		      to_string(static_cast<FlightPhase>(s.flight_phase)), to_string(static_cast<NavState>(s.nav_state)),
 		      s.failsafe ? ", FAILSAFE" : "");
+
+	if (s.disarm_reason != vehicle_status_s::DISARM_REASON_NONE) {
+		console.print("last disarm: %s\n", to_string(static_cast<DisarmReason>(s.disarm_reason)));
+	}
 	char rejection[sizeof(_rejection)];
 	bool current = false;
 	{

@@ -43,7 +43,9 @@ private:
 	static bool arguments_valid(const FlightCommand &command, Console &console);
 	void Run() override;
 	void apply_parameter_change(uint64_t now);
-	VehicleInputs vehicle_inputs() const;
+	VehicleInputs vehicle_inputs(uint64_t now_us) const;
+	/// Log messages for the odometry-lost failsafe and for each disarm with its reason.
+	void report_events(const VehicleInputs &vehicle, uint64_t now);
 	void handle_command(const vehicle_command_s &command, const VehicleInputs &vehicle, uint64_t now);
 	void publish_trajectory(uint64_t now);
 	void publish_status(uint64_t now, bool force);
@@ -60,10 +62,14 @@ private:
 	bool _rejection_current{false};  ///< the settings in use still differ from the parameters
 
 	vehicle_odometry_s _odometry{};
+	vehicle_odometry_s _inertial{};
+	DisarmReason _reported_disarm{DisarmReason::none};
+	bool _reported_failsafe{false};
 	vehicle_imu_s _imu{};
 	esc_status_s _esc{};
 	uORB::Subscription<vehicle_command_s> _command_sub{topic::vehicle_command};
 	uORB::Subscription<vehicle_odometry_s> _odometry_sub{topic::vehicle_odometry};
+	uORB::Subscription<vehicle_odometry_s> _inertial_sub{topic::vehicle_odometry_inertial};
 	uORB::Subscription<vehicle_imu_s> _imu_sub{topic::vehicle_imu};
 	uORB::Subscription<esc_status_s> _esc_sub{topic::esc_status};
 	uORB::Subscription<parameter_update_s> _parameter_update_sub{topic::parameter_update};

@@ -64,6 +64,34 @@ parameters:
     max: 1.0
     unit: m/s
     description: Touchdown while landing needs the speed below this (and the altitude below COM_TD_ALT_MAX).
+  COM_TD_LAG:
+    type: float
+    default: 0.3
+    min: 0.05
+    max: 2.0
+    unit: m
+    description: Touchdown while landing also when the landing reference is this far below the vehicle and the speed below COM_TD_VEL_MAX (the ground holds it; what a landing on the IMU alone, whose altitude drifts, relies on).
+  COM_DR_LAND_DEP:
+    type: float
+    default: 1.0
+    min: 0.1
+    max: 10.0
+    unit: m
+    description: A landing on the IMU alone (odometry lost) aims this far below the ground, so that an altitude drift of up to this much still ends in contact at COM_LAND_SPEED.
+  COM_CRASH_TILT:
+    type: float
+    default: 70.0
+    min: 20.0
+    max: 180.0
+    unit: deg
+    description: Armed and tilted beyond this for COM_CRASH_TIME is a crash, and disarms.
+  COM_CRASH_TIME:
+    type: int32
+    default: 500
+    min: 50
+    max: 10000
+    unit: ms
+    description: How long a crash condition must hold (tilt beyond COM_CRASH_TILT, or held on the ground below the reference while flying) before it disarms.
   COM_DISARM_LAND:
     type: float
     default: 1.0

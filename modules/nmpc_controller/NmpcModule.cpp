@@ -140,8 +140,10 @@ int NmpcModule::status(Console &console)
 	}
 
 	const char *modes[] = {"nominal", "three rotors", "holding last safe inputs"};
+	const char *sources[] = {"odometry", "inertial dead reckoning", "none"};
 	const int failed = _failed_rotor.load();
-	console.print("mode: %s, failed rotor: %s, solves %llu, failed solves %llu\n", modes[std::min<int>(_mode.load(), 2)],
+	console.print("mode: %s, flying on: %s, failed rotor: %s, solves %llu, failed solves %llu\n",
+		      modes[std::min<int>(_mode.load(), 2)], sources[std::min<int>(_odometry_source.load(), 2)],
 		      failed >= 0 ? std::to_string(failed).c_str() : "none", static_cast<unsigned long long>(_solves.load()),
 		      static_cast<unsigned long long>(_failed_solves.load()));
 
@@ -164,10 +166,24 @@ int NmpcModule::status(Console &console)
 	return kCommandOk;
 }
 
-bool NmpcModule::build_state(StateVector &x0)
+const vehicle_odometry_s *NmpcModule::select_odometry(uint64_t now_us, uint8_t &source) const
 {
-	const vehicle_odometry_s &o = _odometry;
+	if (_odometry.valid && timing::fresh(_odometry.timestamp, now_us, _odometry_timeout_us)) {
+		source = nmpc_status_s::ODOMETRY_PRIMARY;
+		return &_odometry;
+	}
 
+	if (_inertial.valid && timing::fresh(_inertial.timestamp, now_us, _odometry_timeout_us)) {
+		source = nmpc_status_s::ODOMETRY_INERTIAL;
+		return &_inertial;
+	}
+
+	source = nmpc_status_s::ODOMETRY_NONE;
+	return nullptr;
+}
+
+bool NmpcModule::build_state(const vehicle_odometry_s &o, StateVector &x0)
+{
 	for (int i = 0; i < 3; i++) {
 		x0[idx::p + i] = o.position_m[i];
 		x0[idx::v + i] = o.velocity_m_s[i];
@@ -196,8 +212,9 @@ bool NmpcModule::build_state(StateVector &x0)
 	return true;
 }
 
-void NmpcModule::update_references(uint64_t now_us, double yaw_rad)
+void NmpcModule::update_references(uint64_t now_us, const vehicle_odometry_s &odometry)
 {
+	const double yaw_rad = yaw_of(odometry);
 	const double dt = _solver.settings().dt_s;
 	const int failed = _solver.failed_rotor();
 
@@ -209,7 +226,7 @@ void NmpcModule::update_references(uint64_t now_us, double yaw_rad)
 			flat = _trajectory.evaluate(t);
 
 		} else {
-			flat.position = Eigen::Vector3d(_odometry.position_m[0], _odometry.position_m[1], _odometry.position_m[2]);
+			flat.position = Eigen::Vector3d(odometry.position_m[0], odometry.position_m[1], odometry.position_m[2]);
 		}
 
 		const double yaw = failed >= 0 ? yaw_rad : flat.yaw_rad;
@@ -252,6 +269,7 @@ void NmpcModule::Run()
 	}
 
 	_odometry_sub.copy(_odometry);
+	_inertial_sub.copy(_inertial);
 	_esc_sub.copy(_esc);
 	_status_sub.copy(_vehicle_status);
 	trajectory_s trajectory_message{};
@@ -270,7 +288,10 @@ void NmpcModule::Run()
 	}
 
 	StateVector x0;
-	const bool odometry_ok = _odometry.valid && timing::fresh(_odometry.timestamp, now, _odometry_timeout_us) && build_state(x0);
+	uint8_t source = nmpc_status_s::ODOMETRY_NONE;
+	const vehicle_odometry_s *odometry = select_odometry(now, source);
+	const bool odometry_ok = odometry != nullptr && build_state(*odometry, x0);
+	_odometry_source.store(odometry_ok ? source : nmpc_status_s::ODOMETRY_NONE);
 
 	if (!flying) {
 		_active = false;
@@ -301,6 +322,7 @@ void NmpcModule::Run()
 	nmpc_status_s status{};
 	status.timestamp = now;
 	status.failed_rotor = failed >= 0 ? static_cast<uint8_t>(failed) : 255;
+	status.odometry_source = odometry_ok ? source : nmpc_status_s::ODOMETRY_NONE;
 
 	if (!odometry_ok || !_active) {
 		// No state to control from: keep flying the last safe inputs.
@@ -318,7 +340,7 @@ void NmpcModule::Run()
 	}
 
 	_last_tick_us = now;
-	update_references(now, yaw_of(_odometry));
+	update_references(now, *odometry);
 	_solver.prepare();
 	const SolveStatus result = _solver.feedback(x0);
 	const uint64_t solve_ns = perf_counter_ns() - started_ns;
@@ -336,7 +358,7 @@ void NmpcModule::Run()
 	}
 
 	// On a failed solve the solver kept its previous trajectory: its first input is the last safe one.
-	publish_motors(now, _odometry.timestamp_sample, _solver.first_input(), false);
+	publish_motors(now, odometry->timestamp_sample, _solver.first_input(), false);
 	status.solve_time_us = static_cast<float>(solve_ns * 1e-3);
 	status.cost = static_cast<float>(result.cost);
 	status.residual = static_cast<float>(result.defect);

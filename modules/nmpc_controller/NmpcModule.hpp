@@ -30,7 +30,8 @@ namespace rfa::nmpc
 
 /// `nmpc`: the 200 Hz NMPC on rate_ctrl. Reads odometry, measured rotor speeds, the trajectory,
 /// failure status and flight phase; publishes rotor speed setpoints and nmpc_status. After a
-/// detected failure the solver is reconfigured in the same tick.
+/// detected failure the solver is reconfigured in the same tick. Without fresh odometry it flies
+/// on vehicle_odometry_inertial (the IMU dead reckoning), and only without both on its last inputs.
 class NmpcModule final : public ModuleBase, public ScheduledWorkItem
 {
 public:
@@ -46,8 +47,11 @@ private:
 	static SolverSettings settings_from_params(const VehicleModel &vehicle);
 	/// On parameter_update: the new weights and limits from the next tick, or the old ones and a warning.
 	void apply_parameter_changes(uint64_t now_us);
-	bool build_state(StateVector &x0);
-	void update_references(uint64_t now_us, double yaw_rad);
+	/// The odometry to fly on at `now_us`: vehicle_odometry if fresh and valid, else the inertial
+	/// dead reckoning if fresh and valid, else none.
+	const vehicle_odometry_s *select_odometry(uint64_t now_us, uint8_t &source) const;
+	bool build_state(const vehicle_odometry_s &odometry, StateVector &x0);
+	void update_references(uint64_t now_us, const vehicle_odometry_s &odometry);
 	void publish_motors(uint64_t now_us, uint64_t sample_us, const InputVector &thrust, bool armed_idle);
 
 	static constexpr int kTimingSamples = 2000;
@@ -66,6 +70,7 @@ private:
 	bool _have_trajectory{false};
 	// Read by `nmpc status` on the shell thread while Run() writes them.
 	std::atomic<uint8_t> _mode{nmpc_status_s::MODE_NOMINAL};
+	std::atomic<uint8_t> _odometry_source{nmpc_status_s::ODOMETRY_NONE};
 	std::atomic<int> _failed_rotor{-1};
 	std::atomic<uint64_t> _failed_solves{0};
 	std::atomic<uint64_t> _solves{0};
@@ -73,6 +78,7 @@ private:
 	std::atomic<size_t> _timing_count{0};
 
 	uORB::Subscription<vehicle_odometry_s> _odometry_sub{topic::vehicle_odometry};
+	uORB::Subscription<vehicle_odometry_s> _inertial_sub{topic::vehicle_odometry_inertial};
 	uORB::Subscription<esc_status_s> _esc_sub{topic::esc_status};
 	uORB::Subscription<trajectory_s> _trajectory_sub{topic::trajectory};
 	uORB::Subscription<rotor_failure_status_s> _failure_sub{topic::rotor_failure_status};
@@ -81,6 +87,7 @@ private:
 	uORB::Publication<nmpc_status_s> _nmpc_status_pub{topic::nmpc_status};
 	uORB::Subscription<parameter_update_s> _parameter_update_sub{topic::parameter_update};
 	vehicle_odometry_s _odometry{};
+	vehicle_odometry_s _inertial{};
 	esc_status_s _esc{};
 	vehicle_status_s _vehicle_status{};
 };

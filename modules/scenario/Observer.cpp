@@ -45,6 +45,8 @@ void Observer::step()
 					 type_name(status.last_failure_type), status.last_failure_rotor});
 		}
 
+		metrics.touchdown(status.impact_speed_m_s);
+
 		if (status.contact == simulator_status_s::CONTACT_CRASHED && !metrics.crashed()) {
 			metrics.crash(status.crash_reason == simulator_status_s::CRASH_OBSTACLE);
 		}

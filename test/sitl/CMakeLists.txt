@@ -13,6 +13,14 @@ rfa_add_scenario(sitl_lemniscate_2ms lemniscate.rfa)
 set_tests_properties(sitl_lemniscate_2ms PROPERTIES ENVIRONMENT "RFA_SPEED=2.0;RFA_RMSE=0.10")
 rfa_add_scenario(sitl_modes modes.rfa)
 
+# Odometry lost: the landing on the IMU dead reckoning, from 1 m and 3 m, while moving, spinning.
+rfa_add_scenario(sitl_odometry_loss_1m odometry_loss.rfa)
+rfa_add_scenario(sitl_odometry_loss_3m odometry_loss.rfa)
+set_tests_properties(sitl_odometry_loss_3m PROPERTIES ENVIRONMENT "RFA_ALT=3.0")
+rfa_add_scenario(sitl_odometry_loss_moving odometry_loss_moving.rfa --seed 4)
+rfa_add_scenario(sitl_odometry_loss_failure_rotor2 odometry_loss_failure.rfa --seed 5)
+set_tests_properties(sitl_odometry_loss_failure_rotor2 PROPERTIES ENVIRONMENT "RFA_ROTOR=2")
+
 foreach(rotor 0 1 2 3)
 	rfa_add_scenario(sitl_failure_hover_rotor${rotor} failure_hover.rfa)
 	set_tests_properties(sitl_failure_hover_rotor${rotor} PROPERTIES ENVIRONMENT "RFA_ROTOR=${rotor}")

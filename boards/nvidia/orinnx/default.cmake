@@ -5,6 +5,7 @@ set(RFA_TOOLCHAIN aarch64-linux-gnu)
 set(RFA_LOCKSTEP OFF)            # real-time threads on the monotonic clock
 set(RFA_MODULES
 	sensors
+	inertial_odometry
 	fdd_monitor
 	nmpc_controller
 	commander

@@ -5,6 +5,7 @@ set(RFA_TOOLCHAIN "")            # host compiler
 set(RFA_LOCKSTEP ON)             # the simulator owns time
 set(RFA_MODULES
 	sensors
+	inertial_odometry
 	simulator
 	fdd_monitor
 	nmpc_controller

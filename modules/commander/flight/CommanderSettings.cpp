@@ -31,6 +31,9 @@ bool CommanderSettings::valid(std::string *reason) const
 		{land_speed_m_s, "COM_LAND_SPEED must be > 0"},
 		{touchdown_altitude_m, "COM_TD_ALT_MAX must be > 0"},
 		{touchdown_speed_m_s, "COM_TD_VEL_MAX must be > 0"},
+		{touchdown_lag_m, "COM_TD_LAG must be > 0"},
+		{dead_reckoning_land_depth_m, "COM_DR_LAND_DEP must be > 0"},
+		{crash_tilt_rad, "COM_CRASH_TILT must be > 0"},
 		{goto_speed_m_s, "COM_MAX_VEL must be > 0"},
 		{goto_altitude_min_m, "COM_GOTO_ALT_MIN must be > 0"},
 		{lemniscate_speed_max_m_s, "COM_LEM_VEL_MAX must be > 0"},
@@ -50,6 +53,10 @@ bool CommanderSettings::valid(std::string *reason) const
 
 	if (disarm_delay_us == 0) {
 		return fail("COM_DISARM_LAND must be > 0");
+	}
+
+	if (crash_time_us == 0) {
+		return fail("COM_CRASH_TIME must be > 0");
 	}
 
 	if (prearm_max_age_us == 0) {

@@ -57,6 +57,23 @@ const char *to_string(FlightPhase phase)
 	return "?";
 }
 
+const char *to_string(DisarmReason reason)
+{
+	switch (reason) {
+	case DisarmReason::none: return "none";
+
+	case DisarmReason::command: return "command";
+
+	case DisarmReason::landed: return "landed";
+
+	case DisarmReason::crash_tilt: return "crash: tilted over";
+
+	case DisarmReason::crash_ground: return "crash: held on the ground below the reference";
+	}
+
+	return "?";
+}
+
 const char *to_string(Refusal refusal)
 {
 	switch (refusal) {
@@ -167,6 +184,7 @@ Refusal FlightStateMachine::arm(const VehicleInputs &vehicle, uint64_t now_us)
 
 	_status.arming = ArmingState::armed;
 	_status.armed_time_us = now_us;
+	_status.disarm_reason = DisarmReason::none;
 	_status.phase = FlightPhase::landed;
 	_yaw_rad = vehicle.yaw_rad;
 	// Idle on the ground: the reference sits where the vehicle is.
@@ -184,7 +202,7 @@ Refusal FlightStateMachine::disarm(bool force)
 		return Refusal::not_landed;
 	}
 
-	disarm_now();
+	disarm_now(DisarmReason::command);
 	return Refusal::none;
 }
 
@@ -339,24 +357,87 @@ Refusal FlightStateMachine::fly(const FlightCommand &command, const VehicleInput
 void FlightStateMachine::start_landing(const VehicleInputs &vehicle, uint64_t now_us)
 {
 	const Eigen::Vector3d from = reference_position(vehicle, now_us);
-	// Aim below the ground so that the vehicle settles on it rather than hovering at 0.
-	follow<trajectory::RestToRestCurve>(NavState::land, now_us, from, Eigen::Vector3d(from.x(), from.y(), -_settings.land_depth_m),
+	// Aim below the ground so that the vehicle settles on it rather than hovering at 0; on the IMU
+	// alone deeper, so that a drifted altitude still ends in contact at the descent speed.
+	const double depth_m = vehicle.dead_reckoning ? _settings.dead_reckoning_land_depth_m : _settings.land_depth_m;
+	follow<trajectory::RestToRestCurve>(NavState::land, now_us, from, Eigen::Vector3d(from.x(), from.y(), -depth_m),
 					    _settings.land_speed_m_s, _yaw_rad);
 	_status.phase = FlightPhase::landing;
 	_on_ground_since_us = 0;
 }
 
-void FlightStateMachine::disarm_now()
+void FlightStateMachine::disarm_now(DisarmReason reason)
 {
+	_status.disarm_reason = reason;
 	_status.arming = ArmingState::disarmed;
 	_status.phase = FlightPhase::landed;
 	_status.nav = NavState::idle;
 	_status.armed_time_us = 0;
 }
 
+bool FlightStateMachine::crashed(const VehicleInputs &vehicle, uint64_t now_us)
+{
+	// Tilted over: NaN (no attitude) compares false and resets the timer.
+	if (vehicle.tilt_rad > _settings.crash_tilt_rad) {
+		_tilted_since_us = _tilted_since_us == 0 ? now_us : _tilted_since_us;
+
+		if (now_us - _tilted_since_us >= _settings.crash_time_us) {
+			disarm_now(DisarmReason::crash_tilt);
+			return true;
+		}
+
+	} else {
+		_tilted_since_us = 0;
+	}
+
+	// Flying, yet still on the ground while the reference is well above: it came down. Only with
+	// the odometry's altitude (a drifted dead-reckoning altitude says nothing about the ground).
+	const bool held_down = _status.phase == FlightPhase::flying && !vehicle.dead_reckoning
+			       && vehicle.position_m.z() < _settings.touchdown_altitude_m
+			       && vehicle.velocity_m_s.norm() < _settings.touchdown_speed_m_s
+			       && reference_position(vehicle, now_us).z() - vehicle.position_m.z() > _settings.touchdown_lag_m;
+
+	if (held_down) {
+		_held_down_since_us = _held_down_since_us == 0 ? now_us : _held_down_since_us;
+
+		if (now_us - _held_down_since_us >= _settings.crash_time_us) {
+			disarm_now(DisarmReason::crash_ground);
+			return true;
+		}
+
+	} else {
+		_held_down_since_us = 0;
+	}
+
+	return false;
+}
+
+void FlightStateMachine::detect_touchdown(const VehicleInputs &vehicle, uint64_t now_us)
+{
+	// Slow, and either low or held up by the ground while the reference went on down. The second
+	// is what a landing on the IMU alone ends with; the first needs a trustworthy altitude. On the
+	// IMU alone only the vertical speed counts: its horizontal drift says nothing about the ground.
+	const double speed_m_s = vehicle.dead_reckoning ? std::abs(vehicle.velocity_m_s.z()) : vehicle.velocity_m_s.norm();
+	const bool slow = speed_m_s < _settings.touchdown_speed_m_s;
+	const bool low = !vehicle.dead_reckoning && vehicle.position_m.z() < _settings.touchdown_altitude_m;
+	const bool held_up = reference_position(vehicle, now_us).z() < vehicle.position_m.z() - _settings.touchdown_lag_m;
+
+	if (!(slow && (low || held_up))) {
+		_on_ground_since_us = 0;
+
+	} else if (_on_ground_since_us == 0) {
+		_on_ground_since_us = now_us;
+
+	} else if (now_us - _on_ground_since_us > _settings.disarm_delay_us) {
+		disarm_now(DisarmReason::landed);
+	}
+}
+
 void FlightStateMachine::update(const VehicleInputs &vehicle, uint64_t now_us)
 {
 	if (!_status.armed()) {
+		_tilted_since_us = 0;
+		_held_down_since_us = 0;
 		return;
 	}
 
@@ -366,6 +447,10 @@ void FlightStateMachine::update(const VehicleInputs &vehicle, uint64_t now_us)
 		// Failsafe: land from where the reference is, the last trustworthy place.
 		start_landing(vehicle, now_us);
 		_status.failsafe = true;
+		return;
+	}
+
+	if (_status.phase != FlightPhase::landed && crashed(vehicle, now_us)) {
 		return;
 	}
 
@@ -380,18 +465,7 @@ void FlightStateMachine::update(const VehicleInputs &vehicle, uint64_t now_us)
 		}
 
 	} else if (_status.phase == FlightPhase::landing) {
-		const bool on_ground = vehicle.position_m.z() < _settings.touchdown_altitude_m
-				       && vehicle.velocity_m_s.norm() < _settings.touchdown_speed_m_s;
-
-		if (!on_ground) {
-			_on_ground_since_us = 0;
-
-		} else if (_on_ground_since_us == 0) {
-			_on_ground_since_us = now_us;
-
-		} else if (now_us - _on_ground_since_us > _settings.disarm_delay_us) {
-			disarm_now();
-		}
+		detect_touchdown(vehicle, now_us);
 	}
 }
 

@@ -27,6 +27,8 @@ namespace rfa::commander
 enum class ArmingState : uint8_t { disarmed = 0, armed = 1 };
 enum class NavState : uint8_t { idle = 0, takeoff = 1, hold = 2, goto_position = 3, trajectory = 4, land = 5 };
 enum class FlightPhase : uint8_t { landed = 0, takeoff = 1, flying = 2, landing = 3 };
+/// Why the vehicle last disarmed; the values equal vehicle_status DISARM_REASON_*.
+enum class DisarmReason : uint8_t { none = 0, command = 1, landed = 2, crash_tilt = 3, crash_ground = 4 };
 enum class Refusal : uint8_t {
 	none = 0,
 	no_odometry = 1,
@@ -43,6 +45,7 @@ const char *to_string(ArmingState state);
 const char *to_string(NavState state);
 const char *to_string(FlightPhase phase);
 const char *to_string(Refusal refusal);  ///< "" for none
+const char *to_string(DisarmReason reason);
 
 /// What the module read from the bus for this run.
 struct VehicleInputs {
@@ -50,9 +53,13 @@ struct VehicleInputs {
 
 	uint64_t odometry_us{0};  ///< stamp of the latest odometry, 0: none yet
 	bool odometry_valid{false};
+	/// The state below is the IMU dead reckoning, because the odometry is lost: its altitude
+	/// drifts, so touchdown is judged by the ground holding the vehicle, not by altitude.
+	bool dead_reckoning{false};
 	Eigen::Vector3d position_m{kNaN, kNaN, kNaN};        ///< world ENU
 	Eigen::Vector3d velocity_m_s{kNaN, kNaN, kNaN};      ///< world ENU
 	double yaw_rad{kNaN};
+	double tilt_rad{kNaN};    ///< angle between body z and world z
 	uint64_t imu_us{0};       ///< stamp of the latest IMU sample, 0: none yet
 	uint64_t esc_us{0};       ///< stamp of the latest ESC status, 0: none yet
 	uint8_t esc_online_mask{0};
@@ -92,6 +99,7 @@ struct FlightStatus {
 	NavState nav{NavState::idle};
 	FlightPhase phase{FlightPhase::landed};
 	bool failsafe{false};        ///< set by the odometry-lost landing, kept until restart
+	DisarmReason disarm_reason{DisarmReason::none};  ///< why it last disarmed
 	uint64_t armed_time_us{0};   ///< instant of arming, 0 when disarmed
 
 	bool armed() const { return arming == ArmingState::armed; }
@@ -121,7 +129,7 @@ public:
 	/// shell asks first, to say why.
 	static bool arguments_valid(const FlightCommand &command, const CommanderSettings &settings, std::string *reason = nullptr);
 
-	/// Odometry-lost failsafe, end of takeoff, touchdown and the disarm after it.
+	/// Odometry-lost failsafe, end of takeoff, touchdown and the disarm after it, crash disarm.
 	void update(const VehicleInputs &vehicle, uint64_t now_us);
 
 	/// Why arming would be refused now (Refusal::none: it would not).
@@ -143,7 +151,11 @@ private:
 	Refusal takeoff(double altitude_m, const VehicleInputs &vehicle, uint64_t now_us);
 	Refusal fly(const FlightCommand &command, const VehicleInputs &vehicle, uint64_t now_us);
 	void start_landing(const VehicleInputs &vehicle, uint64_t now_us);
-	void disarm_now();
+	void disarm_now(DisarmReason reason);
+	/// Tilted over, or held on the ground below the reference while flying: disarms.
+	bool crashed(const VehicleInputs &vehicle, uint64_t now_us);
+	/// Touchdown while landing (and the disarm after COM_DISARM_LAND).
+	void detect_touchdown(const VehicleInputs &vehicle, uint64_t now_us);
 	double curve_time_s(uint64_t now_us) const { return (now_us - _curve_start_us) * 1e-6; }
 
 	template<class T, class... Args>
@@ -163,6 +175,8 @@ private:
 	double _takeoff_altitude_m{0.0};
 	double _yaw_rad{0.0};              ///< heading of every curve, from arming or the last goto
 	uint64_t _on_ground_since_us{0};   ///< 0: not on the ground while landing
+	uint64_t _tilted_since_us{0};      ///< 0: not tilted beyond COM_CRASH_TILT
+	uint64_t _held_down_since_us{0};   ///< 0: not held on the ground while flying
 };
 
 }  // namespace rfa::commander

@@ -50,6 +50,10 @@ constexpr Metric kMetrics[] = {
 		[](const ScenarioMetrics & m) { return static_cast<double>(m.false_alarms()); }, SummaryFormat::kInteger, 0
 	},
 	{
+		"touchdown_speed_m_s", "m/s", "largest speed at a ground contact (a contact over 1.5 m/s is a crash)",
+		[](const ScenarioMetrics & m) { return m.max_touchdown_speed_m_s(); }, SummaryFormat::kFixed, 3
+	},
+	{
 		"failures", "", "number of injected failures",
 		[](const ScenarioMetrics & m) { return static_cast<double>(m.failures().size()); }, SummaryFormat::kRecords, 0
 	},

@@ -44,6 +44,13 @@ void ScenarioMetrics::crash(bool collided)
 	_collided = _collided || collided;
 }
 
+void ScenarioMetrics::touchdown(double impact_speed_m_s)
+{
+	if (std::isfinite(impact_speed_m_s)) {
+		_max_touchdown_speed_m_s = std::max(_max_touchdown_speed_m_s, impact_speed_m_s);
+	}
+}
+
 void ScenarioMetrics::sample(double time_s, const Eigen::Vector3d &position, const Eigen::Vector3d &reference,
 			     double yaw_rate_rad_s, bool landing)
 {

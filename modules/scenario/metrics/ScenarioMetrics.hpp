@@ -52,6 +52,8 @@ public:
 	const std::vector<Window> &windows() const { return _windows; }
 	void failure(const FailureRecord &record);
 	void crash(bool collided);
+	/// The speed of a ground contact the simulator reported [m/s].
+	void touchdown(double impact_speed_m_s);
 	/// A detection; `first`: the rotor's first report (a later one only re-types it).
 	void detection(const DetectionRecord &record, bool first);
 
@@ -67,6 +69,7 @@ public:
 	double max_error_after_settle_m() const { return _max_error_after_settle_m; }
 	double current_error_m() const { return _current_error_m; }
 	bool crashed() const { return _crashed; }
+	double max_touchdown_speed_m_s() const { return _max_touchdown_speed_m_s; }
 	bool collided() const { return _collided; }
 	bool success() const { return !_crashed && _max_error_after_settle_m <= kSuccessError_m; }
 	size_t samples() const { return _count; }
@@ -94,6 +97,7 @@ private:
 	double _max_spin_rad_s{0.0};
 	double _max_error_after_settle_m{0.0};
 	bool _crashed{false};
+	double _max_touchdown_speed_m_s{0.0};
 	bool _collided{false};
 	std::vector<FailureRecord> _failures;
 	std::vector<DetectionRecord> _detections;

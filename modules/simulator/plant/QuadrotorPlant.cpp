@@ -169,8 +169,10 @@ void QuadrotorPlant::update_contact(const RigidBodyState &before)
 		_contact = ContactState::crashed;
 		_crash_reason = CrashReason::obstacle;
 		_impact_speed_m_s = _state.velocity_m_s.norm();
+		const RigidBodyState arrived = _state;
 		_state.velocity_m_s.setZero();
 		_state.angular_velocity_rad_s.setZero();
+		record_contact(arrived.velocity_m_s, arrived.attitude);
 		return;
 	}
 
@@ -180,6 +182,7 @@ void QuadrotorPlant::update_contact(const RigidBodyState &before)
 
 	// Touchdown: judge the contact with the velocity and attitude it arrived with.
 	_impact_speed_m_s = before.velocity_m_s.norm();
+	const RigidBodyState arrived = _state;
 	const double tilt = std::acos(std::clamp((_state.attitude * Eigen::Vector3d::UnitZ()).z(), -1.0, 1.0));
 
 	if (_impact_speed_m_s > _params.crash_speed_m_s || tilt > _params.crash_tilt_rad) {
@@ -188,11 +191,21 @@ void QuadrotorPlant::update_contact(const RigidBodyState &before)
 		_state.position_m.z() = 0.0;
 		_state.velocity_m_s.setZero();
 		_state.angular_velocity_rad_s.setZero();
+		record_contact(arrived.velocity_m_s, arrived.attitude);
 		return;
 	}
 
 	_contact = ContactState::on_ground;
 	rest_on_ground();
+	record_contact(arrived.velocity_m_s, arrived.attitude);
+}
+
+void QuadrotorPlant::record_contact(const Eigen::Vector3d &velocity_m_s, const Eigen::Quaterniond &attitude)
+{
+	const Eigen::AngleAxisd rotation(attitude.conjugate() * _state.attitude);
+	_last_contact.count++;
+	_last_contact.velocity_change_m_s = _state.velocity_m_s - velocity_m_s;
+	_last_contact.rotation_rad = rotation.angle() * rotation.axis();
 }
 
 void QuadrotorPlant::rest_on_ground()

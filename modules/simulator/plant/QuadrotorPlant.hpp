@@ -79,6 +79,14 @@ public:
 	ContactState contact() const { return _contact; }
 	CrashReason crash_reason() const { return _crash_reason; }
 	double impact_speed_m_s() const { return _impact_speed_m_s; }
+	/// What the last contact (touchdown, crash) did within one step, which the step's acceleration
+	/// and rates do not show: what an IMU feels as the impact. `count` moves with each contact.
+	struct ContactImpulse {
+		uint32_t count{0};
+		Eigen::Vector3d velocity_change_m_s{Eigen::Vector3d::Zero()};  ///< world frame
+		Eigen::Vector3d rotation_rad{Eigen::Vector3d::Zero()};         ///< body frame, before to after
+	};
+	const ContactImpulse &last_contact() const { return _last_contact; }
 	double time_s() const { return _time_s; }
 	Eigen::Vector3d wind_m_s() const { return _wind.velocity_m_s(); }
 
@@ -95,6 +103,8 @@ public:
 private:
 	void update_contact(const RigidBodyState &before);
 	void rest_on_ground();
+	/// Records the velocity and attitude change of a contact, from `velocity_m_s` and `attitude`.
+	void record_contact(const Eigen::Vector3d &velocity_m_s, const Eigen::Quaterniond &attitude);
 
 	PlantParams _params;
 	RotorGeometry _geometry;
@@ -110,6 +120,7 @@ private:
 	ContactState _contact{ContactState::on_ground};
 	CrashReason _crash_reason{CrashReason::none};
 	double _impact_speed_m_s{0.0};
+	ContactImpulse _last_contact{};
 	double _time_s{0.0};
 };
 

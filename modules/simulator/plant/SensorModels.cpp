@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "SensorModels.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace rfa::sim
@@ -27,6 +28,32 @@ ImuSample ImuModel::sample(const QuadrotorPlant &plant, double dt_s)
 		accel = R.transpose() * -gravity;  // the ground carries the weight
 	}
 
+	// What a contact did within one step, as a deceleration and a rotation over the contact duration.
+	const QuadrotorPlant::ContactImpulse &contact = plant.last_contact();
+	Eigen::Vector3d impact_rate = Eigen::Vector3d::Zero();
+
+	if (contact.count != _contacts_seen) {
+		_contacts_seen = contact.count;
+		_impact_acceleration_m_s2 = contact.velocity_change_m_s / _params.contact_duration_s;
+		_impact_rate_rad_s = contact.rotation_rad / _params.contact_duration_s;
+		_impact_left_s = _params.contact_duration_s;
+	}
+
+	if (_impact_left_s > 0.0 && dt_s > 0.0) {
+		// Felt in the attitude the vehicle would have mid-way through this part of the contact,
+		// as if the levelling took the whole contact duration too.
+		const double felt_s = std::min(dt_s, _impact_left_s);
+		const double elapsed_s = _params.contact_duration_s - _impact_left_s + 0.5 * felt_s;
+		const Eigen::Vector3d still_to_turn = -_impact_rate_rad_s * (_params.contact_duration_s - elapsed_s);
+		const double angle = still_to_turn.norm();
+		const Eigen::Quaterniond turning = angle > 0.0 ? Eigen::Quaterniond(Eigen::AngleAxisd(angle, still_to_turn / angle))
+						   : Eigen::Quaterniond::Identity();
+		const Eigen::Matrix3d R_contact = (s.attitude * turning).toRotationMatrix();
+		accel += R_contact.transpose() * _impact_acceleration_m_s2 * (felt_s / dt_s);
+		impact_rate = _impact_rate_rad_s * (felt_s / dt_s);
+		_impact_left_s -= felt_s;
+	}
+
 	accel += alpha.cross(r) + w.cross(w.cross(r));
 
 	for (int i = 0; i < 4; i++) {
@@ -40,7 +67,7 @@ ImuSample ImuModel::sample(const QuadrotorPlant &plant, double dt_s)
 		}
 	}
 
-	Eigen::Vector3d gyro = w;
+	Eigen::Vector3d gyro = w + impact_rate;
 
 	if (_params.noise) {
 		_accel_bias += noise(_params.accel_bias_walk_m_s2_sqrt_s * std::sqrt(dt_s));
@@ -49,6 +76,7 @@ ImuSample ImuModel::sample(const QuadrotorPlant &plant, double dt_s)
 		gyro += _gyro_bias + noise(_params.gyro_noise_rad_s);
 	}
 
+	accel = accel.cwiseMax(-_params.accel_range_m_s2).cwiseMin(_params.accel_range_m_s2);
 	return {accel, gyro};
 }
 

@@ -23,6 +23,10 @@ struct ImuParams {
 	/// Vibration of a damaged propeller: amplitude = gain * loss * w^2 (w in rad/s) [m/s^2],
 	/// in the body x-y plane at the rotor's frequency (about 3 m/s^2 for 40 % loss at hover).
 	double vibration_gain{3.4e-6};
+	/// A contact stops (and levels) the vehicle within one plant step; the skids spread that over
+	/// this long, which is what the accelerometer and gyro feel [s].
+	double contact_duration_s{0.02};
+	double accel_range_m_s2{16.0 * 9.80665};  ///< per axis; beyond it the sensor clips
 	bool noise{true};
 };
 
@@ -47,6 +51,10 @@ private:
 	Eigen::Vector3d _accel_bias{Eigen::Vector3d::Zero()};
 	Eigen::Vector3d _gyro_bias{Eigen::Vector3d::Zero()};
 	std::array<double, 4> _rotor_phase_rad{};
+	uint32_t _contacts_seen{0};
+	Eigen::Vector3d _impact_acceleration_m_s2{Eigen::Vector3d::Zero()};  ///< world frame, while it lasts
+	Eigen::Vector3d _impact_rate_rad_s{Eigen::Vector3d::Zero()};         ///< body frame, while it lasts
+	double _impact_left_s{0.0};
 };
 
 /// A fixed delay line of samples: what a sensor reports `delay` after it measured.

@@ -150,6 +150,64 @@ TEST(Simulation, SpinShowsCentripetalAccelerationAtTheLeverArm)
 	EXPECT_NEAR(out.imu.accel_m_s2.x(), -11.0 * 11.0 * 0.05, 1e-6);
 }
 
+TEST(Simulation, ImuFeelsTheTouchdownThePlantResolvesInOneStep)
+{
+	// The plant stops and levels the vehicle within one step at contact; integrated over the
+	// contact, the IMU must show the same change of velocity and attitude, or an estimator on the
+	// IMU alone would fly on through the ground.
+	SimulatorConfig config;
+	config.imu.noise = false;
+	config.imu.lever_arm_m.setZero();
+	Simulation sim(config);
+	RigidBodyState s;
+	s.position_m.z() = 0.02;
+	s.velocity_m_s = {0.1, 0.0, -0.6};
+	s.attitude = Eigen::Quaterniond(Eigen::AngleAxisd(0.1, Eigen::Vector3d::UnitX()));
+	sim.reset(s, false);
+	const double g = config.plant.gravity_m_s2;
+	Eigen::Vector3d velocity = s.velocity_m_s;
+	Eigen::Quaterniond attitude = s.attitude;
+	uint64_t last_imu_us = sim.time_us();
+
+	for (int k = 0; k < 200; k++) {
+		const auto &out = sim.sensors();
+
+		if (out.imu_due && k > 0) {
+			// Strapdown on the simulated IMU (what inertial_odometry does).
+			const double dt = (sim.time_us() - last_imu_us) * 1e-6;
+			const Eigen::Vector3d w = out.imu.gyro_rad_s;
+			const Eigen::Quaterniond after = (attitude * Eigen::Quaterniond(Eigen::AngleAxisd(w.norm() * dt,
+							  w.norm() > 0 ? w.normalized() : Eigen::Vector3d::UnitZ()))).normalized();
+			velocity += (0.5 * (attitude * out.imu.accel_m_s2 + after * out.imu.accel_m_s2) - Eigen::Vector3d(0, 0, g)) * dt;
+			attitude = after;
+		}
+
+		if (out.imu_due) {
+			last_imu_us = sim.time_us();
+		}
+
+		sim.step({0, 0, 0, 0});
+	}
+
+	ASSERT_EQ(sim.plant().contact(), rfa::sim::ContactState::on_ground);
+	EXPECT_LT(velocity.norm(), 0.03) << velocity.transpose();
+	EXPECT_LT(attitude.angularDistance(sim.plant().state().attitude), 0.005);
+}
+
+TEST(Simulation, ImuClipsAtItsRange)
+{
+	SimulatorConfig config;
+	config.imu.noise = false;
+	config.imu.lever_arm_m = {0.05, 0.0, 0.0};
+	config.plant.ground = false;
+	Simulation sim(config);
+	RigidBodyState s;
+	s.position_m.z() = 10;
+	s.angular_velocity_rad_s = {0, 0, 80.0};  // 320 m/s^2 at 5 cm
+	sim.reset(s, false);
+	EXPECT_DOUBLE_EQ(sim.sensors().imu.accel_m_s2.x(), -config.imu.accel_range_m_s2);
+}
+
 TEST(Simulation, EscTelemetryIsDelayedAndQuantised)
 {
 	SimulatorConfig config;

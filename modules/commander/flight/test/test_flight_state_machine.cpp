@@ -745,7 +745,8 @@ TEST_F(FlightStateMachineTest, TouchdownTimerRestartsWhenTheVehicleLeavesTheGrou
 
 TEST_F(FlightStateMachineTest, NoTouchdownOutsideTheLandingPhase)
 {
-	fly();
+	// Low and slow, but close below the reference (not held down: that is a crash, see below).
+	fly(0.2);
 	vehicle.position_m.z() = 0.0;
 	vehicle.velocity_m_s.setZero();
 	step(20000);
@@ -817,6 +818,150 @@ TEST_F(FlightStateMachineTest, PrearmAgeSettingApplies)
 	vehicle.odometry_us = vehicle.imu_us = vehicle.esc_us = now_us - 250000;
 	EXPECT_EQ(fsm.prearm_failure(vehicle, now_us), Refusal::none);
 	EXPECT_EQ(send(FlightCommand::arm()), Refusal::none);
+}
+
+
+// --- landing on the IMU alone, crash disarm ------------------------------------------------------
+
+class DeadReckoningLandingTest : public FlightStateMachineTest
+{
+protected:
+	/// Flying at 1.5 m, then the odometry stops and the state comes from the IMU dead reckoning.
+	void lose_odometry()
+	{
+		fly();
+		const uint64_t last_odometry_us = now_us;
+		vehicle.dead_reckoning = true;
+		now_us += fsm.settings().odometry_timeout_us + 1;
+		vehicle.odometry_us = last_odometry_us;
+		fsm.update(vehicle, now_us);
+		ASSERT_EQ(fsm.status().phase, FlightPhase::landing);
+	}
+
+	/// Advances with the odometry still lost (only the IMU-derived state moves).
+	void step_alone(uint64_t dt_us)
+	{
+		now_us += dt_us;
+		vehicle.imu_us = now_us;
+		vehicle.esc_us = now_us;
+		fsm.update(vehicle, now_us);
+	}
+};
+
+TEST_F(DeadReckoningLandingTest, AimsDeeperSoThatAnAltitudeDriftStillEndsInContact)
+{
+	lose_odometry();
+	EXPECT_TRUE(fsm.status().failsafe);
+	EXPECT_NEAR(curve_end().z(), -fsm.settings().dead_reckoning_land_depth_m, kTol_m);
+}
+
+TEST_F(DeadReckoningLandingTest, TouchdownIsTheGroundHoldingTheVehicleNotALowAltitude)
+{
+	lose_odometry();
+	// Hovering slowly at a (drifted) altitude below the touchdown altitude while the reference is
+	// right there: not on the ground.
+	const Eigen::Vector3d reference = fsm.reference_position(vehicle, now_us);
+	vehicle.position_m = reference;
+	vehicle.position_m.z() = 0.0;
+	vehicle.velocity_m_s = Eigen::Vector3d(0.0, 0.0, -0.05);
+	step_alone(20000);
+
+	for (int i = 0; i < 200; i++) {
+		vehicle.position_m.z() = fsm.reference_position(vehicle, now_us).z();  // following it down
+		step_alone(20000);
+	}
+
+	expect_state(ArmingState::armed, FlightPhase::landing, NavState::land);
+
+	// Stopped at 0.4 m (its drifted estimate) while the reference went on below: the ground.
+	// Horizontal drift of the estimate does not matter, only the vertical speed.
+	const uint64_t end_us = fsm.curve_start_us() + static_cast<uint64_t>(fsm.curve()->duration_s() * 1e6);
+	now_us = std::max(now_us, end_us);
+	vehicle.position_m.z() = 0.4;
+	vehicle.velocity_m_s = Eigen::Vector3d(0.6, -0.4, 0.02);
+	step_alone(20000);
+	step_alone(fsm.settings().disarm_delay_us);
+	expect_state(ArmingState::armed, FlightPhase::landing, NavState::land);
+	step_alone(1);
+	expect_state(ArmingState::disarmed, FlightPhase::landed, NavState::idle);
+	EXPECT_EQ(fsm.status().disarm_reason, DisarmReason::landed);
+}
+
+TEST_F(DeadReckoningLandingTest, DescendingIsNotTouchdown)
+{
+	lose_odometry();
+	vehicle.velocity_m_s = Eigen::Vector3d(0.0, 0.0, -0.4);  // at the descent speed, lagging behind
+
+	for (int i = 0; i < 500; i++) {
+		vehicle.position_m.z() = fsm.reference_position(vehicle, now_us).z() + 0.5;
+		step_alone(20000);
+	}
+
+	expect_state(ArmingState::armed, FlightPhase::landing, NavState::land);
+}
+
+TEST_F(FlightStateMachineTest, TiltedOverForTheCrashTimeDisarms)
+{
+	fly();
+	vehicle.tilt_rad = fsm.settings().crash_tilt_rad + 0.01;
+	step(20000);
+	step(fsm.settings().crash_time_us - 1);
+	ASSERT_EQ(fsm.status().arming, ArmingState::armed);
+
+	// A tilt that recovers restarts the timer.
+	vehicle.tilt_rad = 0.2;
+	step(20000);
+	vehicle.tilt_rad = fsm.settings().crash_tilt_rad + 0.01;
+	step(20000);
+	step(fsm.settings().crash_time_us - 1);
+	ASSERT_EQ(fsm.status().arming, ArmingState::armed);
+	step(1);
+	expect_state(ArmingState::disarmed, FlightPhase::landed, NavState::idle);
+	EXPECT_EQ(fsm.status().disarm_reason, DisarmReason::crash_tilt);
+}
+
+TEST_F(FlightStateMachineTest, NoAttitudeIsNoCrash)
+{
+	fly();
+	vehicle.tilt_rad = kNaN;
+	step(10 * fsm.settings().crash_time_us);
+	EXPECT_EQ(fsm.status().arming, ArmingState::armed);
+}
+
+TEST_F(FlightStateMachineTest, FlyingYetHeldOnTheGroundBelowTheReferenceDisarms)
+{
+	fly(1.5);
+	// It came down and lies still at 0 m while the reference holds 1.5 m.
+	vehicle.position_m.z() = 0.0;
+	vehicle.velocity_m_s.setZero();
+	step(20000);
+	step(fsm.settings().crash_time_us - 1);
+	ASSERT_EQ(fsm.status().arming, ArmingState::armed);
+	step(1);
+	expect_state(ArmingState::disarmed, FlightPhase::landed, NavState::idle);
+	EXPECT_EQ(fsm.status().disarm_reason, DisarmReason::crash_ground);
+}
+
+TEST_F(FlightStateMachineTest, TakeoffFromTheGroundIsNoCrash)
+{
+	start_takeoff(1.5);
+	vehicle.position_m.z() = 0.0;  // still on the skids while the curve rises
+
+	for (int i = 0; i < 100; i++) {
+		step(20000);
+	}
+
+	EXPECT_EQ(fsm.status().arming, ArmingState::armed);
+	EXPECT_EQ(fsm.status().phase, FlightPhase::takeoff);
+}
+
+TEST_F(FlightStateMachineTest, ArmingClearsTheLastDisarmReason)
+{
+	arm();
+	ASSERT_EQ(send(FlightCommand::disarm()), Refusal::none);
+	EXPECT_EQ(fsm.status().disarm_reason, DisarmReason::command);
+	arm();
+	EXPECT_EQ(fsm.status().disarm_reason, DisarmReason::none);
 }
 
 }  // namespace
