@@ -2,10 +2,10 @@
 #include "LoggerModule.hpp"
 
 #include <algorithm>
-#include <chrono>
+#include <climits>
+#include <cstdint>
 #include <cstdio>
 #include <cstring>
-#include <ctime>
 #include <filesystem>
 
 #include <build_info.hpp>
@@ -94,16 +94,47 @@ int LoggerModule::status(Console &console)
 	}
 
 	const double seconds = std::max(1e-6, (s.timestamp - _opened_us.load()) * 1e-6);
-	console.print("%s %s\n  %.1f KiB written, %.1f KiB/s, %u dropouts (%u messages dropped), mode: %s\n",
+	console.print("%s %s\n  %.1f KiB written, %.1f KiB/s, %u dropouts (%u messages dropped, %u samples lost), mode: %s\n",
 		      s.logging ? "logging to" : "last file", s.file, s.bytes_written / 1024.0, s.bytes_written / 1024.0 / seconds,
-		      s.dropouts, s.dropped_messages, _mode == 0 ? "while armed" : "from boot");
+		      s.dropouts, s.dropped_messages, s.lost_samples, _mode == 0 ? "while armed" : "from boot");
 	return kCommandOk;
 }
 
 int LoggerModule::custom_command(const CommandArgs &args, Console &console)
 {
-	if (args.size() == 1 && (args[0] == "on" || args[0] == "off")) {
-		_request.store(args[0] == "on" ? 1 : -1);  // taken by Run() on the logger queue
+	if (args.size() == 1 && args[0] == "off") {
+		_request.store(-1);  // taken by Run() on the logger queue
+		return kCommandOk;
+	}
+
+	if (args.size() == 1 && args[0] == "on") {
+		{
+			std::lock_guard<std::mutex> lock(_file_mutex);
+
+			if (_writing || _pending_sink) {
+				console.print("already logging to %s\n", _pending_sink ? _pending_path.c_str() : _file.c_str());
+				return kCommandOk;
+			}
+		}
+
+		// Created here so that a file that cannot exist fails this command; Run() starts writing it.
+		CreatedLog created = create_log_file(_root);
+
+		if (!created.sink) {
+			console.error("[logger] %s", created.error.c_str());
+			std::lock_guard<std::mutex> lock(_file_mutex);
+			_pending_path.clear();
+			_error = "logger: " + created.error;  // published by Run()
+			_request.store(-2);
+			return kCommandFailed;
+		}
+
+		{
+			std::lock_guard<std::mutex> lock(_file_mutex);
+			_pending_sink = std::move(created.sink);
+			_pending_path = created.path;
+		}
+		_request.store(1);
 		return kCommandOk;
 	}
 
@@ -111,76 +142,84 @@ int LoggerModule::custom_command(const CommandArgs &args, Console &console)
 	return kCommandUsage;
 }
 
-bool LoggerModule::open_log(uint64_t now_us)
+std::unique_ptr<ulog::FileSink> LoggerModule::take_pending(std::string &path)
 {
-	// log/YYYY-MM-DD/HH_MM_SS.ulg from the wall clock (UTC); a second file in the same second gets _N.
-	const std::time_t wall = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
-	std::tm utc{};
-	gmtime_r(&wall, &utc);
-	char day[16], second[16];
-	std::strftime(day, sizeof(day), "%Y-%m-%d", &utc);
-	std::strftime(second, sizeof(second), "%H_%M_%S", &utc);
-	std::error_code error;
-	const std::filesystem::path dir = std::filesystem::path(_root) / "log" / day;
-	std::filesystem::create_directories(dir, error);
-	std::filesystem::path path = dir / (std::string(second) + ".ulg");
+	std::lock_guard<std::mutex> lock(_file_mutex);
+	path = _pending_path;
+	return std::move(_pending_sink);
+}
 
-	for (int n = 1; std::filesystem::exists(path); n++) {
-		path = dir / (std::string(second) + "_" + std::to_string(n) + ".ulg");
-	}
-
-	auto sink = std::make_unique<ulog::FileSink>();
-
-	if (!sink->open(path.string())) {
-		return false;
-	}
-
+void LoggerModule::open_log(CreatedLog created, uint64_t now_us)
+{
 	{
 		std::lock_guard<std::mutex> lock(_file_mutex);
 		_error.clear();
+		_file = created.path;
 	}
-	_sink = std::move(sink);
+	_sink = std::move(created.sink);
 	_writer = std::make_unique<ulog::LogWriter>(*_sink, kBufferBytes);
 	_writer->start(now_us);
-	{
-		std::lock_guard<std::mutex> lock(_file_mutex);
-		_file = std::filesystem::absolute(path).lexically_normal().string();
-	}
 	_opened_us = now_us;
+	_writing = true;
 	_collector.begin(*_writer, now_us, {
 		{"sys_name", "rfa"}, {"ver_sw", build_info::kGitRevision}, {"ver_sw_release", build_info::kVersion},
 		{"ver_hw", build_info::kBoard}, {"sys_os_name", "Linux"}, {"sys_toolchain", build_info::kCompiler},
 		{"sys_build_type", build_info::kBuildType},
 	});
 	_next_status_us = 0;
-	return true;
 }
 
 void LoggerModule::close_log()
 {
-	if (_writer) {
-		_writer->stop();
+	if (!_writer) {
+		return;
 	}
 
-	publish_status(hrt_absolute_time());
+	_writer->stop();  // drains the buffer: its last bytes may be the ones that did not fit
+	const uint64_t now = hrt_absolute_time();
+
+	if (_writer->failed()) {
+		std::string file;
+		{
+			std::lock_guard<std::mutex> lock(_file_mutex);
+			file = _file;
+		}
+		report_error("logger: writing " + file + " failed: " + std::strerror(_writer->write_error()), now);
+	}
+
+	_writing = false;
+	publish_status(now);
 	_writer.reset();
 	_sink.reset();
+}
+
+void LoggerModule::report_error(const std::string &text, uint64_t now_us)
+{
+	log_message_s message{};
+	message.timestamp = now_us;
+	message.severity = log_message_s::LEVEL_ERROR;
+	std::snprintf(message.text, sizeof(message.text), "%s", text.c_str());
+	_log_pub.publish(message);
+	std::lock_guard<std::mutex> lock(_file_mutex);
+	_error = text;
 }
 
 void LoggerModule::publish_status(uint64_t now_us)
 {
 	logger_status_s s{};
 	s.timestamp = now_us;
-	s.logging = _writer != nullptr;
+	s.logging = _writing;
 
 	if (_writer) {
 		s.bytes_written = _writer->bytes_written();
-		s.dropouts = _writer->dropouts();
+		s.dropouts = _writer->dropouts() + _collector.loss_episodes();
 		s.dropped_messages = static_cast<uint32_t>(_writer->dropped_messages());
+		s.lost_samples = static_cast<uint32_t>(std::min<uint64_t>(_collector.lost_samples(), UINT32_MAX));
 	}
 
 	std::lock_guard<std::mutex> lock(_file_mutex);
 	std::snprintf(s.file, sizeof(s.file), "%s", _file.c_str());
+	std::snprintf(s.error, sizeof(s.error), "%s", _error.c_str());
 	_logger_status_pub.publish(s);
 }
 
@@ -191,27 +230,56 @@ void LoggerModule::Run()
 	_status_sub.copy(status);
 	const bool armed = status.arming_state == vehicle_status_s::ARMING_STATE_ARMED;
 	const int request = _request.exchange(0);
-	_manual_off = request == -1 ? true : (request == 1 ? false : _manual_off);
-	const bool wanted = request == 1 || (!_manual_off && (_mode == 1 || armed));
 
-	if (wanted && !_writer && !open_log(now)) {
-		// Said once, and no retry every tick: `logger on` tries again.
-		log_message_s message{};
-		message.timestamp = now;
-		message.severity = log_message_s::LEVEL_ERROR;
-		std::snprintf(message.text, sizeof(message.text), "logger: cannot create a log file under %s/log", _root.c_str());
-		_log_pub.publish(message);
+	if (request == -2) {
+		// `logger on` could not create its file: said on its console, now on the bus too.
+		std::string error;
 		{
 			std::lock_guard<std::mutex> lock(_file_mutex);
-			_error = message.text;
+			error = _error;
 		}
+		report_error(error, now);
+		publish_status(now);
 		_manual_off = true;
+	}
+
+	_manual_off = request == -1 ? true : (request == 1 ? false : _manual_off);
+	const bool wanted = request == 1 || (!_manual_off && (_mode == 1 || armed));
+	std::string pending_path;
+	std::unique_ptr<ulog::FileSink> pending = take_pending(pending_path);
+
+	if (wanted && !_writer) {
+		CreatedLog created = pending ? CreatedLog{std::move(pending), pending_path, ""} : create_log_file(_root);
+
+		if (created.sink) {
+			open_log(std::move(created), now);
+
+		} else {
+			// Said once, and no retry every tick: `logger on` tries again.
+			report_error("logger: " + created.error, now);
+			publish_status(now);
+			_manual_off = true;
+		}
+
 	} else if (!wanted && _writer) {
 		close_log();
 	}
 
+	if (pending) {
+		// A file of `logger on` that came while another was open: nothing was written to it.
+		pending.reset();
+		std::error_code ignored;
+		std::filesystem::remove(pending_path, ignored);
+	}
+
 	if (_writer) {
 		_collector.collect(*_writer, now);
+
+		if (_writer->failed()) {
+			close_log();  // reports why; `logger on` starts a new file
+			_manual_off = true;
+			return;
+		}
 
 		if (now >= _next_status_us) {
 			publish_status(now);

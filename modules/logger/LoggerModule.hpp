@@ -15,6 +15,7 @@
 #include <uORB/topics/vehicle_status.hpp>
 #include <work_queue/ScheduledWorkItem.hpp>
 
+#include "LogFile.hpp"
 #include "UlogCollector.hpp"
 #include <ulog/LogWriter.hpp>
 
@@ -25,6 +26,10 @@ namespace rfa::logger
 /// A work item on the logger queue collects the profile's topics at their rates, every parameter at
 /// start and on change, and log_message strings; a writer thread puts them on disk. Modes
 /// (SDLOG_MODE): from boot to shutdown, or while armed.
+///
+/// A file that cannot be created or written (read-only or full file system, missing directory) is
+/// never lost silently: `logger on` fails with the reason, and every failure is published as an
+/// error log_message and in logger_status.error, and shown by `logger status`.
 class LoggerModule final : public ModuleBase, public ScheduledWorkItem
 {
 public:
@@ -38,9 +43,11 @@ public:
 
 private:
 	void Run() override;
-	bool open_log(uint64_t now_us);
+	void open_log(CreatedLog created, uint64_t now_us);
 	void close_log();
+	void report_error(const std::string &text, uint64_t now_us);
 	void publish_status(uint64_t now_us);
+	std::unique_ptr<ulog::FileSink> take_pending(std::string &path);
 
 	std::string _root{"."};
 	ulog::UlogCollector _collector;
@@ -48,11 +55,14 @@ private:
 	std::unique_ptr<ulog::FileSink> _sink;
 	std::unique_ptr<ulog::LogWriter> _writer;
 	std::atomic<uint64_t> _opened_us{0};  // read by `logger status` on the shell thread
+	std::atomic<bool> _writing{false};    ///< a file is open and healthy (read by `logger on`)
 	std::atomic<int> _request{0};                ///< 1 on, -1 off (from the shell)
 	bool _manual_off{false};
 	mutable std::mutex _file_mutex;              ///< guards _file for the shell thread only
 	std::string _file;
-	std::string _error;                          ///< why the last file could not be opened
+	std::string _error;                          ///< why the last file could not be created or written
+	std::unique_ptr<ulog::FileSink> _pending_sink;  ///< made by `logger on` on the shell thread, for Run()
+	std::string _pending_path;
 
 	uORB::Subscription<vehicle_status_s> _status_sub{topic::vehicle_status};
 	uORB::Publication<logger_status_s> _logger_status_pub{topic::logger_status};

@@ -2,6 +2,7 @@
 #include "UlogCollector.hpp"
 
 #include <algorithm>
+#include <cstdio>
 #include <fstream>
 #include <sstream>
 
@@ -85,12 +86,46 @@ void UlogCollector::configure(const std::vector<ProfileEntry> &profile, ParamSto
 
 void UlogCollector::begin(LogWriter &writer, uint64_t now_us, const std::vector<std::pair<std::string, std::string>> &info)
 {
-	for (Logged &t : _topics) {
-		t.next_due_us = 0;
-	}
-
 	_encoder.begin(writer, now_us, info, _formats);
 	write_parameters(writer, now_us, false);
+	_lost_samples = 0;
+	_loss_episodes = 0;
+
+	// Catch up: what was published while no file was open is no loss of this file. The latest
+	// sample of each topic starts the file (after the parameters: those are the definitions).
+	for (Logged &t : _topics) {
+		if (t.subscription->copy_raw(_sample.get())) {
+			_encoder.sample(writer, now_us, t.stream, _sample.get(), t.subscription->meta()->o_size_no_padding);
+		}
+
+		t.next_due_us = t.interval_us == 0 ? 0 : now_us + t.interval_us;
+		t.lost_seen = t.subscription->lost_count();
+		t.loss_logged = false;
+	}
+}
+
+void UlogCollector::account_losses(LogWriter &writer, uint64_t now_us, Logged &topic)
+{
+	const uint64_t lost = topic.subscription->lost_count();
+
+	if (lost == topic.lost_seen) {
+		return;
+	}
+
+	_lost_samples += lost - topic.lost_seen;
+	_loss_episodes++;
+
+	if (!topic.loss_logged) {
+		// Once per topic and file: the count goes on in logger_status.
+		char text[128];
+		std::snprintf(text, sizeof(text), "logger: %s instance %u lost %llu samples (read too late; queue %u)",
+			      topic.subscription->meta()->o_name, topic.subscription->instance(),
+			      static_cast<unsigned long long>(lost - topic.lost_seen), topic.subscription->meta()->o_queue);
+		_encoder.logged_string(writer, now_us, log_message_s::LEVEL_WARNING, now_us, text);
+		topic.loss_logged = true;
+	}
+
+	topic.lost_seen = lost;
 }
 
 void UlogCollector::write_parameters(LogWriter &writer, uint64_t now_us, bool changed_only)
@@ -127,6 +162,10 @@ void UlogCollector::collect(LogWriter &writer, uint64_t now_us)
 			if (t.interval_us != 0) {
 				break;
 			}
+		}
+
+		if (t.interval_us == 0) {
+			account_losses(writer, now_us, t);
 		}
 	}
 

@@ -30,6 +30,10 @@ bool read_profile(const std::string &path, std::vector<ProfileEntry> &entries, s
 /// the definitions (formats of the profile's topics, every parameter), then per call of collect()
 /// every new sample of the profile's topics (each instance, at its interval), logged strings and
 /// changed parameters. Subscriptions are made at configure(); collect() does not allocate.
+///
+/// A topic logged at every message (interval 0) that the bus overwrites before collect() reads it
+/// loses samples: they are counted (the subscription's generation gap) and the first loss of each
+/// topic in a file is written into it as a warning, so a log never misses data silently.
 class UlogCollector
 {
 public:
@@ -41,15 +45,23 @@ public:
 	void begin(LogWriter &writer, uint64_t now_us, const std::vector<std::pair<std::string, std::string>> &info);
 	void collect(LogWriter &writer, uint64_t now_us);
 
+	/// Samples of interval-0 topics the bus overwrote before collect() read them, since begin().
+	uint64_t lost_samples() const { return _lost_samples; }
+	/// collect() calls that found such a loss, since begin().
+	uint32_t loss_episodes() const { return _loss_episodes; }
+
 private:
 	struct Logged {
 		std::unique_ptr<uORB::SubscriptionBase> subscription;
 		uint32_t interval_us{0};
 		uint64_t next_due_us{0};
-		int stream{-1};  ///< the encoder's handle
+		int stream{-1};          ///< the encoder's handle
+		uint64_t lost_seen{0};   ///< the subscription's lost count already accounted for
+		bool loss_logged{false};  ///< this file already says the topic lost samples
 	};
 
 	void write_parameters(LogWriter &writer, uint64_t now_us, bool changed_only);
+	void account_losses(LogWriter &writer, uint64_t now_us, Logged &topic);
 
 	ParamStore *_params{nullptr};
 	std::vector<Logged> _topics;
@@ -58,6 +70,8 @@ private:
 	UlogEncoder _encoder;
 	std::unique_ptr<uORB::Subscription<log_message_s>> _log_message_sub;
 	std::unique_ptr<uORB::Subscription<parameter_update_s>> _parameter_update_sub;
+	uint64_t _lost_samples{0};
+	uint32_t _loss_episodes{0};
 };
 
 }  // namespace rfa::ulog

@@ -54,7 +54,12 @@ void Observer::step()
 
 	if (_logger_sub.update(logger)) {
 		logger.file[sizeof(logger.file) - 1] = '\0';
+		logger.error[sizeof(logger.error) - 1] = '\0';
 		log_file = logger.file;
+
+		if (log_error.empty()) {
+			log_error = logger.error;  // the first one: a later file does not undo it
+		}
 	}
 
 	rotor_failure_status_s detection{};

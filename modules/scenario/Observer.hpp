@@ -34,7 +34,8 @@ public:
 	bool keyword(const std::string &name, bool &value) const;
 
 	ScenarioMetrics metrics;
-	std::string log_file;  ///< the logger's current file, empty before it writes one
+	std::string log_file;   ///< the logger's current file, empty before it writes one
+	std::string log_error;  ///< the logger's first failure to create or write a file, empty if none
 
 private:
 	uORB::Subscription<trajectory_s> _trajectory_sub{topic::trajectory};

@@ -95,10 +95,16 @@ int measure(ScenarioRun &run, const CommandArgs &args, Console &out)
 	return kCommandOk;
 }
 
-int must_fail(ScriptInterpreter &interpreter, const CommandArgs &args, Console &out)
+int must_fail(ScenarioRun &run, ScriptInterpreter &interpreter, const CommandArgs &args, Console &out)
 {
 	if (args.size() < 2) {
 		out.error("[scenario] must_fail COMMAND [ARGS...]");
+		return kCommandUsage;
+	}
+
+	if (!run.booted) {
+		// Before boot every module command is refused for want of the module: that proves nothing.
+		out.error("[scenario] must_fail before boot");
 		return kCommandUsage;
 	}
 
@@ -146,9 +152,9 @@ void add_scenario_builtins(Shell &shell, ScenarioRun &run, const std::filesystem
 	commands.add("measure", "scenario: start or stop the RMSE window", [&run](const CommandArgs & args, Console & out) {
 		return measure(run, args, out);
 	});
-	commands.add("must_fail", "scenario: run a command that has to be refused", [&interpreter](const CommandArgs & args,
+	commands.add("must_fail", "scenario: run a command that has to be refused", [&run, &interpreter](const CommandArgs & args,
 	Console & out) {
-		return must_fail(interpreter, args, out);
+		return must_fail(run, interpreter, args, out);
 	});
 	commands.add("expect", "scenario: a condition on a metric, checked at the end", [&run](const CommandArgs & args, Console & out) {
 		return expect(run, args, out);

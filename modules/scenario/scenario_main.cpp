@@ -7,8 +7,10 @@
 // FILE holds shell commands plus the builtins of ScenarioBuiltins (see test/sitl/scenarios/README.md).
 #include <unistd.h>
 
+#include <cerrno>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -32,6 +34,35 @@ namespace
 
 constexpr int kBadScenario = 2;
 
+/// A scenario file holds at least one command: not a directory, nor empty or only comments.
+bool check_scenario_file(const std::string &file, std::string &error)
+{
+	std::error_code code;
+
+	if (std::filesystem::is_directory(file, code)) {
+		error = file + " is a directory, not a scenario file";
+		return false;
+	}
+
+	std::ifstream in(file);
+
+	if (!in) {
+		error = "cannot read " + file;
+		return false;
+	}
+
+	for (std::string line; std::getline(in, line);) {
+		const size_t first = line.find_first_not_of(" \t\r");
+
+		if (first != std::string::npos && line[first] != '#') {
+			return true;
+		}
+	}
+
+	error = file + " has no commands";
+	return false;
+}
+
 int scenario_main(int argc, char **argv, const ProgramServices &services)
 {
 	ScenarioOptions options;
@@ -44,12 +75,24 @@ int scenario_main(int argc, char **argv, const ProgramServices &services)
 
 	const std::string file = std::filesystem::absolute(options.file).string();
 
-	if (!std::ifstream(file)) {
-		std::fprintf(stderr, "rfa scenario: cannot read %s\n", file.c_str());
+	if (!check_scenario_file(file, error)) {
+		std::fprintf(stderr, "rfa scenario: %s\n", error.c_str());
 		return kBadScenario;
 	}
 
 	const std::string json_path = options.json_path.empty() ? "" : std::filesystem::absolute(options.json_path).string();
+	// Opened now: a summary that cannot be written is found before the flight, not after it.
+	std::ofstream json_file;
+
+	if (!json_path.empty()) {
+		json_file.open(json_path);
+
+		if (!json_file) {
+			std::fprintf(stderr, "rfa scenario: cannot write --json %s: %s\n", json_path.c_str(), std::strerror(errno));
+			return kBadScenario;
+		}
+	}
+
 	// The ULog goes there, not into the private directory.
 	const std::string log_dir = options.log_dir.empty() ? "" : std::filesystem::absolute(options.log_dir).string();
 
@@ -91,7 +134,12 @@ int scenario_main(int argc, char **argv, const ProgramServices &services)
 	const int status = interpreter.run_file(file, console);
 	ScenarioMetrics &metrics = run.observer.metrics;
 	metrics.stop_window();
-	const bool bad = status == kCommandUsage || status == kCommandNotFound;
+
+	if (status == kCommandOk && !run.booted) {
+		console.error("[scenario] %s: ended without 'boot': nothing flew", file.c_str());
+	}
+
+	const bool bad = status == kCommandUsage || status == kCommandNotFound || (status == kCommandOk && !run.booted);
 
 	RunInfo info;
 	info.unmet = unmet_expectations(run.expectations, metrics);
@@ -107,17 +155,30 @@ int scenario_main(int argc, char **argv, const ProgramServices &services)
 		info.log_file = run.observer.log_file;
 	}
 
+	info.log_error = run.observer.log_error;
+
+	if (!info.log_error.empty()) {
+		std::fprintf(stderr, "rfa scenario: %s\n", info.log_error.c_str());
+	}
+
 	const std::string json = summary_json(info, metrics);
 	std::printf("%s\n", json.c_str());
+	bool json_written = true;
 
-	if (!json_path.empty()) {
-		std::ofstream(json_path) << json << '\n';
+	if (json_file.is_open()) {
+		json_file << json << '\n';
+		json_file.close();
+		json_written = static_cast<bool>(json_file);
+
+		if (!json_written) {
+			std::fprintf(stderr, "rfa scenario: writing --json %s failed\n", json_path.c_str());
+		}
 	}
 
 	shell.modules().stop_all();
 	set_time_pump({});
 	std::filesystem::remove_all(workdir);
-	return bad ? kBadScenario : (success ? 0 : 1);
+	return bad || !json_written ? kBadScenario : (success ? 0 : 1);
 }
 
 }  // namespace

@@ -89,15 +89,45 @@ TEST_F(InterpreterTest, ErrorsInsideASourcedFileNameBothLocations)
 	EXPECT_EQ(recorded, (std::vector<std::string> {"first", "ok"}));
 }
 
-TEST_F(InterpreterTest, MissingFileAndSourceLoop)
+TEST_F(InterpreterTest, MissingFileDirectoryAndSourceLoopAreBrokenScripts)
 {
-	EXPECT_NE(interpreter.run_file((dir / "missing").string(), console), rfa::kCommandOk);
+	// Usage, not a failed command: a scenario runner tells a broken script from a failed flight.
+	EXPECT_EQ(interpreter.run_file((dir / "missing").string(), console), rfa::kCommandUsage);
 	EXPECT_NE(console.text().find("cannot open script"), std::string::npos);
 
 	const std::string loop = (dir / "loop").string();
 	write("loop", "source " + loop + "\n");
-	EXPECT_NE(interpreter.run_file(loop, console), rfa::kCommandOk);
+	EXPECT_EQ(interpreter.run_file(loop, console), rfa::kCommandUsage);
 	EXPECT_NE(console.text().find("nested deeper"), std::string::npos);
+
+	const std::string sources_a_directory = write("dir_source", "source " + dir.string() + "\nrecord never\n");
+	EXPECT_EQ(interpreter.run_file(dir.string(), console), rfa::kCommandUsage);
+	EXPECT_EQ(interpreter.run_file(sources_a_directory, console), rfa::kCommandUsage);
+	EXPECT_NE(console.text().find("cannot open script '" + dir.string() + "': is a directory"), std::string::npos);
+	EXPECT_TRUE(recorded.empty());
+}
+
+TEST_F(InterpreterTest, ExpansionHasASizeCap)
+{
+	// Doubling a variable each line would exhaust memory (std::bad_alloc) without the cap.
+	const std::string doubling = write("doubling", "set A x\n" + [] {
+		std::string lines;
+
+		for (int i = 0; i < 64; i++) {
+			lines += "set A $A$A\n";
+		}
+
+		return lines;
+	}() + "record never\n");
+	EXPECT_EQ(interpreter.run_file(doubling, console), rfa::kCommandUsage);
+	EXPECT_NE(console.text().find("doubling:17: expanding 'A' makes the line longer than 65536 bytes"), std::string::npos)
+			<< console.text();
+	EXPECT_EQ(interpreter.variable("A")->size(), 32768u) << "the refused line changed nothing";
+	EXPECT_TRUE(recorded.empty());
+
+	interpreter.set_variable("B", std::string(30000, 'b'));
+	EXPECT_EQ(interpreter.run_line("record $B $B", console), rfa::kCommandOk) << "60000 bytes fit";
+	EXPECT_EQ(interpreter.run_line("record $B $B $B", console), rfa::kCommandUsage) << "90000 do not, across words too";
 }
 
 }  // namespace

@@ -18,3 +18,8 @@ add_test(NAME test_scenario_summary_json COMMAND ${RFA_PYTHON} -c
 	"import json, subprocess, sys; s = json.loads(subprocess.run([sys.argv[1]], capture_output=True, check=True, text=True).stdout); assert len(s['windows']) == 300 and len(s['failures']) == 120 and s['fdd_time_s'] is None, s"
 	$<TARGET_FILE:scenario_summary_example>)
 set_tests_properties(test_scenario_summary_json PROPERTIES LABELS unit TIMEOUT 60)
+
+# Small broken scenario files run by `rfa scenario`, each with the exit code the README promises.
+add_test(NAME test_scenario_exit_codes COMMAND ${RFA_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_scenario_exit_codes.py
+	$<TARGET_FILE:rfa>)
+set_tests_properties(test_scenario_exit_codes PROPERTIES LABELS sitl TIMEOUT 600)

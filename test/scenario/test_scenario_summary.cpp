@@ -55,7 +55,7 @@ TEST(ScenarioSummary, FieldsAndNumberFormats)
 		R"("fdd_time_s":0.055,"false_alarms":0,)",
 		R"("failures":[{"time_s":10.000,"unit":"propeller","type":"off","rotor":0}],)",
 		R"("detection":{"detection_time_s":10.055,"rotor":0,"type":"propeller","detector":"propeller_observer"},)",
-		R"("log":null,"windows":{"before_failure":{"rmse_m":0.0010,"max_error_m":0.0010}},"unmet":""})",
+		R"("log":null,"log_error":null,"windows":{"before_failure":{"rmse_m":0.0010,"max_error_m":0.0010}},"unmet":""})",
 	};
 
 	for (const char *part : expected) {
@@ -112,8 +112,19 @@ TEST(ScenarioSummary, ManyWindowsAndFailuresAndOddTextStayValid)
 	EXPECT_TRUE(JsonValidator::valid(json)) << json;
 	EXPECT_NE(json.find(R"("window \"299\"\u0009\\":{"rmse_m":2.9900,)"), std::string::npos);
 	EXPECT_NE(json.find(R"("type":"off\u000a","rotor":3}],"detection":null,)"), std::string::npos);
-	EXPECT_NE(json.find(R"("log":"/tmp/log\\2024.ulg",)"), std::string::npos);
+	EXPECT_NE(json.find(R"("log":"/tmp/log\\2024.ulg","log_error":null,)"), std::string::npos);
 	EXPECT_TRUE(json.ends_with(R"j(,"unmet":"rmse_m < 0.05 (is 0.07); crashed == 0 (is 1)"})j"));
+}
+
+TEST(ScenarioSummary, LogErrorIsAStringWhenTheLogFailed)
+{
+	ScenarioMetrics m;
+	RunInfo info = run_info();
+	info.log_error = "logger: cannot create /ro/log/2024-01-01: Read-only file system\n";
+	const std::string json = summary_json(info, m);
+	EXPECT_TRUE(JsonValidator::valid(json)) << json;
+	EXPECT_NE(json.find(R"("log":null,"log_error":"logger: cannot create /ro/log/2024-01-01: Read-only file system\u000a",)"),
+		  std::string::npos) << json;
 }
 
 }  // namespace

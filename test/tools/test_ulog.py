@@ -8,7 +8,9 @@ Usage: test_ulog.py SOURCE_DIR BUILD_DIR
 import json
 import os
 import random
+import resource
 import shutil
+import signal
 import struct
 import subprocess
 import sys
@@ -211,6 +213,20 @@ class SitlFlight(unittest.TestCase):
         self.assertEqual(self.log.errors, [])
         self.assertEqual(self.log.dropouts, [])
 
+    def test_every_topic_logged_at_every_message_is_complete(self):
+        # esc_status comes at 1 kHz and the logger runs at 200 Hz: a queue shorter than 5 lost 1 in 5.
+        esc = self.log.topic('esc_status')
+        stamps = esc['timestamp']
+        rate_hz = (len(stamps) - 1) / ((stamps[-1] - stamps[0]) * 1e-6)
+        self.assertAlmostEqual(rate_hz, 1000.0, delta=5.0)
+        gaps_us = stamps[1:] - stamps[:-1]
+        self.assertLessEqual(int(gaps_us.max()), 1000, 'no sample missing')
+        lost = [text for _, _, text in self.log.logged_messages if 'lost' in text and text.startswith('logger:')]
+        self.assertEqual(lost, [], 'no topic of the profile lost samples on the bus')
+        status = self.log.topic('logger_status')
+        self.assertEqual(int(status['lost_samples'].max()), 0)
+        self.assertEqual(int(status['dropouts'].max()), 0)
+
     def test_truth_and_odometry_are_separate_topics(self):
         truth = self.log.topic('vehicle_odometry_groundtruth')
         odometry = self.log.topic('vehicle_odometry')
@@ -233,6 +249,60 @@ class SitlFlight(unittest.TestCase):
                 self.assertEqual(f.read(8), b'\x89PNG\r\n\x1a\n', figure)
             self.assertIn(f'src="{figure}"', index)
         self.assertIn('detected rotor 0', index)
+
+
+def run_scenario(text, log_dir, preexec_fn=None):
+    with tempfile.TemporaryDirectory() as tmp:
+        path = os.path.join(tmp, 'logger.rfa')
+        with open(path, 'w') as f:
+            f.write(text)
+        result = subprocess.run([os.path.join(BUILD, 'bin', 'rfa'), 'scenario', path, '--log-dir', log_dir],
+                                capture_output=True, text=True, timeout=600, preexec_fn=preexec_fn)
+    summary = json.loads([line for line in result.stdout.splitlines() if line.startswith('{')][-1])
+    return result, summary
+
+
+class LoggerFailures(unittest.TestCase):
+    """A log that cannot be created or written is said, never lost silently."""
+
+    def setUp(self):
+        self.tmp = tempfile.mkdtemp()
+
+    def tearDown(self):
+        shutil.rmtree(self.tmp)
+
+    def test_log_directory_that_cannot_be_created(self):
+        # Under a regular file: no directory can be made there, whoever runs the test (even root).
+        blocker = os.path.join(self.tmp, 'not_a_directory')
+        with open(blocker, 'w') as f:
+            f.write('x')
+        result, summary = run_scenario('boot\nsleep 0.5\nmust_fail logger on\nlogger status\n',
+                                       os.path.join(blocker, 'logs'))
+        self.assertEqual(result.returncode, 0, result.stderr)
+        self.assertIsNone(summary['log'])
+        self.assertIn('logger: cannot create ' + blocker, summary['log_error'])
+        self.assertIn('Not a directory', summary['log_error'])
+        self.assertIn('[logger] cannot create ' + blocker, result.stderr, '`logger on` says why it failed')
+        self.assertIn('rfa scenario: logger: cannot create', result.stderr)
+        self.assertIn('\nlogger: cannot create ' + blocker, result.stderr, 'logger status shows it too')
+
+    def test_full_disk_ends_the_file_and_is_reported(self):
+        # RLIMIT_FSIZE makes write(2) fail (EFBIG) past 256 KiB, as a full disk does (ENOSPC).
+        limit = 256 * 1024
+
+        def limit_file_size():
+            signal.signal(signal.SIGXFSZ, signal.SIG_IGN)
+            resource.setrlimit(resource.RLIMIT_FSIZE, (limit, limit))
+
+        result, summary = run_scenario('boot\nsleep 5\nlogger status\n', self.tmp, limit_file_size)
+        self.assertEqual(result.returncode, 0, result.stderr)
+        self.assertIsNotNone(summary['log'])
+        self.assertIn('logger: writing ' + summary['log'] + ' failed: File too large', summary['log_error'])
+        self.assertIn('failed: File too large', result.stderr)
+        self.assertLessEqual(os.path.getsize(summary['log']), limit)
+        log = ULog(summary['log'])
+        self.assertEqual(log.errors, [], 'what reached the disk reads back')
+        self.assertGreater(len(log.topic('esc_status')['timestamp']), 100)
 
 
 if __name__ == '__main__':

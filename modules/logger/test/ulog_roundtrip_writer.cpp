@@ -37,7 +37,7 @@ int main(int argc, char *argv[])
 			    param_store());
 	ulog::FileSink sink;
 
-	if (!sink.open(argv[1])) {
+	if (sink.open(argv[1]) != 0) {
 		std::fprintf(stderr, "cannot write %s\n", argv[1]);
 		return 1;
 	}

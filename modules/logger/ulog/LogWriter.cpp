@@ -19,14 +19,18 @@ FileSink::~FileSink()
 	}
 }
 
-bool FileSink::open(const std::string &path)
+int FileSink::open(const std::string &path)
 {
 	_fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
-	return _fd >= 0;
+	return _fd >= 0 ? 0 : errno;
 }
 
-bool FileSink::write(const uint8_t *data, size_t size)
+int FileSink::write(const uint8_t *data, size_t size)
 {
+	if (_fd < 0) {
+		return EBADF;
+	}
+
 	while (size > 0) {
 		const ssize_t n = ::write(_fd, data, size);
 
@@ -34,15 +38,19 @@ bool FileSink::write(const uint8_t *data, size_t size)
 			continue;
 		}
 
-		if (n <= 0) {
-			return false;
+		if (n < 0) {
+			return errno;
+		}
+
+		if (n == 0) {
+			return ENOSPC;  // write(2) takes nothing only when the device has no room
 		}
 
 		data += n;
 		size -= static_cast<size_t>(n);
 	}
 
-	return true;
+	return 0;
 }
 
 LogWriter::LogWriter(LogSink &sink, size_t buffer_bytes) : _sink(sink), _buffer(buffer_bytes) {}
@@ -63,6 +71,11 @@ void LogWriter::start(uint64_t start_us)
 bool LogWriter::add(Message &message, uint64_t now_us)
 {
 	if (!message.valid()) {
+		return false;
+	}
+
+	if (failed()) {
+		_dropped++;  // the file ended at its failed write
 		return false;
 	}
 
@@ -102,11 +115,18 @@ void LogWriter::run()
 		const size_t n = _buffer.pop(chunk.get(), 64 * 1024);
 
 		if (n > 0) {
-			if (!_sink.write(chunk.get(), n)) {
-				_failed.store(true);
+			// After a failed write nothing more goes to the sink: the file keeps what was complete.
+			if (!failed()) {
+				const int error = _sink.write(chunk.get(), n);
+
+				if (error != 0) {
+					_write_error.store(error);
+
+				} else {
+					_written.fetch_add(n, std::memory_order_relaxed);
+				}
 			}
 
-			_written.fetch_add(n, std::memory_order_relaxed);
 			continue;
 		}
 

@@ -14,12 +14,13 @@
 namespace rfa::ulog
 {
 
-/// Where the bytes go: a file, or a test's slow disk.
+/// Where the bytes go: a file, or a test's slow or full disk.
 class LogSink
 {
 public:
 	virtual ~LogSink() = default;
-	virtual bool write(const uint8_t *data, size_t size) = 0;
+	/// All `size` bytes, or the errno value of the failure (ENOSPC, EIO, ...); 0 on success.
+	virtual int write(const uint8_t *data, size_t size) = 0;
 };
 
 /// An append-only file: everything written is on disk up to the last complete write, whatever
@@ -28,8 +29,9 @@ class FileSink final : public LogSink
 {
 public:
 	~FileSink() override;
-	bool open(const std::string &path);
-	bool write(const uint8_t *data, size_t size) override;
+	/// 0, or the errno value of open(2) (EACCES, EROFS, ENOENT, ...).
+	int open(const std::string &path);
+	int write(const uint8_t *data, size_t size) override;
 
 private:
 	int _fd{-1};
@@ -38,6 +40,8 @@ private:
 /// The ULog stream: the caller (one thread, the collection loop) adds messages, a writer thread
 /// drains them to the sink. Adding never blocks on the sink: when the buffer is full the message is
 /// dropped, and the next message that fits is preceded by a dropout ('O') with the time lost.
+/// The first failed write (a full disk) ends the file: nothing more reaches the sink, later
+/// messages are counted as dropped, and write_error() says why until the caller closes it.
 class LogWriter
 {
 public:
@@ -51,10 +55,13 @@ public:
 	/// Drains everything added so far and stops the thread.
 	void stop();
 
+	/// Bytes the sink took.
 	uint64_t bytes_written() const { return _written.load(std::memory_order_relaxed); }
 	uint64_t dropped_messages() const { return _dropped; }
 	uint32_t dropouts() const { return _dropouts; }
-	bool failed() const { return _failed.load(); }
+	/// The errno value of the first failed write, 0 while every write succeeded.
+	int write_error() const { return _write_error.load(); }
+	bool failed() const { return write_error() != 0; }
 
 private:
 	void run();
@@ -65,7 +72,7 @@ private:
 	std::mutex _wake_mutex;        ///< held by the writer thread only while it waits
 	std::condition_variable _wake;
 	std::atomic<bool> _stopping{false};
-	std::atomic<bool> _failed{false};
+	std::atomic<int> _write_error{0};
 	std::atomic<uint64_t> _written{0};
 	uint64_t _dropped{0};
 	uint32_t _dropouts{0};

@@ -103,6 +103,15 @@ std::string summary_json(const RunInfo &run, const ScenarioMetrics &metrics)
 		json.string(run.log_file);
 	}
 
+	json.key("log_error");
+
+	if (run.log_error.empty()) {
+		json.null();
+
+	} else {
+		json.string(run.log_error);
+	}
+
 	json.key("windows").begin_object();
 
 	for (const ScenarioMetrics::Window &w : metrics.windows()) {

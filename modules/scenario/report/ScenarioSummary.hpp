@@ -17,6 +17,7 @@ struct RunInfo {
 	double sim_time_s{0.0};
 	double wall_time_s{0.0};   ///< host time of the run
 	std::string log_file;      ///< the ULog when it outlives the run; empty: null
+	std::string log_error;     ///< why the ULog could not be created or written; empty: null
 	std::string unmet;         ///< the unmet expectations
 };
 

@@ -56,6 +56,33 @@ class PlantReplay(unittest.TestCase):
         result, _ = replay('0,0,0,0,0\n', '--bogus')
         self.assertEqual(result.returncode, 2)
 
+    def test_out_of_range_and_malformed_numbers_are_refused_before_any_output(self):
+        for text, message in (('0,0,0,0,0\n1,-100,0,0,0\n', 'in.csv:2: rpm0 = -100 is outside [0, 25000] rpm'),
+                              ('0,0,0,1e9,0\n', 'in.csv:1: rpm2 = 1e+09 is outside [0, 25000] rpm'),
+                              ('-1,0,0,0,0\n0,0,0,0,0\n', 'in.csv:1: time -1 s is negative'),
+                              ('0,0,0,0,0\n0,0,0,0,0\n', 'in.csv:2: times must increase'),
+                              ('0,0,0,0,0,\n', 'in.csv:1: expected 5 columns'),
+                              ('0,0,0,0,1\x002\n', 'in.csv:1: expected t,rpm0'),
+                              ('0,0x10,0,0,0\n', 'in.csv:1: expected t,rpm0'),
+                              ('0,0,0,0,0\n1000000,0,0,0,0\n', 'in.csv:2: time 1e+06 s is beyond --max-time 600 s')):
+            result, _ = replay(text)
+            self.assertEqual(result.returncode, 2, repr(text))
+            self.assertIn(message, result.stderr, repr(text))
+            self.assertEqual(result.stdout, '', repr(text))
+
+    def test_max_time(self):
+        result, rows = replay('0,0,0,0,0\n0.5,0,0,0,0\n', '--no-noise', '--max-time', '0.5')
+        self.assertEqual(result.returncode, 0, result.stderr)
+        self.assertEqual(len(rows), 501, 'up to the bound itself')
+        result, _ = replay('0,0,0,0,0\n0.6,0,0,0,0\n', '--max-time', '0.5')
+        self.assertEqual(result.returncode, 2)
+        self.assertIn('in.csv:2: time 0.6 s is beyond --max-time 0.5 s', result.stderr)
+        self.assertEqual(result.stdout, '')
+        for bad in ('0', '-1', 'inf', 'nan', '1e308', '0x10', '', '10s'):
+            result, _ = replay('0,0,0,0,0\n', '--max-time', bad)
+            self.assertEqual(result.returncode, 2, bad)
+            self.assertIn('--max-time needs seconds in (0, 86400]', result.stderr, bad)
+
 
 if __name__ == '__main__':
     TOOL, AIRFRAME = sys.argv.pop(1), sys.argv.pop(1)

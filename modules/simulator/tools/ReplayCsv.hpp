@@ -2,6 +2,7 @@
 #pragma once
 
 #include <array>
+#include <optional>
 #include <string>
 
 #include <plant/FailureInjection.hpp>
@@ -21,8 +22,23 @@ struct ReplayLine {
 	std::string error{};  ///< what is wrong, without the FILE:LINE prefix
 };
 
-/// Parses one line; a setpoint has exactly five finite numbers. Whether times increase is for the
-/// caller, who sees every line.
+/// Parses one line; a setpoint has exactly five finite plain decimal numbers (blanks around them
+/// allowed; no hex, "inf", "nan" or embedded NUL). Ranges and the order of times are for
+/// check_setpoint(), which sees every line.
 ReplayLine parse_replay_line(const std::string &line);
+
+/// What a replay may ask of the plant.
+struct ReplayLimits {
+	double rpm_max{25000.0};   ///< the airframe's maximum rotor speed [rpm]
+	double max_time_s{600.0};  ///< the last setpoint time allowed (--max-time) [s]
+};
+
+inline constexpr double kDefaultReplayMaxTime_s = 600.0;
+/// --max-time above this is a typing error: an hour at 1 kHz is already ~300 MB of CSV.
+inline constexpr double kLargestReplayMaxTime_s = 86400.0;
+
+/// A setpoint against the limits and the previous setpoint's time: empty when it is fine,
+/// otherwise what is wrong (value and allowed range), without the FILE:LINE prefix.
+std::string check_setpoint(const ReplayLine &setpoint, std::optional<double> previous_time_s, const ReplayLimits &limits);
 
 }  // namespace rfa::sim

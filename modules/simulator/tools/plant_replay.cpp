@@ -2,13 +2,16 @@
 // rfa_plant_replay: the plant alone, driven by a CSV of timed rotor speed setpoints, for system
 // identification and model checks. Writes the true state at 1 kHz.
 //
-//   rfa_plant_replay [--airframe FILE] [--no-ground] [--no-noise] [--seed N] [-o OUT.csv] INPUT.csv
+//   rfa_plant_replay [--airframe FILE] [--no-ground] [--no-noise] [--seed N] [--max-time S] [-o OUT.csv] INPUT.csv
 //
 // INPUT: lines "t,rpm0,rpm1,rpm2,rpm3" (s, rpm; held until the next line; the run ends at the last
 // time), an optional header line starting with "t", '#' comments, and failure lines in the
-// syntax of the `failure` command ("failure motor off -i 0 -t 2.5").
+// syntax of the `failure` command ("failure motor off -i 0 -t 2.5"). Times are non-negative and
+// increase, up to --max-time (default 600 s); rpm lie in [0, VEH_RPM_MAX]. Any bad line is refused
+// with its line number before anything is written.
 // OUTPUT: t,x,y,z,qw,qx,qy,qz,vx,vy,vz,p,q,r,w0,w1,w2,w3 (world ENU position and velocity,
 // body rates, rotor speeds in rpm).
+#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -90,6 +93,21 @@ bool load_airframe(const std::string &path, std::string &error)
 	return true;
 }
 
+/// --max-time: a finite plain decimal in (0, kLargestReplayMaxTime_s].
+bool parse_max_time(const std::string &text, double &seconds)
+{
+	double value = 0.0;
+	const auto [end, status] = std::from_chars(text.data(), text.data() + text.size(), value);
+
+	if (status != std::errc() || end != text.data() + text.size() || !(value > 0.0)
+	    || value > rfa::sim::kLargestReplayMaxTime_s) {
+		return false;
+	}
+
+	seconds = value;
+	return true;
+}
+
 }  // namespace
 
 int main(int argc, char *argv[])
@@ -97,6 +115,7 @@ int main(int argc, char *argv[])
 	std::string airframe, input, output;
 	bool ground = true, noise = true;
 	long seed = 1;
+	double max_time_s = rfa::sim::kDefaultReplayMaxTime_s;
 
 	for (int i = 1; i < argc; i++) {
 		const std::string arg = argv[i];
@@ -118,12 +137,19 @@ int main(int argc, char *argv[])
 				return fail("--seed needs a non-negative integer");
 			}
 
+		} else if (arg == "--max-time" && i + 1 < argc) {
+			if (!parse_max_time(argv[++i], max_time_s)) {
+				return fail("--max-time needs seconds in (0, " + std::to_string(static_cast<int>(rfa::sim::kLargestReplayMaxTime_s))
+					    + "], not '" + argv[i] + "'");
+			}
+
 		} else if (arg == "-o" && i + 1 < argc) {
 			output = argv[++i];
 
 		} else if (arg == "-h" || arg == "--help") {
-			std::printf("Usage: rfa_plant_replay [--airframe FILE] [--no-ground] [--no-noise] [--seed N] [-o OUT.csv] INPUT.csv\n"
-				    "  INPUT: t,rpm0,rpm1,rpm2,rpm3 lines and 'failure ...' lines; output at 1 kHz:\n"
+			std::printf("Usage: rfa_plant_replay [--airframe FILE] [--no-ground] [--no-noise] [--seed N] [--max-time S] [-o OUT.csv] INPUT.csv\n"
+				    "  INPUT: t,rpm0,rpm1,rpm2,rpm3 lines and 'failure ...' lines; times >= 0, increasing, up to\n"
+				    "  --max-time (default 600 s); rpm in [0, VEH_RPM_MAX]; output at 1 kHz:\n"
 				    "  t,x,y,z,qw,qx,qy,qz,vx,vy,vz,p,q,r,w0,w1,w2,w3\n");
 			return 0;
 
@@ -166,6 +192,7 @@ int main(int argc, char *argv[])
 	}
 
 	rfa::sim::Simulation sim(config);
+	const rfa::sim::ReplayLimits limits{config.plant.vehicle.rpm_max, max_time_s};
 	std::vector<Row> rows;
 	std::string line;
 	int number = 0;
@@ -188,13 +215,14 @@ int main(int argc, char *argv[])
 			continue;
 		}
 
-		const Row row{parsed.time_s, parsed.rpm};
+		const std::string wrong = rfa::sim::check_setpoint(
+			parsed, rows.empty() ? std::nullopt : std::optional<double>(rows.back().time_s), limits);
 
-		if (!rows.empty() && row.time_s <= rows.back().time_s) {
-			return fail(where + "times must increase");
+		if (!wrong.empty()) {
+			return fail(where + wrong);
 		}
 
-		rows.push_back(row);
+		rows.push_back(Row{parsed.time_s, parsed.rpm});
 	}
 
 	if (rows.empty()) {

@@ -2,6 +2,7 @@
 #include "ScriptInterpreter.hpp"
 
 #include <cctype>
+#include <filesystem>
 #include <fstream>
 
 #include "Tokenizer.hpp"
@@ -119,16 +120,24 @@ int ScriptInterpreter::run_words(const CommandArgs &args, Console &console, cons
 
 int ScriptInterpreter::run_file(const std::string &path, Console &console)
 {
+	// A script that cannot be run is a broken script (usage), not a command that failed.
 	if (_depth >= kMaxSourceDepth) {
 		console.error("[shell] %s: scripts nested deeper than %d (source loop?)", path.c_str(), kMaxSourceDepth);
-		return kCommandFailed;
+		return kCommandUsage;
+	}
+
+	std::error_code error;
+
+	if (std::filesystem::is_directory(path, error)) {
+		console.error("[shell] cannot open script '%s': is a directory", path.c_str());
+		return kCommandUsage;
 	}
 
 	std::ifstream file(path);
 
 	if (!file) {
 		console.error("[shell] cannot open script '%s'", path.c_str());
-		return kCommandFailed;
+		return kCommandUsage;
 	}
 
 	_depth++;

@@ -24,9 +24,11 @@ TokenizeResult tokenize(std::string_view line,
 	bool in_word = false;
 	bool quoted = false;  // a word with quotes is kept even when empty; a bare empty expansion is no word
 	size_t i = 0;
+	size_t finished_bytes = 0;  // of the words already finished
 
 	auto finish_word = [&] {
 		if (!word.empty() || quoted) {
+			finished_bytes += word.size();
 			result.words.push_back(std::move(word));
 		}
 
@@ -84,6 +86,12 @@ TokenizeResult tokenize(std::string_view line,
 
 		if (!value) {
 			result.error = "undefined variable '" + std::string(name) + "'";
+			return false;
+		}
+
+		if (finished_bytes + out.size() + value->size() > kMaxExpandedLineBytes) {
+			result.error = "expanding '" + std::string(name) + "' makes the line longer than "
+				       + std::to_string(kMaxExpandedLineBytes) + " bytes";
 			return false;
 		}
 

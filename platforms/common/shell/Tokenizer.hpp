@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
+#include <cstddef>
 #include <functional>
 #include <optional>
 #include <string>
@@ -20,7 +21,10 @@ struct TokenizeResult {
 /// expand variables; 'single quotes' group literally; a backslash escapes the next character;
 /// a word starting with '#' starts a comment. $NAME and ${NAME} expand through `lookup`, and
 /// ${NAME:-fallback} to the fallback when NAME is unset; any other unknown variable is an error,
-/// so a typo never turns into an empty argument.
+/// so a typo never turns into an empty argument. A line whose words grow beyond
+/// kMaxExpandedLineBytes through expansion is an error (`set A $A$A` repeated doubles each time).
+inline constexpr size_t kMaxExpandedLineBytes = 64 * 1024;
+
 TokenizeResult tokenize(std::string_view line,
 			const std::function<std::optional<std::string>(std::string_view name)> &lookup);
 

@@ -1,9 +1,10 @@
 // SPDX-License-Identifier: MIT
-// The ULog stream: message framing, and a slow disk that never blocks the producer but leaves a
-// dropout in the file, which still holds only complete messages.
+// The ULog stream: message framing, a slow disk that never blocks the producer but leaves a
+// dropout in the file, which still holds only complete messages, and a disk that fills up.
 #include <gtest/gtest.h>
 
 #include <atomic>
+#include <cerrno>
 #include <cstring>
 #include <mutex>
 #include <vector>
@@ -19,7 +20,7 @@ using namespace rfa::ulog;
 class StuckSink final : public LogSink
 {
 public:
-	bool write(const uint8_t *data, size_t size) override
+	int write(const uint8_t *data, size_t size) override
 	{
 		while (!released.load()) {
 			std::this_thread::yield();
@@ -27,12 +28,35 @@ public:
 
 		std::lock_guard<std::mutex> lock(mutex);
 		bytes.insert(bytes.end(), data, data + size);
-		return true;
+		return 0;
 	}
 
 	std::atomic<bool> released{false};
 	std::mutex mutex;
 	std::vector<uint8_t> bytes;
+};
+
+/// A disk with room for `capacity` bytes: it takes what fits of the write that fills it, then ENOSPC.
+class FullDiskSink final : public LogSink
+{
+public:
+	explicit FullDiskSink(size_t capacity) : _capacity(capacity) {}
+
+	int write(const uint8_t *data, size_t size) override
+	{
+		std::lock_guard<std::mutex> lock(mutex);
+		calls++;
+		const size_t room = _capacity - bytes.size();
+		bytes.insert(bytes.end(), data, data + std::min(size, room));
+		return size <= room ? 0 : ENOSPC;
+	}
+
+	std::mutex mutex;
+	std::vector<uint8_t> bytes;
+	int calls{0};
+
+private:
+	const size_t _capacity;
 };
 
 /// Message types in order; false if the stream does not chain exactly from the header to the end.
@@ -117,6 +141,44 @@ TEST(LogWriter, SlowDiskNeverBlocksTheProducerAndLeavesADropout)
 	EXPECT_EQ(types.back(), 'D');
 	EXPECT_EQ(types[types.size() - 2], 'O');
 	EXPECT_EQ(writer.dropouts(), 1u);
+}
+
+TEST(LogWriter, FullDiskEndsTheFileSaysWhyAndCountsTheRestAsDropped)
+{
+	FullDiskSink sink(10000);
+	LogWriter writer(sink, 1 << 20);
+	writer.start(0);
+	uint8_t payload[200] = {};
+
+	for (int i = 0; i < 30; i++) {
+		Message d = data(0, payload, sizeof(payload));
+		ASSERT_TRUE(writer.add(d, static_cast<uint64_t>(i) * 1000)) << "the buffer has room: " << i;
+	}
+
+	writer.stop();  // drains the 16 + 30 * 205 bytes: fits
+	EXPECT_EQ(writer.write_error(), 0);
+	EXPECT_EQ(writer.bytes_written(), 16u + 30u * 205u);
+
+	FullDiskSink full(5000);
+	LogWriter filling(full, 1 << 20);
+	filling.start(0);
+
+	for (int i = 0; i < 30; i++) {
+		Message d = data(0, payload, sizeof(payload));
+		filling.add(d, static_cast<uint64_t>(i) * 1000);
+	}
+
+	filling.stop();
+	EXPECT_EQ(filling.write_error(), ENOSPC);
+	EXPECT_TRUE(filling.failed());
+	EXPECT_LT(filling.bytes_written(), 5000u) << "only writes the disk took whole count as written";
+	const int calls = full.calls;
+
+	Message later = data(0, payload, sizeof(payload));
+	EXPECT_FALSE(filling.add(later, 60000)) << "a failed file takes nothing more";
+	EXPECT_GE(filling.dropped_messages(), 1u);
+	EXPECT_EQ(full.calls, calls) << "the sink is not written again";
+	EXPECT_EQ(full.bytes.size(), 5000u);
 }
 
 }  // namespace

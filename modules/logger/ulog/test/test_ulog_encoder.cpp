@@ -19,11 +19,11 @@ using namespace rfa::ulog;
 class MemorySink final : public LogSink
 {
 public:
-	bool write(const uint8_t *data, size_t size) override
+	int write(const uint8_t *data, size_t size) override
 	{
 		std::lock_guard<std::mutex> lock(mutex);
 		bytes.insert(bytes.end(), data, data + size);
-		return true;
+		return 0;
 	}
 
 	std::mutex mutex;

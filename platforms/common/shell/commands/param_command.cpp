@@ -107,16 +107,18 @@ int set(const CommandArgs &args, Console &console, bool as_default)
 	ParamStore &store = param_store();
 	const int index = store.find(args[2]);
 
+	// A name or value the table refuses is a malformed argument (usage), as a script typo is.
 	if (index < 0) {
 		console.error("[param] unknown parameter '%s'", args[2].c_str());
-		return kCommandFailed;
+		return kCommandUsage;
 	}
 
 	const std::string before = store.format(index, as_default ? store.default_value(index) : store.value(index));
 	const ParamResult result = as_default ? store.set_default(args[2], args[3]) : store.set(args[2], args[3]);
 
 	if (!result.ok) {
-		return report(result, console);
+		console.error("[param] %s", result.message.c_str());
+		return kCommandUsage;
 	}
 
 	const std::string after = store.format(index, as_default ? store.default_value(index) : store.value(index));
