@@ -22,6 +22,8 @@ class StuckSink final : public LogSink
 public:
 	int write(const uint8_t *data, size_t size) override
 	{
+		entered.store(true);
+
 		while (!released.load()) {
 			std::this_thread::yield();
 		}
@@ -31,6 +33,7 @@ public:
 		return 0;
 	}
 
+	std::atomic<bool> entered{false};
 	std::atomic<bool> released{false};
 	std::mutex mutex;
 	std::vector<uint8_t> bytes;
@@ -107,6 +110,12 @@ TEST(LogWriter, SlowDiskNeverBlocksTheProducerAndLeavesADropout)
 	StuckSink sink;
 	LogWriter writer(sink, 64 * 1024);
 	writer.start(0);
+
+	// The writer thread holds the header and is stuck in the sink: from here the buffer alone
+	// decides what is accepted, however late the thread was scheduled.
+	while (!sink.entered.load()) {
+		std::this_thread::yield();
+	}
 	Message flags = flag_bits();
 	ASSERT_TRUE(writer.add(flags, 0));
 	uint8_t payload[200] = {};
