@@ -240,11 +240,17 @@ void LoggerModule::Run()
 		}
 		report_error(error, now);
 		publish_status(now);
+		_manual_on = false;
 		_manual_off = true;
 	}
 
-	_manual_off = request == -1 ? true : (request == 1 ? false : _manual_off);
-	const bool wanted = request == 1 || (!_manual_off && (_mode == 1 || armed));
+	if (request == 1 || request == -1) {
+		// `logger on` holds until `logger off` (also between flights in the while-armed mode).
+		_manual_on = request == 1;
+		_manual_off = request == -1;
+	}
+
+	const bool wanted = _manual_on || (!_manual_off && (_mode == 1 || armed));
 	std::string pending_path;
 	std::unique_ptr<ulog::FileSink> pending = take_pending(pending_path);
 
@@ -258,6 +264,7 @@ void LoggerModule::Run()
 			// Said once, and no retry every tick: `logger on` tries again.
 			report_error("logger: " + created.error, now);
 			publish_status(now);
+			_manual_on = false;
 			_manual_off = true;
 		}
 
@@ -277,6 +284,7 @@ void LoggerModule::Run()
 
 		if (_writer->failed()) {
 			close_log();  // reports why; `logger on` starts a new file
+			_manual_on = false;
 			_manual_off = true;
 			return;
 		}

@@ -57,7 +57,8 @@ private:
 	std::atomic<uint64_t> _opened_us{0};  // read by `logger status` on the shell thread
 	std::atomic<bool> _writing{false};    ///< a file is open and healthy (read by `logger on`)
 	std::atomic<int> _request{0};                ///< 1 on, -1 off (from the shell)
-	bool _manual_off{false};
+	bool _manual_on{false};   ///< `logger on`: log whatever the mode says
+	bool _manual_off{false};  ///< `logger off`, or a failure: no file until `logger on`
 	mutable std::mutex _file_mutex;              ///< guards _file for the shell thread only
 	std::string _file;
 	std::string _error;                          ///< why the last file could not be created or written

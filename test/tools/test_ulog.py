@@ -286,6 +286,15 @@ class LoggerFailures(unittest.TestCase):
         self.assertIn('rfa scenario: logger: cannot create', result.stderr)
         self.assertIn('\nlogger: cannot create ' + blocker, result.stderr, 'logger status shows it too')
 
+    def test_logger_on_holds_while_disarmed_in_the_while_armed_mode(self):
+        result, summary = run_scenario('param set SDLOG_MODE 0\nboot\nsleep 0.5\nlogger on\nsleep 1\nlogger status\n',
+                                       self.tmp)
+        self.assertEqual(result.returncode, 0, result.stderr)
+        self.assertIn('logging to ' + summary['log'], result.stderr, 'still open a second later')
+        self.assertIsNone(summary['log_error'])
+        stamps = ULog(summary['log']).topic('esc_status')['timestamp']
+        self.assertAlmostEqual(len(stamps), 1000, delta=20)
+
     def test_full_disk_ends_the_file_and_is_reported(self):
         # RLIMIT_FSIZE makes write(2) fail (EFBIG) past 256 KiB, as a full disk does (ENOSPC).
         limit = 256 * 1024
