@@ -307,7 +307,8 @@ class LoggerFailures(unittest.TestCase):
         self.assertEqual(result.returncode, 0, result.stderr)
         self.assertIsNotNone(summary['log'])
         self.assertIn('logger: writing ' + summary['log'] + ' failed: File too large', summary['log_error'])
-        self.assertIn('failed: File too large', result.stderr)
+        self.assertIn('\nlogger: writing ' + summary['log'] + ' failed: File too large\nlast file', result.stderr,
+                      'logger status says why the file ended')
         self.assertLessEqual(os.path.getsize(summary['log']), limit)
         log = ULog(summary['log'])
         self.assertEqual(log.errors, [], 'what reached the disk reads back')
