@@ -27,15 +27,15 @@ struct ReplayLine {
 /// check_setpoint(), which sees every line.
 ReplayLine parse_replay_line(const std::string &line);
 
+inline constexpr double kDefaultReplayMaxTime_s = 600.0;
+/// --max-time above this is a typing error: a day at 1 kHz is already ~13 GB of CSV.
+inline constexpr double kLargestReplayMaxTime_s = 86400.0;
+
 /// What a replay may ask of the plant.
 struct ReplayLimits {
-	double rpm_max{25000.0};   ///< the airframe's maximum rotor speed [rpm]
-	double max_time_s{600.0};  ///< the last setpoint time allowed (--max-time) [s]
+	double rpm_max{25000.0};                       ///< the airframe's maximum rotor speed [rpm]
+	double max_time_s{kDefaultReplayMaxTime_s};    ///< the last setpoint time allowed (--max-time) [s]
 };
-
-inline constexpr double kDefaultReplayMaxTime_s = 600.0;
-/// --max-time above this is a typing error: an hour at 1 kHz is already ~300 MB of CSV.
-inline constexpr double kLargestReplayMaxTime_s = 86400.0;
 
 /// A setpoint against the limits and the previous setpoint's time: empty when it is fine,
 /// otherwise what is wrong (value and allowed range), without the FILE:LINE prefix.
