@@ -4,6 +4,7 @@
 #include <param/param.hpp>
 #include <shell/CommandRegistry.hpp>
 #include <shell/VehicleCommandClient.hpp>
+#include <time/hrt.hpp>
 
 #include <plant/FailureInjection.hpp>
 
@@ -46,6 +47,14 @@ int failure_command(const CommandArgs &args, Console &console)
 	}
 
 	const FailureRequest &r = parsed.request;
+	const double now_s = hrt_absolute_time() * 1e-6;
+
+	if (r.at_time_s >= 0.0 && r.at_time_s < now_s) {
+		// A past instant would fire at once: say so rather than inject now what was meant for then.
+		console.error("[failure] -t %.3f s is in the past (simulation time now %.3f s)", r.at_time_s, now_s);
+		return kCommandUsage;
+	}
+
 	vehicle_command_s command{};
 	command.command = vehicle_command_s::VEHICLE_CMD_INJECT_FAILURE;
 	command.param1 = static_cast<float>(r.unit);

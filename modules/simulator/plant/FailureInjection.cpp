@@ -65,6 +65,10 @@ std::string FailureRequest::check() const
 		return "a partial loss needs a fraction -p in (0, 1)";
 	}
 
+	if (std::isnan(at_time_s) || at_time_s > kMaxScheduleTime_s) {
+		return "a scheduled time -t must be in [0, 1e6] s of simulation time";
+	}
+
 	return {};
 }
 
@@ -146,7 +150,12 @@ FailureParse parse_failure_args(const std::vector<std::string> &args)
 		} else if (args[i] == "-p") {
 			r.thrust_loss = value;
 
-		} else if (args[i] == "-t" && value >= 0.0) {
+		} else if (args[i] == "-t") {
+			if (!(value >= 0.0 && value <= FailureRequest::kMaxScheduleTime_s)) {
+				result.error = "-t " + args[i + 1] + " is outside [0, 1e6] s of simulation time";
+				return result;
+			}
+
 			r.at_time_s = value;
 
 		} else {

@@ -20,6 +20,7 @@ struct FailureRequest {
 	double duration_s{0.0};     ///< jam only
 	double thrust_loss{0.0};    ///< partial only, in (0, 1)
 	double at_time_s{-1.0};     ///< sim time to inject at; negative: now
+	static constexpr double kMaxScheduleTime_s = 1e6;  ///< latest -t, as the runner's longest --timeout
 
 	/// Empty if the request is complete and consistent, else what is wrong.
 	std::string check() const;

@@ -2,6 +2,8 @@
 // `failure` argument checking: bad input is refused with a reason and injects nothing.
 #include <gtest/gtest.h>
 
+#include <limits>
+
 #include <plant/FailureInjection.hpp>
 
 namespace
@@ -67,6 +69,23 @@ TEST(FailureInjection, BadInputIsRefusedWithAReason)
 		EXPECT_FALSE(r.ok) << joined;
 		EXPECT_FALSE(r.error.empty()) << joined;
 	}
+}
+
+TEST(FailureInjection, AScheduledTimeOutsideTheRangeIsRefusedWithTheRange)
+{
+	for (const char *time : {"-3", "1e308", "1000000.5"}) {
+		const rfa::sim::FailureParse r = parse_failure_args({"propeller", "off", "-i", "0", "-t", time});
+		EXPECT_FALSE(r.ok) << time;
+		EXPECT_NE(r.error.find("[0, 1e6] s"), std::string::npos) << time << ": " << r.error;
+	}
+
+	EXPECT_TRUE(parse_failure_args({"propeller", "off", "-i", "0", "-t", "1000000"}).ok);
+	rfa::sim::FailureRequest request;
+	request.unit = rfa::sim::FailureRequest::Unit::propeller;
+	request.type = rfa::sim::FailureRequest::Type::off;
+	request.rotor = 0;
+	request.at_time_s = std::numeric_limits<double>::quiet_NaN();  // what a command could carry
+	EXPECT_FALSE(request.check().empty());
 }
 
 TEST(FailureInjection, AHugeRotorIndexIsRefusedNotConverted)
