@@ -24,17 +24,24 @@ add_library(rfa_work_queue STATIC
 target_include_directories(rfa_work_queue PUBLIC ${common_include})
 target_link_libraries(rfa_work_queue PUBLIC rfa_time Threads::Threads)
 
+# Whole small regular files for the shell and the parameter store (scripts, parameter files).
+add_library(rfa_file STATIC file/RegularFile.cpp)
+target_include_directories(rfa_file PUBLIC ${common_include})
+
 # The store is table-agnostic (unit-tested with its own tables); rfa_params binds the build's table.
 add_library(rfa_param_store STATIC param/ParamStore.cpp)
 target_include_directories(rfa_param_store PUBLIC ${common_include})
+target_link_libraries(rfa_param_store PUBLIC rfa_file)
 
 add_library(rfa_shell STATIC
 	shell/CommandRegistry.cpp
 	shell/Console.cpp
+	shell/Environment.cpp
 	shell/ScriptInterpreter.cpp
 	shell/Tokenizer.cpp
 )
 target_include_directories(rfa_shell PUBLIC ${common_include})
+target_link_libraries(rfa_shell PUBLIC rfa_file Threads::Threads)
 
 add_library(rfa_module STATIC
 	module/ModuleBase.cpp

@@ -31,6 +31,7 @@ add_library(rfa_posix STATIC
 	client.cpp
 	CommandServer.cpp
 	daemon.cpp
+	InstanceLock.cpp
 	Protocol.cpp
 	SocketPath.cpp
 	ThreadedExecutor.cpp

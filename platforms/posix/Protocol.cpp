@@ -1,21 +1,57 @@
 // SPDX-License-Identifier: MIT
 #include "Protocol.hpp"
 
+#include <algorithm>
 #include <cerrno>
+#include <poll.h>
 #include <sys/socket.h>
 #include <unistd.h>
 
 namespace rfa::protocol
 {
 
-bool write_all(int fd, const void *data, size_t length)
+namespace
+{
+
+/// Waits until `fd` is ready for `events` or `deadline` passed; false on timeout or error.
+bool wait_ready(int fd, short events, Clock::time_point deadline)
+{
+	for (;;) {
+		const auto left = std::chrono::ceil<std::chrono::milliseconds>(deadline - Clock::now()).count();
+
+		if (left <= 0) {
+			return false;
+		}
+
+		pollfd entry{fd, events, 0};
+		const int ready = poll(&entry, 1, static_cast<int>(std::min<long long>(left, 60000)));  // no deadline: max()
+
+		if ((ready < 0 && errno == EINTR) || ready == 0) {
+			continue;  // the next turn checks the deadline
+		}
+
+		return ready > 0;
+	}
+}
+
+}  // namespace
+
+bool write_all(int fd, const void *data, size_t length, Clock::time_point deadline)
 {
 	const auto *bytes = static_cast<const char *>(data);
 
 	while (length > 0) {
-		const ssize_t written = ::send(fd, bytes, length, MSG_NOSIGNAL);
+		const ssize_t written = ::send(fd, bytes, length, MSG_NOSIGNAL | MSG_DONTWAIT);
 
 		if (written < 0 && errno == EINTR) {
+			continue;
+		}
+
+		if (written < 0 && (errno == EAGAIN || errno == EWOULDBLOCK)) {
+			if (!wait_ready(fd, POLLOUT, deadline)) {
+				return false;
+			}
+
 			continue;
 		}
 
@@ -30,14 +66,22 @@ bool write_all(int fd, const void *data, size_t length)
 	return true;
 }
 
-bool read_all(int fd, void *data, size_t length)
+bool read_all(int fd, void *data, size_t length, Clock::time_point deadline)
 {
 	auto *bytes = static_cast<char *>(data);
 
 	while (length > 0) {
-		const ssize_t got = ::recv(fd, bytes, length, 0);
+		const ssize_t got = ::recv(fd, bytes, length, MSG_DONTWAIT);
 
 		if (got < 0 && errno == EINTR) {
+			continue;
+		}
+
+		if (got < 0 && (errno == EAGAIN || errno == EWOULDBLOCK)) {
+			if (!wait_ready(fd, POLLIN, deadline)) {
+				return false;
+			}
+
 			continue;
 		}
 
@@ -52,18 +96,18 @@ bool read_all(int fd, void *data, size_t length)
 	return true;
 }
 
-bool send_request(int fd, const std::vector<std::string> &args)
+bool send_request(int fd, const std::vector<std::string> &args, Clock::time_point deadline)
 {
 	const uint32_t header[2] = {kMagic, static_cast<uint32_t>(args.size())};
 
-	if (!write_all(fd, header, sizeof(header))) {
+	if (!write_all(fd, header, sizeof(header), deadline)) {
 		return false;
 	}
 
 	for (const std::string &arg : args) {
 		const uint32_t length = static_cast<uint32_t>(arg.size());
 
-		if (!write_all(fd, &length, sizeof(length)) || !write_all(fd, arg.data(), arg.size())) {
+		if (!write_all(fd, &length, sizeof(length), deadline) || !write_all(fd, arg.data(), arg.size(), deadline)) {
 			return false;
 		}
 	}
@@ -71,11 +115,12 @@ bool send_request(int fd, const std::vector<std::string> &args)
 	return true;
 }
 
-bool receive_request(int fd, std::vector<std::string> &args)
+bool receive_request(int fd, std::vector<std::string> &args, Clock::time_point deadline)
 {
 	uint32_t header[2];
 
-	if (!read_all(fd, header, sizeof(header)) || header[0] != kMagic || header[1] == 0 || header[1] > kMaxArgs) {
+	if (!read_all(fd, header, sizeof(header), deadline) || header[0] != kMagic || header[1] == 0
+	    || header[1] > kMaxArgs) {
 		return false;
 	}
 
@@ -84,13 +129,13 @@ bool receive_request(int fd, std::vector<std::string> &args)
 	for (uint32_t i = 0; i < header[1]; i++) {
 		uint32_t length = 0;
 
-		if (!read_all(fd, &length, sizeof(length)) || length > kMaxArgLength) {
+		if (!read_all(fd, &length, sizeof(length), deadline) || length > kMaxArgLength) {
 			return false;
 		}
 
 		std::string arg(length, '\0');
 
-		if (!read_all(fd, arg.data(), length)) {
+		if (!read_all(fd, arg.data(), length, deadline)) {
 			return false;
 		}
 
@@ -100,9 +145,10 @@ bool receive_request(int fd, std::vector<std::string> &args)
 	return true;
 }
 
-bool send_frame(int fd, uint8_t kind, const void *payload, uint32_t length)
+bool send_frame(int fd, uint8_t kind, const void *payload, uint32_t length, Clock::time_point deadline)
 {
-	return write_all(fd, &kind, 1) && write_all(fd, &length, sizeof(length)) && write_all(fd, payload, length);
+	return write_all(fd, &kind, 1, deadline) && write_all(fd, &length, sizeof(length), deadline)
+	       && write_all(fd, payload, length, deadline);
 }
 
 }  // namespace rfa::protocol

@@ -39,4 +39,12 @@ bool socket_path(int instance, std::string &path, std::string &error)
 	return true;
 }
 
+std::string lock_path(const std::string &socket_path)
+{
+	const std::string suffix = ".sock";
+	const bool has_suffix = socket_path.size() > suffix.size()
+				&& socket_path.compare(socket_path.size() - suffix.size(), suffix.size(), suffix) == 0;
+	return (has_suffix ? socket_path.substr(0, socket_path.size() - suffix.size()) : socket_path) + ".lock";
+}
+
 }  // namespace rfa

@@ -11,4 +11,7 @@ namespace rfa
 /// reach a daemon. Returns false with `error` set when the directory is unsafe or cannot be made.
 bool socket_path(int instance, std::string &path, std::string &error);
 
+/// The lock file beside a socket: instance-<N>.lock for instance-<N>.sock.
+std::string lock_path(const std::string &socket_path);
+
 }  // namespace rfa

@@ -16,6 +16,7 @@
 #include <board_modules.hpp>
 #include <build_info.hpp>
 #include <param/param.hpp>
+#include <shell/Environment.hpp>
 #include <shell/Shell.hpp>
 #include <time/hrt.hpp>
 #include <work_queue/Scheduler.hpp>
@@ -158,15 +159,10 @@ void boot_shell(Shell &shell, int instance, bool realtime)
 	interpreter.set_variable("INSTANCE", std::to_string(instance));
 	interpreter.set_variable("WORKDIR", std::filesystem::current_path().string());
 
-	// RFA_<NAME>=value in the environment becomes script variable NAME (e.g. RFA_SIM_SPEED=0).
-	for (char **entry = environ; *entry != nullptr; entry++) {
-		const std::string text = *entry;
-		const size_t equals = text.find('=');
-
-		if (text.rfind("RFA_", 0) == 0 && equals != std::string::npos && equals > 4) {
-			interpreter.set_variable(text.substr(4, equals - 4), text.substr(equals + 1));
-		}
-	}
+	// RFA_<NAME>=value in the environment becomes script variable NAME (e.g. RFA_SIM_SPEED=0), on
+	// SITL only: a vehicle boots from its own ROMFS whatever the environment says.
+	FdConsole warnings(STDERR_FILENO);
+	import_environment(interpreter, environ, build_info::kLockstep, warnings);
 }
 
 int daemon_main(int argc, char *argv[])

@@ -5,11 +5,15 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <sys/stat.h>
 
+#include <file/RegularFile.hpp>
 #include <param/ParamStore.hpp>
 
 namespace
 {
+
+size_t rfa_test_max_bytes() { return rfa::kMaxShellFileBytes; }
 
 // Sorted by name, as the generator emits it.
 constexpr ParamInfo kTable[] = {
@@ -162,6 +166,40 @@ TEST_F(ParamStoreTest, LoadCountsEachChangedValueOnce)
 	EXPECT_EQ(store.get_float(1), 1.25f);
 	EXPECT_EQ(changed, 2u);
 	EXPECT_EQ(notifications, 1u);
+}
+
+TEST_F(ParamStoreTest, LoadTakesOnlySmallRegularFiles)
+{
+	// Each of these once loaded as an empty file, grew without bound or blocked the shell forever.
+	const std::string fifo = (dir / "fifo").string();
+	ASSERT_EQ(mkfifo(fifo.c_str(), 0600), 0);
+	store.set("TST_GAIN", "1.5");
+	notifications = 0;
+
+	for (const std::string &path : {dir.string(), fifo, std::string("/dev/zero"), std::string("/proc/self/mem")}) {
+		const rfa::ParamResult result = store.load(path);
+		EXPECT_FALSE(result.ok) << path;
+		EXPECT_NE(result.message.find(path), std::string::npos) << result.message;
+	}
+
+	EXPECT_NE(store.load(dir.string()).message.find("not a regular file"), std::string::npos);
+
+	const std::string big = (dir / "big.txt").string();
+	{
+		std::ofstream out(big);
+		const std::string line = "# a comment line to fill the file up past the limit\n";
+
+		for (size_t written = 0; written <= rfa_test_max_bytes(); written += line.size()) {
+			out << line;
+		}
+
+		out << "TST_GAIN 0.25\n";
+	}
+	const rfa::ParamResult result = store.load(big);
+	EXPECT_FALSE(result.ok);
+	EXPECT_NE(result.message.find("larger than 1048576 bytes"), std::string::npos) << result.message;
+	EXPECT_FLOAT_EQ(store.get_float(1), 1.5f) << "nothing changed";
+	EXPECT_EQ(notifications, 0u);
 }
 
 }  // namespace

@@ -4,7 +4,11 @@
 
 #include <filesystem>
 #include <fstream>
+#include <sys/stat.h>
+#include <thread>
 
+#include <file/RegularFile.hpp>
+#include <shell/Environment.hpp>
 #include <shell/ScriptInterpreter.hpp>
 
 namespace
@@ -98,6 +102,99 @@ TEST_F(InterpreterTest, MissingFileAndSourceLoop)
 	write("loop", "source " + loop + "\n");
 	EXPECT_NE(interpreter.run_file(loop, console), rfa::kCommandOk);
 	EXPECT_NE(console.text().find("nested deeper"), std::string::npos);
+}
+
+TEST_F(InterpreterTest, SourceTakesOnlyRegularFiles)
+{
+	// A directory once ran as an empty script (status 0) and a FIFO blocked the shell until a writer came.
+	const std::string fifo = (dir / "fifo").string();
+	ASSERT_EQ(mkfifo(fifo.c_str(), 0600), 0);
+
+	for (const std::string &path : {dir.string(), fifo, std::string("/dev/zero")}) {
+		console.clear();
+		EXPECT_EQ(interpreter.run_line("source " + path, console), rfa::kCommandFailed) << path;
+		EXPECT_NE(console.text().find(path + ": not a regular file"), std::string::npos) << console.text();
+	}
+
+	const std::string big = write("big", std::string(rfa::kMaxShellFileBytes + 1, '#'));
+	console.clear();
+	EXPECT_EQ(interpreter.run_file(big, console), rfa::kCommandFailed);
+	EXPECT_NE(console.text().find("larger than"), std::string::npos) << console.text();
+	EXPECT_TRUE(recorded.empty());
+}
+
+/// Reports a hang-up from its third check on, like a client that went away mid-script.
+class HangingUpConsole final : public rfa::Console
+{
+public:
+	void write(std::string_view) override {}
+	bool cancelled() override { return ++_checks > 2; }
+
+private:
+	int _checks{0};
+};
+
+TEST_F(InterpreterTest, ACancelledScriptStopsBetweenLines)
+{
+	const std::string script = write("long", "record 1\nrecord 2\nrecord 3\nrecord 4\n");
+	HangingUpConsole gone;
+	EXPECT_EQ(interpreter.run_file(script, gone), rfa::kCommandFailed);
+	EXPECT_EQ(recorded, (std::vector<std::string> {"1", "2"}));
+}
+
+TEST_F(InterpreterTest, ErrorsEscapeBytesThatAreNotPrintable)
+{
+	// An unknown command echoes the client's bytes: a terminal escape must not reach the terminal raw.
+	EXPECT_EQ(interpreter.run_words({"\x1b[2J\x1b]0;owned\x07x\xff"}, console), rfa::kCommandNotFound);
+	EXPECT_EQ(console.text().find('\x1b'), std::string::npos) << console.text();
+	EXPECT_NE(console.text().find("'\\x1b[2J\\x1b]0;owned\\x07x\\xff'"), std::string::npos) << console.text();
+	EXPECT_EQ(rfa::printable("tab\there"), "tab\\x09here");
+}
+
+TEST_F(InterpreterTest, VariablesFromSeveralThreads)
+{
+	// Clients run concurrently: set and $VAR on other threads must not tear the variable table.
+	std::vector<std::thread> threads;
+
+	for (int t = 0; t < 4; t++) {
+		threads.emplace_back([this, t] {
+			rfa::StringConsole own;
+
+			for (int i = 0; i < 200; i++) {
+				const std::string name = "V" + std::to_string(t) + "_" + std::to_string(i % 10);
+				interpreter.run_line("set " + name + " " + std::to_string(i), own);
+				EXPECT_TRUE(interpreter.variable(name).has_value());
+			}
+		});
+	}
+
+	for (std::thread &thread : threads) {
+		thread.join();
+	}
+
+	EXPECT_EQ(interpreter.variable("V3_9"), std::optional<std::string>("199"));
+}
+
+TEST(Environment, RfaVariablesOnlyWhereHonoured)
+{
+	rfa::CommandRegistry commands;
+	rfa::ScriptInterpreter interpreter(commands);
+	char romfs[] = "RFA_ROMFS=/tmp/fake";
+	char speed[] = "RFA_SIM_SPEED=0";
+	char other[] = "HOME=/root";
+	char empty[] = "RFA_=x";
+	char *environment[] = {romfs, speed, other, empty, nullptr};
+	rfa::StringConsole console;
+
+	// A vehicle: a fake ROMFS once replaced the startup scripts and switched failure injection on.
+	EXPECT_EQ(rfa::import_environment(interpreter, environment, false, console), 0);
+	EXPECT_FALSE(interpreter.variable("ROMFS").has_value());
+	EXPECT_NE(console.text().find("WARN  [rfa] ignoring RFA_ROMFS"), std::string::npos) << console.text();
+	EXPECT_NE(console.text().find("ignoring RFA_SIM_SPEED"), std::string::npos) << console.text();
+
+	EXPECT_EQ(rfa::import_environment(interpreter, environment, true, console), 2);  // SITL
+	EXPECT_EQ(interpreter.variable("ROMFS"), std::optional<std::string>("/tmp/fake"));
+	EXPECT_EQ(interpreter.variable("SIM_SPEED"), std::optional<std::string>("0"));
 }
 
 }  // namespace

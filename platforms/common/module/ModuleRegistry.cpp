@@ -12,7 +12,8 @@ namespace rfa
 
 bool ModuleRegistry::add(const ModuleDescriptor &descriptor)
 {
-	auto entry = std::make_unique<Entry>(Entry{descriptor, nullptr, 0});
+	auto entry = std::make_unique<Entry>();
+	entry->descriptor = descriptor;
 	Entry *raw = entry.get();
 
 	if (!_commands.add(descriptor.command, descriptor.description,
@@ -33,6 +34,7 @@ ModuleBase *ModuleRegistry::instance(std::string_view command) const
 {
 	for (const auto &entry : _entries) {
 		if (command == entry->descriptor.command) {
+			std::shared_lock<std::shared_mutex> lock(entry->lifecycle);
 			return entry->instance.get();
 		}
 	}
@@ -66,6 +68,8 @@ void ModuleRegistry::stop_all()
 	std::vector<Entry *> started;
 
 	for (auto &entry : _entries) {
+		std::shared_lock<std::shared_mutex> lock(entry->lifecycle);
+
 		if (entry->instance) {
 			started.push_back(entry.get());
 		}
@@ -74,8 +78,12 @@ void ModuleRegistry::stop_all()
 	std::sort(started.begin(), started.end(), [](const Entry * a, const Entry * b) { return a->start_order > b->start_order; });
 
 	for (Entry *entry : started) {
-		entry->instance->stop();
-		entry->instance.reset();
+		std::unique_lock<std::shared_mutex> lock(entry->lifecycle);
+
+		if (entry->instance) {
+			entry->instance->stop();
+			entry->instance.reset();
+		}
 	}
 }
 
@@ -113,6 +121,51 @@ bool ModuleRegistry::vehicle_armed()
 	return status_sub.copy(status) && status.arming_state == vehicle_status_s::ARMING_STATE_ARMED;
 }
 
+int ModuleRegistry::start(Entry &entry, const CommandArgs &args, Console &console)
+{
+	const char *name = entry.descriptor.command;
+	std::unique_lock<std::shared_mutex> lock(entry.lifecycle);
+
+	if (entry.instance) {
+		console.error("[%s] already running", name);
+		return kCommandFailed;
+	}
+
+	std::unique_ptr<ModuleBase> instance = entry.descriptor.create();
+	const CommandArgs start_args(args.begin() + 2, args.end());
+	const int status = instance->start(start_args, console);
+
+	if (status != kCommandOk) {
+		instance->stop();
+		console.error("[%s] start failed", name);
+		return status;
+	}
+
+	entry.instance = std::move(instance);
+	entry.start_order = ++_start_counter;
+	return kCommandOk;
+}
+
+int ModuleRegistry::stop(Entry &entry, Console &console)
+{
+	const char *name = entry.descriptor.command;
+	std::unique_lock<std::shared_mutex> lock(entry.lifecycle);
+
+	if (!entry.instance) {
+		console.error("[%s] not running", name);
+		return kCommandFailed;
+	}
+
+	if (entry.descriptor.flight_critical && vehicle_armed()) {
+		console.error("[%s] refused while armed: the vehicle cannot fly without it (land and disarm first)", name);
+		return kCommandFailed;
+	}
+
+	entry.instance->stop();
+	entry.instance.reset();
+	return kCommandOk;
+}
+
 int ModuleRegistry::dispatch(Entry &entry, const CommandArgs &args, Console &console)
 {
 	const char *name = entry.descriptor.command;
@@ -125,34 +178,18 @@ int ModuleRegistry::dispatch(Entry &entry, const CommandArgs &args, Console &con
 	const std::string &verb = args[1];
 
 	if (verb == "start") {
-		if (entry.instance) {
-			console.error("[%s] already running", name);
-			return kCommandFailed;
-		}
-
-		std::unique_ptr<ModuleBase> instance = entry.descriptor.create();
-		const CommandArgs start_args(args.begin() + 2, args.end());
-		const int status = instance->start(start_args, console);
-
-		if (status != kCommandOk) {
-			instance->stop();
-			console.error("[%s] start failed", name);
-			return status;
-		}
-
-		entry.instance = std::move(instance);
-		entry.start_order = ++_start_counter;
-		return kCommandOk;
+		return start(entry, args, console);
 	}
+
+	if (verb == "stop") {
+		return stop(entry, console);
+	}
+
+	std::shared_lock<std::shared_mutex> lock(entry.lifecycle);
 
 	if (!entry.instance) {
 		if (verb == "status") {
 			console.print("%s: not running\n", name);
-			return kCommandFailed;
-		}
-
-		if (verb == "stop") {
-			console.error("[%s] not running", name);
 			return kCommandFailed;
 		}
 
@@ -165,17 +202,6 @@ int ModuleRegistry::dispatch(Entry &entry, const CommandArgs &args, Console &con
 
 		console.error("[%s] unknown command '%s' (try '%s help')", name, verb.c_str(), name);
 		return kCommandUsage;
-	}
-
-	if (verb == "stop") {
-		if (entry.descriptor.flight_critical && vehicle_armed()) {
-			console.error("[%s] refused while armed: the vehicle cannot fly without it (land and disarm first)", name);
-			return kCommandFailed;
-		}
-
-		entry.instance->stop();
-		entry.instance.reset();
-		return kCommandOk;
 	}
 
 	if (verb == "status") {

@@ -1,7 +1,9 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
+#include <atomic>
 #include <memory>
+#include <shared_mutex>
 #include <string_view>
 #include <vector>
 
@@ -16,6 +18,9 @@ namespace rfa
 /// The modules of a board. Each becomes a shell command with start|stop|status|help and its own
 /// sub-commands; at most one instance of each module runs. A module may also bring a program of
 /// the `rfa` binary (e.g. `rfa scenario`), which runs in place of the daemon.
+/// Commands may come from several shell threads at once. Each module has a lock of its own: start
+/// and stop hold it exclusively, every other command of that module (status, commander land...)
+/// shares it, so those run side by side and none of them sees its module destroyed under it.
 class ModuleRegistry
 {
 public:
@@ -50,17 +55,20 @@ public:
 private:
 	struct Entry {
 		ModuleDescriptor descriptor;
-		std::unique_ptr<ModuleBase> instance;
+		std::unique_ptr<ModuleBase> instance;  ///< written only under an exclusive `lifecycle`
 		uint64_t start_order{0};
+		mutable std::shared_mutex lifecycle;
 	};
 
 	int dispatch(Entry &entry, const CommandArgs &args, Console &console);
+	int start(Entry &entry, const CommandArgs &args, Console &console);
+	int stop(Entry &entry, Console &console);
 	static bool vehicle_armed();  ///< from vehicle_status; false before commander publishes it
 
 	CommandRegistry &_commands;
 	std::vector<std::unique_ptr<Entry>> _entries;
 	std::vector<ProgramDescriptor> _programs;
-	uint64_t _start_counter{0};
+	std::atomic<uint64_t> _start_counter{0};
 };
 
 }  // namespace rfa

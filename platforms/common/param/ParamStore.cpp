@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "ParamStore.hpp"
 
+#include <file/RegularFile.hpp>
+
 #include <cctype>
 #include <cerrno>
 #include <charconv>
@@ -233,11 +235,14 @@ ParamResult ParamStore::save(const std::string &path) const
 
 ParamResult ParamStore::load(const std::string &path)
 {
-	std::ifstream file(path);
+	std::string content;
+	std::string error;
 
-	if (!file) {
-		return ParamResult::failure("cannot read " + path);
+	if (!read_regular_file(path, kMaxShellFileBytes, content, error)) {
+		return ParamResult::failure("cannot read " + error);
 	}
+
+	std::istringstream file(content);
 
 	// One slot per parameter: a name given twice is one change, and the last line wins.
 	std::vector<std::optional<ParamValue>> pending(_table.size());

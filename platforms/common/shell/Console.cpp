@@ -38,14 +38,35 @@ void Console::print(const char *format, ...)
 	va_end(args);
 }
 
+std::string printable(std::string_view text)
+{
+	std::string out;
+	out.reserve(text.size());
+
+	for (const char c : text) {
+		const auto byte = static_cast<unsigned char>(c);
+
+		if (byte >= 0x20 && byte <= 0x7e) {
+			out.push_back(c);
+
+		} else {
+			char escaped[5];
+			std::snprintf(escaped, sizeof(escaped), "\\x%02x", byte);
+			out.append(escaped, 4);
+		}
+	}
+
+	return out;
+}
+
 void Console::error(const char *format, ...)
 {
-	write("ERROR ");
+	StringConsole message;
 	va_list args;
 	va_start(args, format);
-	vprint(format, args);
+	message.vprint(format, args);
 	va_end(args);
-	write("\n");
+	write("ERROR " + printable(message.text()) + "\n");
 }
 
 void FdConsole::write(std::string_view text)

@@ -2,7 +2,9 @@
 #include "ScriptInterpreter.hpp"
 
 #include <cctype>
-#include <fstream>
+#include <sstream>
+
+#include <file/RegularFile.hpp>
 
 #include "Tokenizer.hpp"
 
@@ -29,8 +31,15 @@ bool valid_variable_name(const std::string &name)
 
 }  // namespace
 
+void ScriptInterpreter::set_variable(const std::string &name, const std::string &value)
+{
+	std::lock_guard<std::mutex> lock(_variables_mutex);
+	_variables[name] = value;
+}
+
 std::optional<std::string> ScriptInterpreter::variable(std::string_view name) const
 {
+	std::lock_guard<std::mutex> lock(_variables_mutex);
 	auto it = _variables.find(name);
 
 	if (it == _variables.end()) {
@@ -42,6 +51,17 @@ std::optional<std::string> ScriptInterpreter::variable(std::string_view name) co
 
 int ScriptInterpreter::run_line(std::string_view line, Console &console, const std::string &file, int line_number)
 {
+	return run_line(line, console, file, line_number, 0);
+}
+
+int ScriptInterpreter::run_words(const CommandArgs &args, Console &console, const std::string &file, int line_number)
+{
+	return run_words(args, console, file, line_number, 0);
+}
+
+int ScriptInterpreter::run_line(std::string_view line, Console &console, const std::string &file, int line_number,
+				int depth)
+{
 	const std::string where = line_number > 0 ? file + ":" + std::to_string(line_number) + ": " : "";
 	const TokenizeResult tokens = tokenize(line, [this](std::string_view name) { return variable(name); });
 
@@ -50,10 +70,11 @@ int ScriptInterpreter::run_line(std::string_view line, Console &console, const s
 		return kCommandUsage;
 	}
 
-	return run_words(tokens.words, console, file, line_number);
+	return run_words(tokens.words, console, file, line_number, depth);
 }
 
-int ScriptInterpreter::run_words(const CommandArgs &args, Console &console, const std::string &file, int line_number)
+int ScriptInterpreter::run_words(const CommandArgs &args, Console &console, const std::string &file, int line_number,
+				 int depth)
 {
 	const std::string where = line_number > 0 ? file + ":" + std::to_string(line_number) + ": " : "";
 
@@ -73,7 +94,7 @@ int ScriptInterpreter::run_words(const CommandArgs &args, Console &console, cons
 			value += (i > 2 ? " " : "") + args[i];
 		}
 
-		_variables[args[1]] = value;
+		set_variable(args[1], value);
 		return kCommandOk;
 	}
 
@@ -94,7 +115,7 @@ int ScriptInterpreter::run_words(const CommandArgs &args, Console &console, cons
 			return kCommandUsage;
 		}
 
-		const int status = run_file(args[1], console);
+		const int status = run_file(args[1], console, depth);
 
 		if (status != kCommandOk && line_number > 0) {
 			console.error("[shell] %sin 'source %s'", where.c_str(), args[1].c_str());
@@ -117,30 +138,34 @@ int ScriptInterpreter::run_words(const CommandArgs &args, Console &console, cons
 	return status;
 }
 
-int ScriptInterpreter::run_file(const std::string &path, Console &console)
+int ScriptInterpreter::run_file(const std::string &path, Console &console, int depth)
 {
-	if (_depth >= kMaxSourceDepth) {
+	if (depth >= kMaxSourceDepth) {
 		console.error("[shell] %s: scripts nested deeper than %d (source loop?)", path.c_str(), kMaxSourceDepth);
 		return kCommandFailed;
 	}
 
-	std::ifstream file(path);
+	std::string content;
+	std::string error;
 
-	if (!file) {
-		console.error("[shell] cannot open script '%s'", path.c_str());
+	if (!read_regular_file(path, kMaxShellFileBytes, content, error)) {
+		console.error("[shell] cannot open script %s", error.c_str());
 		return kCommandFailed;
 	}
 
-	_depth++;
+	std::istringstream file(content);
 	std::string line;
 	int line_number = 0;
 	int status = kCommandOk;
 
 	while (status == kCommandOk && std::getline(file, line)) {
-		status = run_line(line, console, path, ++line_number);
+		if (console.cancelled()) {
+			return kCommandFailed;  // the client that asked for the script is gone
+		}
+
+		status = run_line(line, console, path, ++line_number, depth + 1);
 	}
 
-	_depth--;
 	return status;
 }
 

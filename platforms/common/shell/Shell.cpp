@@ -8,19 +8,16 @@ Shell::Shell() : _modules(_commands), _interpreter(_commands) {}
 
 Shell::~Shell()
 {
-	std::lock_guard<std::mutex> lock(_command_mutex);
 	_modules.stop_all();
 }
 
 int Shell::run_line(const std::string &line, Console &console)
 {
-	std::lock_guard<std::mutex> lock(_command_mutex);
 	return _interpreter.run_line(line, console);
 }
 
 int Shell::run_args(const CommandArgs &args, Console &console)
 {
-	std::lock_guard<std::mutex> lock(_command_mutex);
 	return _interpreter.run_words(args, console);
 }
 
@@ -39,7 +36,6 @@ void Shell::wait_for_shutdown()
 
 int Shell::run_script(const std::string &path, Console &console)
 {
-	std::lock_guard<std::mutex> lock(_command_mutex);
 	return _interpreter.run_file(path, console);
 }
 

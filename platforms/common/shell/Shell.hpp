@@ -15,9 +15,13 @@
 namespace rfa
 {
 
-/// The daemon's command interpreter: system commands, module commands, scripts. Commands from
-/// the prompt, client sockets and scripts run one at a time (the command mutex), never
-/// concurrently with each other; the mutex is never taken by a work item or a bus callback.
+/// The daemon's command interpreter: system commands, module commands, scripts. Commands from the
+/// prompt, client sockets and scripts run concurrently, each on its caller's thread, so that a long
+/// one (listener -n, sleep, source) never holds up `commander land`. There is no global command
+/// lock: what commands share guards itself, briefly. The interpreter's variables have their own
+/// lock; each module's start/stop excludes its other commands (ModuleRegistry); parameter changes
+/// are serialised by the param command; the bus is thread-safe. None of these locks is taken by a
+/// work item or a bus callback.
 class Shell
 {
 public:
@@ -42,7 +46,6 @@ private:
 	CommandRegistry _commands;
 	ModuleRegistry _modules;
 	ScriptInterpreter _interpreter;
-	std::mutex _command_mutex;
 	std::atomic<bool> _shutdown_requested{false};
 	std::mutex _shutdown_mutex;
 	std::condition_variable _shutdown_condition;

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "VehicleCommandClient.hpp"
 
+#include <atomic>
 #include <chrono>
 
 #include <time/TimePump.hpp>
@@ -12,16 +13,18 @@ namespace rfa
 
 bool send_vehicle_command(vehicle_command_s command, vehicle_command_ack_s &ack, int patience_ms)
 {
-	static uint32_t sequence = 0;  // shell commands are serialised
+	// Clients' commands run concurrently: the sequence is atomic and the publication is advertised
+	// once (a function-local static's initialisation is thread-safe); publish() then only reads it.
+	static std::atomic<uint32_t> sequence{0};
 	static uORB::Publication<vehicle_command_s> command_pub{topic::vehicle_command};
+	[[maybe_unused]] static const bool advertised = command_pub.advertise();
 	uORB::SubscriptionBlockingTyped<vehicle_command_ack_s> ack_sub{topic::vehicle_command_ack};
-	command_pub.advertise();
 	ack_sub.register_callback();
 
 	while (ack_sub.update(ack)) {}  // older answers are not ours
 
 	command.timestamp = hrt_absolute_time();
-	command.sequence = ++sequence;
+	command.sequence = sequence.fetch_add(1, std::memory_order_relaxed) + 1;
 	command_pub.publish(command);
 
 	auto answered = [&] {

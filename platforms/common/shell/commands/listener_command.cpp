@@ -34,6 +34,18 @@ void print_message(Console &console, const orb_metadata *meta, int instance, con
 	console.write(text);
 }
 
+/// Up to 2 s for the next message, in slices so that a client that hung up is noticed soon.
+bool wait_for_message(uORB::SubscriptionBlocking &subscription, Console &console)
+{
+	for (int waited_ms = 0; waited_ms < 2000 && !console.cancelled(); waited_ms += 100) {
+		if (subscription.wait(std::chrono::milliseconds(100))) {
+			return true;
+		}
+	}
+
+	return console.cancelled();  // the caller's loop returns on cancellation
+}
+
 int usage(Console &console, int status)
 {
 	console.print("Usage: listener TOPIC [-i INSTANCE] [-n COUNT]\n"
@@ -88,11 +100,15 @@ int listener(const CommandArgs &args, Console &console)
 	}
 
 	for (long printed = 1; printed < count;) {
+		if (console.cancelled()) {
+			return kCommandFailed;  // the client hung up: nobody reads the rest
+		}
+
 		if (subscription.update_raw(buffer.data())) {
 			print_message(console, meta, instance, buffer, subscription.lost_count());
 			printed++;
 
-		} else if (!subscription.wait(std::chrono::milliseconds(2000))) {
+		} else if (!wait_for_message(subscription, console)) {
 			console.error("[listener] %s: no new message within 2 s", meta->o_name);
 			return kCommandFailed;
 		}

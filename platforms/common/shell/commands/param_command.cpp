@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 // `param show|get|set|set-default|save|load|reset`: the shell face of rfa::param_store().
 #include <fstream>
+#include <mutex>
 #include <string_view>
 
 #include <param/param.hpp>
@@ -13,6 +14,9 @@ namespace
 {
 
 constexpr const char *kDefaultFile = "parameters.txt";  // in the daemon's working directory
+
+/// ParamStore takes changes from one thread at a time; clients run on several. Reads need no lock.
+std::mutex change_mutex;
 
 /// Glob match with '*' (any run) and '?' (one character).
 bool glob_match(std::string_view pattern, std::string_view text)
@@ -152,6 +156,12 @@ int param_command(const CommandArgs &args, Console &console)
 
 		console.print("%s\n", store.format(index, store.value(index)).c_str());
 		return kCommandOk;
+	}
+
+	std::unique_lock<std::mutex> changing(change_mutex, std::defer_lock);
+
+	if (verb == "set" || verb == "set-default" || verb == "save" || verb == "load" || verb == "reset") {
+		changing.lock();
 	}
 
 	if (verb == "set") {

@@ -24,22 +24,33 @@ public:
 	Alarm() : ScheduledWorkItem("shell_sleep", wq_configurations::lp_default) {}
 	~Alarm() override { deinit(); }
 
-	/// False if time stood still for a whole `patience` on the host clock.
-	bool wait(hrt_abstime delay_us, std::chrono::seconds patience)
+	enum class Result { fired, stalled, cancelled };
+
+	/// `stalled` if time stood still for a whole `patience` on the host clock, `cancelled` as soon as
+	/// nobody reads `console` any more (checked every slice, outside the lock Run() takes).
+	Result wait(hrt_abstime delay_us, std::chrono::milliseconds patience, Console &console)
 	{
+		constexpr std::chrono::milliseconds kSlice{100};
 		ScheduleDelayed(static_cast<uint32_t>(delay_us));
-		std::unique_lock<std::mutex> lock(_mutex);
+		hrt_abstime last_time = hrt_absolute_time();
+		std::chrono::milliseconds still{0};
 
 		for (;;) {
-			const hrt_abstime before = hrt_absolute_time();
+			{
+				std::unique_lock<std::mutex> lock(_mutex);
 
-			if (_condition.wait_for(lock, patience, [this] { return _fired; })) {
-				return true;
+				if (_condition.wait_for(lock, kSlice, [this] { return _fired; })) {
+					return Result::fired;
+				}
 			}
 
-			if (hrt_absolute_time() == before) {
+			const hrt_abstime now = hrt_absolute_time();
+			still = now == last_time ? still + kSlice : std::chrono::milliseconds{0};
+			last_time = now;
+
+			if (console.cancelled() || still >= patience) {
 				ScheduleClear();
-				return false;
+				return console.cancelled() ? Result::cancelled : Result::stalled;
 			}
 		}
 	}
@@ -77,12 +88,19 @@ int sleep_command(const CommandArgs &args, Console &console)
 
 	Alarm alarm;
 
-	if (!alarm.wait(delay_us, std::chrono::seconds(5))) {
+	switch (alarm.wait(delay_us, std::chrono::seconds(5), console)) {
+	case Alarm::Result::fired:
+		return kCommandOk;
+
+	case Alarm::Result::stalled:
 		console.error("[sleep] time does not advance (in SITL: is 'sim' running?)");
 		return kCommandFailed;
+
+	case Alarm::Result::cancelled:
+		break;
 	}
 
-	return kCommandOk;
+	return kCommandFailed;
 }
 
 }  // namespace

@@ -1,0 +1,70 @@
+// SPDX-License-Identifier: MIT
+#include "RegularFile.hpp"
+
+#include <cerrno>
+#include <cstring>
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+namespace rfa
+{
+
+bool read_regular_file(const std::string &path, size_t max_bytes, std::string &content, std::string &error)
+{
+	const int fd = open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC | O_NOCTTY);
+
+	if (fd < 0) {
+		error = path + ": " + std::strerror(errno);
+		return false;
+	}
+
+	struct stat info {};
+
+	// /proc files are regular with size 0 and may never end: a real file has its size up front.
+	if (fstat(fd, &info) != 0 || !S_ISREG(info.st_mode)) {
+		error = path + ": not a regular file";
+		close(fd);
+		return false;
+	}
+
+	if (static_cast<unsigned long long>(info.st_size) > max_bytes) {
+		error = path + ": larger than " + std::to_string(max_bytes) + " bytes";
+		close(fd);
+		return false;
+	}
+
+	content.clear();
+	char buffer[4096];
+
+	for (;;) {
+		const ssize_t got = read(fd, buffer, sizeof(buffer));
+
+		if (got < 0 && errno == EINTR) {
+			continue;
+		}
+
+		if (got < 0) {
+			error = path + ": " + std::strerror(errno);
+			close(fd);
+			return false;
+		}
+
+		if (got == 0) {
+			break;
+		}
+
+		if (content.size() + static_cast<size_t>(got) > max_bytes) {  // grew while we read, or a /proc file
+			error = path + ": larger than " + std::to_string(max_bytes) + " bytes";
+			close(fd);
+			return false;
+		}
+
+		content.append(buffer, static_cast<size_t>(got));
+	}
+
+	close(fd);
+	return true;
+}
+
+}  // namespace rfa
