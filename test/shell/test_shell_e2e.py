@@ -3,9 +3,14 @@
 """End to end: an `rfa -d` daemon in the background, driven by rfa-<command> clients."""
 import os
 import selectors
+import signal
+import socket
+import stat
+import struct
 import subprocess
 import sys
 import tempfile
+import time
 import unittest
 
 BIN = None
@@ -41,7 +46,65 @@ def client(command, *args, instance=INSTANCE, binary=None):
     return result.returncode, result.stdout + result.stderr
 
 
-class DaemonTest(unittest.TestCase):
+def socket_path(instance=INSTANCE):
+    return os.path.join(os.environ.get('TMPDIR') or '/tmp', f'rfa-{os.getuid()}', f'instance-{instance}.sock')
+
+
+def raw_request(*args, instance=INSTANCE):
+    """A connected socket that sent `args` as a request (platforms/posix/Protocol.hpp) and reads nothing yet."""
+    sock = socket.socket(socket.AF_UNIX, socket.SOCK_STREAM)
+    sock.connect(socket_path(instance))
+    payload = struct.pack('=II', 0x31414652, len(args))
+    for arg in args:
+        data = arg if isinstance(arg, bytes) else arg.encode()
+        payload += struct.pack('=I', len(data)) + data
+    sock.sendall(payload)
+    return sock
+
+
+def read_reply(sock):
+    """(status, output) of a reply; status None if the daemon closed the connection first."""
+    data = b''
+    output = b''
+    while True:
+        chunk = sock.recv(65536)
+        if not chunk:
+            return None, output.decode(errors='replace')
+        data += chunk
+        while len(data) >= 5:
+            kind, length = struct.unpack('=cI', data[:5])
+            if len(data) < 5 + length:
+                break
+            body, data = data[5:5 + length], data[5 + length:]
+            if kind == b'x':
+                return struct.unpack('=i', body)[0], output.decode(errors='replace')
+            if kind == b'o':
+                output += body
+
+
+def timed_client(command, *args):
+    start = time.monotonic()
+    status, out = client(command, *args)
+    return status, out, time.monotonic() - start
+
+
+def poll_until(condition, deadline_s, what):
+    """Polls `condition` until it holds; fails after `deadline_s` (a hang limit, not a wait)."""
+    end = time.monotonic() + deadline_s
+    while time.monotonic() < end:
+        if condition():
+            return
+        time.sleep(0.2)
+    raise AssertionError(f'{what} within {deadline_s} s')
+
+
+def request_reply(*args):
+    with raw_request(*args) as sock:
+        return read_reply(sock)
+
+
+class DaemonFixture(unittest.TestCase):
+    """A daemon of instance INSTANCE for each test."""
     def setUp(self):
         self.tmp = tempfile.TemporaryDirectory()
         self.workdir = os.path.join(self.tmp.name, 'work')
@@ -55,6 +118,8 @@ class DaemonTest(unittest.TestCase):
         self.proc.stdout.close()
         self.tmp.cleanup()
 
+
+class DaemonTest(DaemonFixture):
     def test_uorb_status_lists_topics(self):
         status, out = client('uorb', 'status')
         self.assertEqual(status, 0, out)
@@ -250,7 +315,136 @@ class DaemonTest(unittest.TestCase):
         self.assertIn('already serves instance 5', out)
 
 
+class ChannelTest(DaemonFixture):
+    """The command channel under a hostile client: nothing delays land/disarm, nothing runs on for no one."""
+    # A priority command answers in well under this however the other clients behave; before
+    # concurrent clients, each of the blockers below delayed it by seconds or forever.
+    PRIORITY_LATENCY_S = 3.0
+
+    def test_long_and_stalled_commands_do_not_delay_arm_and_disarm(self):
+        fifo = os.path.join(self.tmp.name, 'fifo')
+        os.mkfifo(fifo)
+        sleeper = subprocess.Popen([os.path.join(BIN, 'rfa-sleep'), '--instance', INSTANCE, '40'],
+                                   stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+        trickle = socket.socket(socket.AF_UNIX, socket.SOCK_STREAM)
+        trickle.connect(socket_path())
+        trickle.sendall(b'R')  # then nothing: a request stalled mid-way
+        unread = raw_request('listener', 'sensor_imu', '-n', '20000')  # output never read
+        script = raw_request('source', fifo)
+        try:
+            status, out, took = timed_client('param', 'load', fifo)
+            self.assertNotEqual(status, 0, out)
+            self.assertIn('not a regular file', out)
+            self.assertLess(took, self.PRIORITY_LATENCY_S)
+            self.assertEqual(read_reply(script)[0], 1, 'a FIFO is no script')
+            for command in (['commander', 'arm'], ['commander', 'disarm'], ['commander', 'status'],
+                            ['param', 'get', 'VEH_MASS']):
+                status, out, took = timed_client(*command)
+                self.assertEqual(status, 0, (command, out))
+                self.assertLess(took, self.PRIORITY_LATENCY_S, command)
+            self.assertIsNone(sleeper.poll(), 'sleep 40 still runs beside them')
+        finally:
+            sleeper.kill()
+            sleeper.wait()
+            for sock in (trickle, unread, script):
+                sock.close()
+
+    def test_clients_that_hang_up_or_stop_reading_free_their_thread(self):
+        # As many ordinary commands as the daemon runs at once (CommandServer: 16 threads, 4 kept for
+        # priority commands), half from killed clients, half from clients that never read.
+        killed = [subprocess.Popen([os.path.join(BIN, 'rfa-listener'), '--instance', INSTANCE, 'sensor_imu', '-n',
+                                    '1000000'], stdout=subprocess.DEVNULL) for _ in range(6)]
+        unread = [raw_request('listener', 'sensor_imu', '-n', '1000000') for _ in range(6)]
+        poll_until(lambda: 'busy' in client('param', 'get', 'VEH_MASS')[1], 30, 'the ordinary threads fill up')
+        status, out, took = timed_client('commander', 'status')
+        self.assertEqual(status, 0, 'priority commands still run: ' + out)
+        for proc in killed:
+            proc.send_signal(signal.SIGKILL)
+            proc.wait()
+        # Cancelled at once for the killed ones; after the 5 s output timeout for the others. Then
+        # a full set of ordinary commands runs again, none refused as busy.
+        poll_until(lambda: client('param', 'get', 'VEH_MASS')[0] == 0, 30, 'a thread comes free')
+
+        def full_set_runs():
+            procs = [subprocess.Popen([os.path.join(BIN, 'rfa-listener'), '--instance', INSTANCE, 'sensor_imu', '-n',
+                                       '100'], stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL) for _ in range(12)]
+            return all([proc.wait(timeout=HANG_LIMIT_S) == 0 for proc in procs])
+        poll_until(full_set_runs, 30, 'the commands of gone clients stop')
+        for sock in unread:
+            sock.settimeout(2)
+            drained = 0
+            while drained < (8 << 20):  # what the daemon buffered before it gave up, then the end
+                chunk = sock.recv(1 << 20)
+                if not chunk:
+                    break
+                drained += len(chunk)
+            self.assertLess(drained, 8 << 20, 'the daemon dropped the client that did not read')
+            sock.close()
+
+    def test_socket_is_private_and_errors_escape_what_they_echo(self):
+        self.assertEqual(stat.S_IMODE(os.stat(socket_path()).st_mode), 0o600)
+        status, out = request_reply('param', 'get', b'\x1b[2J\x1b]0;x\x07')
+        self.assertNotEqual(status, 0)
+        self.assertNotIn('\x1b', out)
+        self.assertIn("'\\x1b[2J\\x1b]0;x\\x07'", out)
+        for path in (self.tmp.name, '/dev/zero', '/proc/self/mem'):
+            status, out = client('param', 'load', path)
+            self.assertEqual(status, 1, (path, out))
+            self.assertIn(path, out)
+        status, out = request_reply('source', self.tmp.name)
+        self.assertEqual(status, 1, 'a directory is no script: ' + out)
+        self.assertIn('not a regular file', out)
+        self.assertEqual(client('param', 'get', 'VEH_MASS'), (0, '1.15\n'), 'nothing changed')
+
+
 class WithoutDaemonTest(unittest.TestCase):
+    def test_daemons_started_at_the_same_instant_one_wins(self):
+        # Both came up in 2 of 32 tries when the check was a connect() probe; the loser then
+        # deleted the winner's socket on exit.
+        with tempfile.TemporaryDirectory() as tmp:
+            for attempt in range(4):
+                procs = [subprocess.Popen([os.path.join(BIN, 'rfa'), '-d', '-i', '8', '-w', os.path.join(tmp, str(i))],
+                                          stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+                         for i in range(2)]
+                outputs = []
+                try:
+                    poll_until(lambda: any(p.poll() is not None for p in procs), HANG_LIMIT_S, 'one daemon gives up')
+                    loser = next(p for p in procs if p.poll() is not None)
+                    winner = next(p for p in procs if p is not loser)
+                    self.assertEqual(loser.wait(), 1, attempt)
+                    self.assertIn('already serves instance 8', loser.stdout.read())
+                    poll_until(lambda: client('ver', instance='8')[0] == 0, HANG_LIMIT_S, 'the winner answers')
+                    self.assertIsNone(winner.poll(), attempt)
+                    self.assertEqual(client('shutdown', instance='8')[0], 0)
+                    self.assertEqual(winner.wait(timeout=HANG_LIMIT_S), 0)
+                    self.assertFalse(os.path.exists(socket_path('8')), 'the winner removes its socket')
+                finally:
+                    for p in procs:
+                        if p.poll() is None:
+                            p.kill()
+                        p.wait()
+                        outputs.append(p.stdout.read())
+                        p.stdout.close()
+
+    def test_client_gives_up_when_the_daemon_does_not_answer(self):
+        # A daemon that is wedged: the socket accepts connections, nobody answers.
+        path = socket_path('9')
+        os.makedirs(os.path.dirname(path), mode=0o700, exist_ok=True)
+        if os.path.exists(path):
+            os.unlink(path)
+        server = socket.socket(socket.AF_UNIX, socket.SOCK_STREAM)
+        server.bind(path)
+        server.listen(4)
+        try:
+            start = time.monotonic()
+            status, out = client('ver', instance='9')
+            self.assertEqual(status, 1)
+            self.assertIn('did not answer within 10 s', out)
+            self.assertLess(time.monotonic() - start, 30)
+        finally:
+            server.close()
+            os.unlink(path)
+
     def test_client_without_daemon(self):
         status, out = client('uorb', 'status', instance='6')
         self.assertNotEqual(status, 0)
