@@ -2,14 +2,16 @@
 # SPDX-License-Identifier: MIT
 """Shell load against the control loop: a real-time daemon hovers while clients hammer its socket.
 
-Starts `rfa -d --realtime`, arms, takes off and hovers, then measures two windows of equal length:
+Starts `rfa -d` with the simulator at real-time speed (RFA_SIM_SPEED=1: on SITL the simulator owns
+time and refuses --realtime, so "real time" is lockstep paced at 1x), arms, takes off and hovers,
+then measures two windows of equal length:
 unloaded, and with CLIENTS concurrent clients running a mix of listener, param show, uorb and status
 commands back to back. Per window it reports the samples lost on the control topics (sensor_imu,
 actuator_motors, rotor_failure_status: the #LOST column of `uorb status`, whose subscribers are the
 modules; the load's listeners copy the latest sample and lose nothing) and the NMPC solve time p99
 (`nmpc status`, over its last 2000 ticks).
 
-Usage: shell_load.py BIN_DIR [--clients 20] [--seconds 30] [--instance 11] [--check]
+Usage: shell_load.py BIN_DIR [--clients 20] [--seconds 30] [--instance 11] [--client-nice N] [--check]
   --check   exit 1 if the loaded window lost any control sample (the short test in ctest)
   --max-p99-ratio R   also exit 1 if the loaded p99 exceeds R times the unloaded one
 """
@@ -36,7 +38,7 @@ class Daemon:
     def __init__(self, bin_dir, instance, workdir):
         self.bin_dir, self.instance = bin_dir, str(instance)
         env = dict(os.environ, RFA_SIM_SPEED='1')
-        self.proc = subprocess.Popen([os.path.join(bin_dir, 'rfa'), '-d', '--realtime', '-i', self.instance, '-w', workdir],
+        self.proc = subprocess.Popen([os.path.join(bin_dir, 'rfa'), '-d', '-i', self.instance, '-w', workdir],
                                      stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, env=env)
         output = ''
         deadline = time.monotonic() + HANG_LIMIT_S
@@ -47,9 +49,10 @@ class Daemon:
             output += line
         threading.Thread(target=self.proc.stdout.read, daemon=True).start()  # keep its pipe drained
 
-    def run(self, *args):
+    def run(self, *args, nice=0):
         result = subprocess.run([os.path.join(self.bin_dir, f'rfa-{args[0]}'), '--instance', self.instance, *args[1:]],
-                                capture_output=True, text=True, timeout=HANG_LIMIT_S)
+                                capture_output=True, text=True, timeout=HANG_LIMIT_S,
+                                preexec_fn=(lambda: os.nice(nice)) if nice else None)
         return result.returncode, result.stdout + result.stderr
 
     def lost(self):
@@ -74,20 +77,20 @@ class Daemon:
                 self.proc.kill()
 
 
-def hammer(daemon, stop_at, counts, index):
+def hammer(daemon, stop_at, counts, index, nice):
     i = index
     while time.monotonic() < stop_at:
-        status, _ = daemon.run(*LOAD_MIX[i % len(LOAD_MIX)])
+        status, _ = daemon.run(*LOAD_MIX[i % len(LOAD_MIX)], nice=nice)
         counts[index][0 if status == 0 else 1] += 1
         i += 1
 
 
-def window(daemon, seconds, clients):
+def window(daemon, seconds, clients, nice=0):
     """Lost control samples and NMPC p99/max over `seconds`, with `clients` hammering threads."""
     before = daemon.lost()
     stop_at = time.monotonic() + seconds
     counts = [[0, 0] for _ in range(clients)]
-    threads = [threading.Thread(target=hammer, args=(daemon, stop_at, counts, i)) for i in range(clients)]
+    threads = [threading.Thread(target=hammer, args=(daemon, stop_at, counts, i, nice)) for i in range(clients)]
     for thread in threads:
         thread.start()
     for thread in threads:
@@ -107,6 +110,9 @@ def main():
     parser.add_argument('--seconds', type=float, default=30)
     parser.add_argument('--instance', type=int, default=11)
     parser.add_argument('--check', action='store_true')
+    parser.add_argument('--client-nice', type=int, default=0,
+                        help='run the client processes at this nice value: separates what the daemon does under load '
+                             'from the CPU the client processes themselves take on a small machine')
     parser.add_argument('--max-p99-ratio', type=float)
     options = parser.parse_args()
 
@@ -124,7 +130,7 @@ def main():
                 time.sleep(0.5)
             time.sleep(5)  # settle into the hover
             unloaded = window(daemon, options.seconds, 0)
-            loaded = window(daemon, options.seconds, options.clients)
+            loaded = window(daemon, options.seconds, options.clients, options.client_nice)
             flying = 'phase flying' in daemon.run('commander', 'status')[1]
         finally:
             daemon.stop()

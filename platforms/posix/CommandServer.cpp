@@ -5,6 +5,8 @@
 #include <cstring>
 #include <fcntl.h>
 #include <poll.h>
+#include <pthread.h>
+#include <sched.h>
 #include <sys/resource.h>
 #include <sys/socket.h>
 #include <sys/stat.h>
@@ -170,8 +172,14 @@ void CommandServer::stop()
 
 void CommandServer::serve()
 {
-	// Per thread on Linux. Raising it back needs privileges, so a command cannot undo it.
-	setpriority(PRIO_PROCESS, static_cast<id_t>(gettid()), kNice);
+	// SCHED_IDLE: the shell runs on what the work queues and the simulator leave over, so 20
+	// clients' commands cannot preempt a controller tick (nice alone still took a share of each
+	// core). Needs no privilege; nice is the fallback where the policy is missing.
+	const sched_param idle{};
+
+	if (pthread_setschedparam(pthread_self(), SCHED_IDLE, &idle) != 0) {
+		setpriority(PRIO_PROCESS, static_cast<id_t>(gettid()), kNice);
+	}
 
 	for (;;) {
 		pollfd fds[2] = {{_listen_fd, POLLIN, 0}, {_wake_pipe[0], POLLIN, 0}};

@@ -11,7 +11,7 @@ namespace rfa
 
 /// What the daemon and the board's programs (ProgramServices) share: the shell with every command of
 /// the board and the script variables (ROMFS, BOARD, INSTANCE, WORKDIR, and RFA_<NAME> from the
-/// environment). Lockstep time starts at 0 unless `realtime`.
+/// environment, SITL only). Lockstep time starts at 0 unless `realtime`.
 void boot_shell(Shell &shell, int instance, bool realtime);
 
 /// The ROMFS the build installed beside the binary: <prefix>/bin/rfa -> <prefix>/etc.
