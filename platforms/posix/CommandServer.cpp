@@ -5,8 +5,6 @@
 #include <cstring>
 #include <fcntl.h>
 #include <poll.h>
-#include <pthread.h>
-#include <sched.h>
 #include <sys/resource.h>
 #include <sys/socket.h>
 #include <sys/stat.h>
@@ -172,14 +170,10 @@ void CommandServer::stop()
 
 void CommandServer::serve()
 {
-	// SCHED_IDLE: the shell runs on what the work queues and the simulator leave over, so 20
-	// clients' commands cannot preempt a controller tick (nice alone still took a share of each
-	// core). Needs no privilege; nice is the fallback where the policy is missing.
-	const sched_param idle{};
-
-	if (pthread_setschedparam(pthread_self(), SCHED_IDLE, &idle) != 0) {
-		setpriority(PRIO_PROCESS, static_cast<id_t>(gettid()), kNice);
-	}
+	// Below the work queues and the simulator (nice 0), per thread on Linux; raising it back needs
+	// privileges, so a command cannot undo it. Not SCHED_IDLE: any busy process on the machine would
+	// then starve the shell, `commander land` included.
+	setpriority(PRIO_PROCESS, static_cast<id_t>(gettid()), kNice);
 
 	for (;;) {
 		pollfd fds[2] = {{_listen_fd, POLLIN, 0}, {_wake_pipe[0], POLLIN, 0}};

@@ -19,8 +19,8 @@ namespace rfa
 /// command (listener -n, sleep, source) or a slow client never holds up another client. Priority
 /// commands (commander ..., shutdown: short, and what stops a flight) always find a thread: the
 /// others may occupy at most kWorkers - kPriorityReserve threads and are refused as busy beyond.
-/// The threads run at the lowest priority (SCHED_IDLE, else nice kNice) below the work queues and
-/// the simulator: shell load must not reach the control loop.
+/// The threads run at nice kNice, below the work queues and the simulator: shell load must not
+/// reach the control loop.
 class CommandServer
 {
 public:
