@@ -21,7 +21,7 @@ DOUBLING = 'set A x\n' + 'set A $A$A\n' * 64
 CASES = [
     ('expansion_without_bound', DOUBLING, [], 2, 'makes the line longer than 65536 bytes'),
     ('must_fail_before_boot', 'must_fail commander arm\n', [], 2, 'must_fail before boot'),
-    ('source_of_a_directory', 'source {tmp}\nboot\n', [], 2, "is a directory"),
+    ('source_of_a_directory', 'source {tmp}\nboot\n', [], 2, "not a regular file"),
     ('source_missing', 'source {tmp}/missing.rfa\nboot\n', [], 2, 'cannot open script'),
     ('source_itself', 'source {file}\n', [], 2, 'nested deeper than 8'),
     ('expect_empty_number', 'expect rmse_m <= ""\n', [], 2, 'expect METRIC OP NUMBER'),
