@@ -10,6 +10,8 @@
 #include <time/hrt.hpp>
 #include <timing/SampleTiming.hpp>
 #include <work_queue/Scheduler.hpp>
+#include <work_queue/ThreadPriority.hpp>
+#include <work_queue/WorkQueueConfig.hpp>
 
 #include <world/WorldFile.hpp>
 
@@ -182,8 +184,9 @@ int SimulatorModule::status(Console &console)
 	const char *contact[] = {"airborne", "on ground", "CRASHED"};
 	const char *crash[] = {"", " (ground impact too fast)", " (tilted over 70 deg at contact)", " (obstacle contact)"};
 	const char *motor[] = {"ok", "stopped", "freewheeling", "jammed"};
-	console.print("sim time %.3f s, real-time factor %.1f, %s%s\n", s.sim_time_s, static_cast<double>(s.realtime_factor),
-		      contact[s.contact < 3 ? s.contact : 0], crash[s.crash_reason < 4 ? s.crash_reason : 0]);
+	console.print("sim time %.3f s, real-time factor %.1f%s, %s%s\n", s.sim_time_s, static_cast<double>(s.realtime_factor),
+		      _realtime_priority.load() ? " (real-time priority)" : "", contact[s.contact < 3 ? s.contact : 0],
+		      crash[s.crash_reason < 4 ? s.crash_reason : 0]);
 	console.print("position [%.3f %.3f %.3f] m, velocity [%.3f %.3f %.3f] m/s, yaw rate %.2f rad/s\n",
 		      static_cast<double>(s.position_m[0]), static_cast<double>(s.position_m[1]), static_cast<double>(s.position_m[2]),
 		      static_cast<double>(s.velocity_m_s[0]), static_cast<double>(s.velocity_m_s[1]),
@@ -213,6 +216,13 @@ int SimulatorModule::status(Console &console)
 
 void SimulatorModule::run()
 {
+	// Paced, this thread owns time and runs every work queue in lockstep: the control path. It
+	// gets the control queue's real-time priority where allowed, so that shell clients and other
+	// programs do not preempt it. Unpaced (as fast as possible) it would hold a core: it stays normal.
+	if (_speed > 0.0) {
+		_realtime_priority = set_realtime_priority(pthread_self(), wq_configurations::rate_ctrl.priority);
+	}
+
 	const auto wall_start = std::chrono::steady_clock::now();
 	const uint64_t sim_start_us = _simulation->time_us();
 

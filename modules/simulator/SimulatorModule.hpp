@@ -52,6 +52,7 @@ private:
 
 	std::unique_ptr<Simulation> _simulation;
 	double _speed{0.0};
+	std::atomic<bool> _realtime_priority{false};  ///< the paced thread runs SCHED_FIFO
 	bool _driven{false};
 	std::atomic<bool> _running{false};
 	std::thread _thread;

@@ -18,6 +18,7 @@ target_link_libraries(rfa_uorb PUBLIC rfa_time Threads::Threads)
 add_library(rfa_work_queue STATIC
 	work_queue/ScheduledWorkItem.cpp
 	work_queue/Scheduler.cpp
+	work_queue/ThreadPriority.cpp
 	work_queue/WorkItem.cpp
 	work_queue/WorkQueue.cpp
 )

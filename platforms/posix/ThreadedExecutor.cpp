@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "ThreadedExecutor.hpp"
 
+#include <work_queue/ThreadPriority.hpp>
+
 #include <chrono>
 #include <pthread.h>
 #include <sched.h>
@@ -84,9 +86,7 @@ ThreadedExecutor::Worker *ThreadedExecutor::worker_for(WorkQueue &queue)
 	worker.thread = std::thread([this, &worker] { run_worker(worker); });
 
 	// Real-time priority where the system allows it (the Orin); otherwise the default policy.
-	sched_param param{};
-	param.sched_priority = sched_get_priority_min(SCHED_FIFO) + 1 + queue.priority() / 4;
-	pthread_setschedparam(worker.thread.native_handle(), SCHED_FIFO, &param);
+	set_realtime_priority(worker.thread.native_handle(), queue.priority());
 
 	_worker_count.store(current + 1, std::memory_order_release);
 	return &worker;
