@@ -45,11 +45,12 @@ test: deps
 	@$(MAKE) --no-print-directory test_asan test_tsan test_fuzz
 
 # Every test again under AddressSanitizer + UndefinedBehaviorSanitizer, but the long SITL flights
-# (label long: the same code paths as the flights kept, several times slower under ASan).
+# (label long: the same code paths as the flights kept, several times slower under ASan) and the
+# load measurement (label load: timing, which a sanitizer distorts).
 test_asan: deps
 	@mkdir -p build
 	$(call configure_and_build,build/rfa_sitl_asan,rfa/sitl/default,-DRFA_SANITIZER=address,)
-	@cd build/rfa_sitl_asan && ctest --output-on-failure -j $(JOBS) --timeout 600 -LE long
+	@cd build/rfa_sitl_asan && ctest --output-on-failure -j $(JOBS) --timeout 600 -LE "long|load"
 
 # Bus and scheduler stress tests and the daemon end to end (simulator thread running) under ThreadSanitizer.
 test_tsan: deps

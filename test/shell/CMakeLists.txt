@@ -4,8 +4,9 @@ add_test(NAME test_shell_e2e
 set_tests_properties(test_shell_e2e PROPERTIES LABELS shell TIMEOUT 300)
 
 # Shell load against the control loop, short: 20 clients for 5 s while the vehicle hovers lose no
-# control-topic sample. The 30 s measurement with the NMPC timing is in `make bench`.
+# control-topic sample. The 30 s measurement with the NMPC timing is in `make bench`. Label load:
+# a timing measurement, which the sanitizer trees leave out.
 add_test(NAME test_shell_load
 	COMMAND ${RFA_PYTHON} ${PROJECT_SOURCE_DIR}/Tools/bench/shell_load.py $<TARGET_FILE_DIR:rfa>
 		--seconds 5 --clients 20 --instance 12 --check)
-set_tests_properties(test_shell_load PROPERTIES LABELS shell TIMEOUT 300)
+set_tests_properties(test_shell_load PROPERTIES LABELS load TIMEOUT 300)

@@ -58,6 +58,7 @@ rfa_add_scenario(sitl_fdd_yaw_manoeuvres fdd_yaw_manoeuvres.rfa --seed 2)
 set_tests_properties(sitl_fdd_yaw_manoeuvres sitl_fdd_no_failure sitl_determinism
 	sitl_failure_hover_rotor1 sitl_failure_hover_rotor2 sitl_failure_hover_rotor3
 	sitl_failure_lemniscate_rotor1 sitl_failure_lemniscate_rotor2 sitl_failure_lemniscate_rotor3
+	sitl_odometry_loss_3m sitl_odometry_loss_moving
 	PROPERTIES LABELS "sitl;long")
 
 # Sensor filters cut above the failure detector's Nyquist frequency: fdd still starts and detects.

@@ -26,7 +26,7 @@ struct CommanderSettings {
 	uint64_t disarm_delay_us{1000000};       ///< COM_DISARM_LAND: on the ground this long, then disarm
 	double dead_reckoning_land_depth_m{1.0}; ///< COM_DR_LAND_DEP: a landing on the IMU alone aims this far
 	                                         ///< below the ground (drift up to it still ends in contact)
-	double crash_tilt_rad{1.2217};           ///< COM_CRASH_TILT: tilted beyond this ...
+	double crash_tilt_rad{70.0 * 3.14159265358979323846 / 180.0};  ///< COM_CRASH_TILT: tilted beyond this ...
 	uint64_t crash_time_us{500000};          ///< COM_CRASH_TIME: ... or held on the ground this long: crashed
 	double goto_speed_m_s{1.0};              ///< COM_MAX_VEL: peak speed of a goto
 	double goto_altitude_min_m{0.1};         ///< COM_GOTO_ALT_MIN: lowest goto target

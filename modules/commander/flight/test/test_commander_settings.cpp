@@ -42,6 +42,10 @@ TEST(CommanderSettings, DefaultsAreTheParameterDefaultsAndValid)
 	EXPECT_EQ(s.lemniscate_az_max_m, 10.0);
 	EXPECT_EQ(s.prearm_max_age_us, 100000u);
 	EXPECT_EQ(s.odometry_timeout_us, 500000u);
+	EXPECT_EQ(s.touchdown_lag_m, 0.3);
+	EXPECT_EQ(s.dead_reckoning_land_depth_m, 1.0);
+	EXPECT_NEAR(s.crash_tilt_rad, 70.0 * M_PI / 180.0, 1e-12);
+	EXPECT_EQ(s.crash_time_us, 500000u);
 }
 
 struct Case {
@@ -72,6 +76,9 @@ TEST(CommanderSettings, EachPositiveFieldRejectsZeroNegativeAndNaN)
 		{&CommanderSettings::land_speed_m_s, "COM_LAND_SPEED must be > 0"},
 		{&CommanderSettings::touchdown_altitude_m, "COM_TD_ALT_MAX must be > 0"},
 		{&CommanderSettings::touchdown_speed_m_s, "COM_TD_VEL_MAX must be > 0"},
+		{&CommanderSettings::touchdown_lag_m, "COM_TD_LAG must be > 0"},
+		{&CommanderSettings::dead_reckoning_land_depth_m, "COM_DR_LAND_DEP must be > 0"},
+		{&CommanderSettings::crash_tilt_rad, "COM_CRASH_TILT must be > 0"},
 		{&CommanderSettings::goto_speed_m_s, "COM_MAX_VEL must be > 0"},
 		{&CommanderSettings::goto_altitude_min_m, "COM_GOTO_ALT_MIN must be > 0"},
 		{&CommanderSettings::lemniscate_speed_max_m_s, "COM_LEM_VEL_MAX must be > 0"},
@@ -101,6 +108,7 @@ TEST(CommanderSettings, DurationsMustBePositive)
 	expect_rejected({"COM_DISARM_LAND must be > 0", [](CommanderSettings &s) { s.disarm_delay_us = 0; }});
 	expect_rejected({"COM_ARM_MAXAGE must be > 0", [](CommanderSettings &s) { s.prearm_max_age_us = 0; }});
 	expect_rejected({"COM_ODOM_TOUT must be > 0", [](CommanderSettings &s) { s.odometry_timeout_us = 0; }});
+	expect_rejected({"COM_CRASH_TIME must be > 0", [](CommanderSettings &s) { s.crash_time_us = 0; }});
 }
 
 TEST(CommanderSettings, TakeoffRangeMustBeOrdered)
