@@ -10,6 +10,7 @@
 #include <module/ModuleRegistry.hpp>
 #include <param/param.hpp>
 #include <shell/VehicleCommandClient.hpp>
+#include <text/DecimalNumber.hpp>
 #include <time/hrt.hpp>
 #include <timing/SampleTiming.hpp>
 
@@ -50,6 +51,9 @@ static_assert(static_cast<uint8_t>(Refusal::not_landed) == Ack::REASON_NOT_LANDE
 static_assert(static_cast<uint8_t>(Refusal::bad_argument) == Ack::REASON_BAD_ARGUMENT);
 static_assert(static_cast<uint8_t>(Refusal::already_armed) == Ack::REASON_ALREADY_ARMED);
 static_assert(static_cast<uint8_t>(Refusal::not_flying) == Ack::REASON_NOT_FLYING);
+static_assert(static_cast<uint8_t>(Refusal::no_controller) == Ack::REASON_NO_CONTROLLER);
+static_assert(static_cast<uint8_t>(Refusal::no_failure_detector) == Ack::REASON_NO_FAILURE_DETECTOR);
+static_assert(static_cast<uint8_t>(Refusal::no_inertial_odometry) == Ack::REASON_NO_INERTIAL_ODOMETRY);
 
 /// The COM_* parameters as settings (milliseconds and seconds to microseconds).
 CommanderSettings settings_from_params()
@@ -119,9 +123,7 @@ bool decode(const Command &command, FlightCommand &out)
 
 bool parse_double(const std::string &text, double &out)
 {
-	char *end = nullptr;
-	out = std::strtod(text.c_str(), &end);
-	return !text.empty() && *end == '\0' && std::isfinite(out);
+	return parse_decimal(text, out);
 }
 
 }  // namespace
@@ -222,6 +224,9 @@ VehicleInputs CommanderModule::vehicle_inputs(uint64_t now_us) const
 	v.imu_us = _imu.timestamp;
 	v.esc_us = _esc.timestamp;
 	v.esc_online_mask = _esc.online_mask;
+	v.controller_us = _motors.timestamp;
+	v.failure_detector_us = _failure.timestamp;
+	v.inertial_us = _inertial.timestamp;
 	return v;
 }
 
@@ -309,6 +314,8 @@ void CommanderModule::Run()
 	_odometry_sub.copy(_odometry);
 	_inertial_sub.copy(_inertial);
 	_imu_sub.copy(_imu);
+	_motors_sub.copy(_motors);
+	_failure_sub.copy(_failure);
 	_esc_sub.copy(_esc);
 
 	if (_parameter_update_sub.updated()) {

@@ -12,6 +12,8 @@
 #include <uORB/topics/trajectory.hpp>
 #include <uORB/topics/vehicle_command.hpp>
 #include <uORB/topics/vehicle_command_ack.hpp>
+#include <uORB/topics/actuator_motors.hpp>
+#include <uORB/topics/rotor_failure_status.hpp>
 #include <uORB/topics/vehicle_imu.hpp>
 #include <uORB/topics/vehicle_odometry.hpp>
 #include <uORB/topics/vehicle_status.hpp>
@@ -67,11 +69,15 @@ private:
 	bool _reported_failsafe{false};
 	vehicle_imu_s _imu{};
 	esc_status_s _esc{};
+	actuator_motors_s _motors{};
+	rotor_failure_status_s _failure{};
 	uORB::Subscription<vehicle_command_s> _command_sub{topic::vehicle_command};
 	uORB::Subscription<vehicle_odometry_s> _odometry_sub{topic::vehicle_odometry};
 	uORB::Subscription<vehicle_odometry_s> _inertial_sub{topic::vehicle_odometry_inertial};
 	uORB::Subscription<vehicle_imu_s> _imu_sub{topic::vehicle_imu};
 	uORB::Subscription<esc_status_s> _esc_sub{topic::esc_status};
+	uORB::Subscription<actuator_motors_s> _motors_sub{topic::actuator_motors};
+	uORB::Subscription<rotor_failure_status_s> _failure_sub{topic::rotor_failure_status};
 	uORB::Subscription<parameter_update_s> _parameter_update_sub{topic::parameter_update};
 	uORB::Subscription<vehicle_status_s> _status_sub{topic::vehicle_status};  ///< for `commander status`
 	uORB::Publication<vehicle_command_ack_s> _ack_pub{topic::vehicle_command_ack};

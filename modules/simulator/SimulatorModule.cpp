@@ -6,6 +6,7 @@
 #include <cstdlib>
 
 #include <param/param.hpp>
+#include <text/DecimalNumber.hpp>
 #include <time/TimePump.hpp>
 #include <time/hrt.hpp>
 #include <timing/SampleTiming.hpp>
@@ -82,10 +83,7 @@ int SimulatorModule::start(const CommandArgs &args, Console &console)
 		}
 
 		if (args[i] == "--speed" && i + 1 < args.size()) {
-			char *end = nullptr;
-			_speed = std::strtod(args[++i].c_str(), &end);
-
-			if (*end != '\0' || !(_speed >= 0.0) || _speed > 1000.0) {
+			if (!parse_decimal(args[++i], _speed) || !(_speed >= 0.0) || _speed > 1000.0) {
 				console.error("[sim] --speed needs a factor of real time in [0, 1000] (0: as fast as possible)");
 				return kCommandUsage;
 			}

@@ -26,13 +26,17 @@ target_include_directories(rfa_work_queue PUBLIC ${common_include})
 target_link_libraries(rfa_work_queue PUBLIC rfa_time Threads::Threads)
 
 # Whole small regular files for the shell and the parameter store (scripts, parameter files).
+# Strict decimal numbers for everything an operator or a file gives (no hex, inf, nan, blanks).
+add_library(rfa_text STATIC text/DecimalNumber.cpp)
+target_include_directories(rfa_text PUBLIC ${common_include})
+
 add_library(rfa_file STATIC file/RegularFile.cpp)
 target_include_directories(rfa_file PUBLIC ${common_include})
 
 # The store is table-agnostic (unit-tested with its own tables); rfa_params binds the build's table.
 add_library(rfa_param_store STATIC param/ParamStore.cpp)
 target_include_directories(rfa_param_store PUBLIC ${common_include})
-target_link_libraries(rfa_param_store PUBLIC rfa_file)
+target_link_libraries(rfa_param_store PUBLIC rfa_file rfa_text)
 
 add_library(rfa_shell STATIC
 	shell/CommandRegistry.cpp
@@ -42,7 +46,7 @@ add_library(rfa_shell STATIC
 	shell/Tokenizer.cpp
 )
 target_include_directories(rfa_shell PUBLIC ${common_include})
-target_link_libraries(rfa_shell PUBLIC rfa_file Threads::Threads)
+target_link_libraries(rfa_shell PUBLIC rfa_file rfa_text Threads::Threads)
 
 add_library(rfa_module STATIC
 	module/ModuleBase.cpp

@@ -65,7 +65,7 @@ TEST_F(ParamStoreTest, SetValidValues)
 
 TEST_F(ParamStoreTest, RejectedValuesChangeNothing)
 {
-	const char *bad_gain[] = {"abc", "", "nan", "inf", "-inf", "1e40", "2.5", "-0.1", "1.0x", " 1"};
+	const char *bad_gain[] = {"abc", "", "nan", "inf", "-inf", "1e40", "2.5", "-0.1", "1.0x", " 1", "0x1", "0X1p0", "1 "};
 
 	for (const char *text : bad_gain) {
 		const rfa::ParamResult result = store.set("TST_GAIN", text);
@@ -166,6 +166,27 @@ TEST_F(ParamStoreTest, LoadCountsEachChangedValueOnce)
 	EXPECT_EQ(store.get_float(1), 1.25f);
 	EXPECT_EQ(changed, 2u);
 	EXPECT_EQ(notifications, 1u);
+}
+
+TEST_F(ParamStoreTest, SaveNeverReplacesWhatIsNotARegularFile)
+{
+	// The save renames a temporary file over the target: over a FIFO (or, as root, /dev/full) that
+	// put a regular file in the node's place.
+	const std::string fifo = (dir / "fifo").string();
+	ASSERT_EQ(mkfifo(fifo.c_str(), 0600), 0);
+	store.set("TST_GAIN", "1.5");
+
+	for (const std::string &path : {fifo, dir.string()}) {
+		const rfa::ParamResult result = store.save(path);
+		EXPECT_FALSE(result.ok) << path;
+		EXPECT_NE(result.message.find("not a regular file"), std::string::npos) << result.message;
+	}
+
+	struct stat after {};
+	ASSERT_EQ(lstat(fifo.c_str(), &after), 0);
+	EXPECT_TRUE(S_ISFIFO(after.st_mode)) << "the FIFO is still a FIFO";
+	EXPECT_TRUE(store.save((dir / "new.txt").string()).ok);
+	EXPECT_TRUE(store.save((dir / "new.txt").string()).ok) << "a regular file is replaced";
 }
 
 TEST_F(ParamStoreTest, LoadTakesOnlySmallRegularFiles)

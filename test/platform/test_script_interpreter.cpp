@@ -223,9 +223,31 @@ TEST(Environment, RfaVariablesOnlyWhereHonoured)
 	EXPECT_NE(console.text().find("WARN  [rfa] ignoring RFA_ROMFS"), std::string::npos) << console.text();
 	EXPECT_NE(console.text().find("ignoring RFA_SIM_SPEED"), std::string::npos) << console.text();
 
-	EXPECT_EQ(rfa::import_environment(interpreter, environment, true, console), 2);  // SITL
-	EXPECT_EQ(interpreter.variable("ROMFS"), std::optional<std::string>("/tmp/fake"));
+	EXPECT_EQ(rfa::import_environment(interpreter, environment, true, console), 1);  // SITL
 	EXPECT_EQ(interpreter.variable("SIM_SPEED"), std::optional<std::string>("0"));
+	EXPECT_FALSE(interpreter.variable("ROMFS").has_value()) << "the daemon's own variables: never from outside";
+}
+
+TEST(Environment, TheDaemonsOwnVariablesNeverComeFromTheEnvironment)
+{
+	// RFA_BOARD once ran another board's rc files in SITL (no simulator, time stood still).
+	rfa::CommandRegistry commands;
+	rfa::ScriptInterpreter interpreter(commands);
+	interpreter.set_variable("BOARD", "rfa_sitl_default");
+	char board[] = "RFA_BOARD=nvidia_orinnx_default";
+	char instance[] = "RFA_INSTANCE=7";
+	char workdir[] = "RFA_WORKDIR=/";
+	char romfs[] = "RFA_ROMFS=/tmp/fake";
+	char *environment[] = {board, instance, workdir, romfs, nullptr};
+	rfa::StringConsole console;
+	EXPECT_EQ(rfa::import_environment(interpreter, environment, true, console), 0);
+	EXPECT_EQ(interpreter.variable("BOARD"), std::optional<std::string>("rfa_sitl_default"));
+	EXPECT_FALSE(interpreter.variable("INSTANCE").has_value());
+	EXPECT_FALSE(interpreter.variable("WORKDIR").has_value());
+
+	for (const char *name : {"BOARD", "INSTANCE", "WORKDIR", "ROMFS"}) {
+		EXPECT_NE(console.text().find(std::string("ignoring RFA_") + name), std::string::npos) << name;
+	}
 }
 
 }  // namespace

@@ -12,6 +12,7 @@ rfa_add_scenario(sitl_lemniscate_1ms lemniscate.rfa)
 rfa_add_scenario(sitl_lemniscate_2ms lemniscate.rfa)
 set_tests_properties(sitl_lemniscate_2ms PROPERTIES ENVIRONMENT "RFA_SPEED=2.0;RFA_RMSE=0.10")
 rfa_add_scenario(sitl_modes modes.rfa)
+rfa_add_scenario(sitl_flight_critical_modules flight_critical_modules.rfa)
 
 # Odometry lost: the landing on the IMU dead reckoning, from 1 m and 3 m, while moving, spinning.
 rfa_add_scenario(sitl_odometry_loss_1m odometry_loss.rfa)

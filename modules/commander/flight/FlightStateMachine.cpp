@@ -85,6 +85,12 @@ const char *to_string(Refusal refusal)
 
 	case Refusal::esc_offline: return "an ESC is offline";
 
+	case Refusal::no_controller: return "no controller running (nmpc publishes no actuator_motors)";
+
+	case Refusal::no_failure_detector: return "no failure detector running (fdd publishes no rotor_failure_status)";
+
+	case Refusal::no_inertial_odometry: return "no inertial odometry running (nothing to land on if the odometry is lost)";
+
 	case Refusal::not_armed: return "not armed";
 
 	case Refusal::not_landed: return "not landed";
@@ -141,6 +147,18 @@ Refusal FlightStateMachine::prearm_failure(const VehicleInputs &vehicle, uint64_
 
 	if (!timing::fresh(vehicle.esc_us, now_us, max_age_us) || (vehicle.esc_online_mask & kAllEscs) != kAllEscs) {
 		return Refusal::esc_offline;
+	}
+
+	if (!timing::fresh(vehicle.controller_us, now_us, max_age_us)) {
+		return Refusal::no_controller;
+	}
+
+	if (!timing::fresh(vehicle.failure_detector_us, now_us, max_age_us)) {
+		return Refusal::no_failure_detector;
+	}
+
+	if (!timing::fresh(vehicle.inertial_us, now_us, max_age_us)) {
+		return Refusal::no_inertial_odometry;
 	}
 
 	return Refusal::none;

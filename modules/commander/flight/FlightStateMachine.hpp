@@ -39,6 +39,9 @@ enum class Refusal : uint8_t {
 	bad_argument = 6,
 	already_armed = 7,
 	not_flying = 8,
+	no_controller = 9,
+	no_failure_detector = 10,
+	no_inertial_odometry = 11,
 };
 
 const char *to_string(ArmingState state);
@@ -63,6 +66,10 @@ struct VehicleInputs {
 	uint64_t imu_us{0};       ///< stamp of the latest IMU sample, 0: none yet
 	uint64_t esc_us{0};       ///< stamp of the latest ESC status, 0: none yet
 	uint8_t esc_online_mask{0};
+	// The flight-critical modules, seen by what they publish at their rate also on the ground.
+	uint64_t controller_us{0};        ///< latest actuator_motors (nmpc or passive_ftc)
+	uint64_t failure_detector_us{0};  ///< latest rotor_failure_status (fdd)
+	uint64_t inertial_us{0};          ///< latest vehicle_odometry_inertial (inertial_odometry)
 };
 
 /// One operator command. Build with the named constructors.

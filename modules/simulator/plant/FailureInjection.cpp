@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "FailureInjection.hpp"
 
+#include <text/DecimalNumber.hpp>
+
 #include <cmath>
 #include <cstdlib>
 
@@ -12,9 +14,7 @@ namespace
 
 bool parse_number(const std::string &text, double &out)
 {
-	char *end = nullptr;
-	out = std::strtod(text.c_str(), &end);
-	return !text.empty() && end == text.c_str() + text.size() && std::isfinite(out);  // the whole word, even past a NUL
+	return parse_decimal(text, out);
 }
 
 const char *unit_name(FailureRequest::Unit unit)

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "WorldFile.hpp"
 
+#include <text/DecimalNumber.hpp>
+
 #include <algorithm>
 #include <cmath>
 #include <fstream>
@@ -27,10 +29,9 @@ bool parse_numbers(std::istringstream &words, std::vector<double> &out)
 	std::string word;
 
 	while (words >> word) {
-		char *end = nullptr;
-		const double value = std::strtod(word.c_str(), &end);
+		double value = 0.0;
 
-		if (end != word.c_str() + word.size() || !std::isfinite(value)) {  // the whole word, even past a NUL
+		if (!parse_decimal(word, value)) {  // the whole word, even past a NUL
 			return false;
 		}
 

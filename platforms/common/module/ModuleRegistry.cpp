@@ -131,6 +131,13 @@ int ModuleRegistry::start(Entry &entry, const CommandArgs &args, Console &consol
 		return kCommandFailed;
 	}
 
+	// In flight a second controller (passive_ftc beside nmpc) or a fresh estimator would publish
+	// beside the ones the vehicle flies on.
+	if (entry.descriptor.flight_critical && vehicle_armed()) {
+		console.error("[%s] start refused while armed: flight-critical modules start on the ground (disarm first)", name);
+		return kCommandFailed;
+	}
+
 	std::unique_ptr<ModuleBase> instance = entry.descriptor.create();
 	const CommandArgs start_args(args.begin() + 2, args.end());
 	const int status = instance->start(start_args, console);

@@ -1,6 +1,10 @@
 // SPDX-License-Identifier: MIT
 #include "ParamStore.hpp"
 
+#include <sys/stat.h>
+
+#include <text/DecimalNumber.hpp>
+
 #include <file/RegularFile.hpp>
 
 #include <cctype>
@@ -104,17 +108,13 @@ ParamResult ParamStore::parse(size_t index, std::string_view text, ParamValue &o
 		return {};
 	}
 
-	if (std::isspace(static_cast<unsigned char>(value[0]))) {
-		return ParamResult::failure(std::string(p.name) + " is a float: '" + value + "' is not a finite number");
+	double decimal = 0.0;
+
+	if (!parse_decimal(value, decimal) || !std::isfinite(static_cast<float>(decimal))) {
+		return ParamResult::failure(std::string(p.name) + " is a float: '" + value + "' is not a finite number (plain decimal)");
 	}
 
-	char *end = nullptr;
-	errno = 0;
-	const float parsed = std::strtof(value.c_str(), &end);
-
-	if (end != value.c_str() + value.size() || errno == ERANGE || !std::isfinite(parsed)) {
-		return ParamResult::failure(std::string(p.name) + " is a float: '" + value + "' is not a finite number");
-	}
+	const float parsed = static_cast<float>(decimal);
 
 	if (parsed < p.min.as_float() || parsed > p.max.as_float()) {
 		return ParamResult::failure(std::string(p.name) + ": " + value + " outside [" + format(index, p.min) + ", "
@@ -204,7 +204,20 @@ ParamResult ParamStore::reset(std::string_view name)
 
 ParamResult ParamStore::save(const std::string &path) const
 {
+	// The file is replaced by a rename: over a device, FIFO or directory that would put a regular
+	// file in its place (as root, /dev/full), so only a regular file or a new one is taken.
+	struct stat existing {};
+
+	if (lstat(path.c_str(), &existing) == 0 && !S_ISREG(existing.st_mode)) {
+		return ParamResult::failure("cannot save to " + path + ": not a regular file");
+	}
+
 	const std::string temporary = path + ".tmp";
+
+	if (lstat(temporary.c_str(), &existing) == 0 && !S_ISREG(existing.st_mode)) {
+		return ParamResult::failure("cannot save to " + path + ": " + temporary + " is not a regular file");
+	}
+
 	{
 		std::ofstream file(temporary, std::ios::trunc);
 

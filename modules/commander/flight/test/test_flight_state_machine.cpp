@@ -39,6 +39,9 @@ protected:
 		vehicle.imu_us = now_us;
 		vehicle.esc_us = now_us;
 		vehicle.esc_online_mask = 0x0F;
+		vehicle.controller_us = now_us;
+		vehicle.failure_detector_us = now_us;
+		vehicle.inertial_us = now_us;
 	}
 
 	/// Advances time with the vehicle on its inputs' last values (refreshed) and runs update().
@@ -172,6 +175,28 @@ TEST_F(FlightStateMachineTest, ArmRefusedWithAnEscOfflineOrStale)
 	vehicle.esc_us = now_us - fsm.settings().prearm_max_age_us - 1;
 	EXPECT_EQ(send(FlightCommand::arm()), Refusal::esc_offline);
 	expect_state(ArmingState::disarmed, FlightPhase::landed, NavState::idle);
+}
+
+TEST_F(FlightStateMachineTest, ArmRefusedWithAFlightCriticalModuleStopped)
+{
+	// What each publishes at its rate on the ground too: stale means the module is not running.
+	struct Case {
+		uint64_t VehicleInputs::*stamp;
+		Refusal refusal;
+	};
+
+	for (const Case &c : {Case{&VehicleInputs::controller_us, Refusal::no_controller},
+			      Case{&VehicleInputs::failure_detector_us, Refusal::no_failure_detector},
+			      Case{&VehicleInputs::inertial_us, Refusal::no_inertial_odometry}}) {
+		SetUp();
+		fsm = FlightStateMachine();
+		vehicle.*c.stamp = now_us - fsm.settings().prearm_max_age_us - 1;
+		EXPECT_EQ(send(FlightCommand::arm()), c.refusal);
+		EXPECT_FALSE(fsm.status().armed());
+		EXPECT_NE(std::string(to_string(c.refusal)), "");
+		vehicle.*c.stamp = 0;
+		EXPECT_EQ(send(FlightCommand::arm()), c.refusal) << "never published";
+	}
 }
 
 TEST_F(FlightStateMachineTest, ArmChecksOdometryThenImuThenEscs)

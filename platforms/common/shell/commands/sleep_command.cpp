@@ -7,6 +7,7 @@
 
 #include <shell/Shell.hpp>
 #include <time/TimePump.hpp>
+#include <text/DecimalNumber.hpp>
 #include <time/hrt.hpp>
 #include <work_queue/ScheduledWorkItem.hpp>
 
@@ -70,10 +71,9 @@ private:
 
 int sleep_command(const CommandArgs &args, Console &console)
 {
-	char *end = nullptr;
-	const double seconds = args.size() == 2 ? std::strtod(args[1].c_str(), &end) : -1.0;
+	double seconds = -1.0;
 
-	if (args.size() != 2 || *end != '\0' || !(seconds >= 0.0) || seconds > 3600.0) {
+	if (args.size() != 2 || !parse_decimal(args[1], seconds) || !(seconds >= 0.0) || seconds > 3600.0) {
 		console.print("Usage: sleep SECONDS\n  waits SECONDS of system time (simulation time in SITL), 0..3600\n");
 		return kCommandUsage;
 	}
