@@ -10,6 +10,8 @@
 #include <file/RegularFile.hpp>
 #include <param/ParamStore.hpp>
 
+using namespace std::string_literals;
+
 namespace
 {
 
@@ -149,6 +151,24 @@ TEST_F(ParamStoreTest, LoadWithABadLineChangesNothing)
 	std::ofstream(file) << "TST_UNKNOWN 1\n";
 	EXPECT_FALSE(store.load(file).ok);
 	EXPECT_FALSE(store.load((dir / "missing.txt").string()).ok);
+	EXPECT_EQ(notifications, 0u);
+}
+
+TEST_F(ParamStoreTest, LoadRefusesANulByteAndChangesNothing)
+{
+	// "1.5\0junk" once loaded as 1.5 (the number parser stopped at the NUL as at the end), and a
+	// name with a NUL was quoted cut short in the message.
+	const std::string file = (dir / "nul.txt").string();
+
+	for (const std::string &text : {"TST_COUNT 4\nTST_GAIN 1.5\0junk\n"s, "TST_COUNT 4\nTST_GAIN\0 1.5\n"s}) {
+		std::ofstream(file, std::ios::trunc) << text;
+		const rfa::ParamResult result = store.load(file);
+		EXPECT_FALSE(result.ok);
+		EXPECT_NE(result.message.find("nul.txt:2: contains a NUL byte"), std::string::npos) << result.message;
+		EXPECT_EQ(store.get_int(0), 3) << "line 1 was valid but the file was rejected whole";
+		EXPECT_FLOAT_EQ(store.get_float(1), 0.5f);
+	}
+
 	EXPECT_EQ(notifications, 0u);
 }
 

@@ -11,6 +11,8 @@
 #include <shell/Environment.hpp>
 #include <shell/ScriptInterpreter.hpp>
 
+using namespace std::string_literals;
+
 namespace
 {
 
@@ -151,6 +153,21 @@ TEST_F(InterpreterTest, SourceTakesOnlyRegularFiles)
 	console.clear();
 	EXPECT_EQ(interpreter.run_file(big, console), rfa::kCommandUsage);
 	EXPECT_NE(console.text().find("larger than"), std::string::npos) << console.text();
+	EXPECT_TRUE(recorded.empty());
+}
+
+TEST_F(InterpreterTest, ANulByteIsABrokenScriptAndNothingRuns)
+{
+	// A sourced file with a NUL byte once ran, and its messages were cut at the NUL
+	// ("unknown parameter 'COM_TKO_ALT" without the closing quote).
+	const std::string script = write("nul", "record 1\nrecord COM_TKO_ALT\0 5\nrecord 3\n"s);
+	EXPECT_EQ(interpreter.run_line("source " + script, console), rfa::kCommandUsage);
+	EXPECT_NE(console.text().find(script + ":2: contains a NUL byte"), std::string::npos) << console.text();
+	EXPECT_TRUE(recorded.empty()) << "the check comes before the first line";
+
+	console.clear();
+	EXPECT_EQ(interpreter.run_line("record a\0b"s, console, "cmd", 7), rfa::kCommandUsage);
+	EXPECT_NE(console.text().find("cmd:7: contains a NUL byte"), std::string::npos) << console.text();
 	EXPECT_TRUE(recorded.empty());
 }
 

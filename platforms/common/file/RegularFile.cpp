@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "RegularFile.hpp"
 
+#include <algorithm>
 #include <cerrno>
 #include <cstring>
 #include <fcntl.h>
@@ -65,6 +66,18 @@ bool read_regular_file(const std::string &path, size_t max_bytes, std::string &c
 
 	close(fd);
 	return true;
+}
+
+size_t nul_byte_line(std::string_view content)
+{
+	const size_t nul = content.find('\0');
+
+	if (nul == std::string_view::npos) {
+		return 0;
+	}
+
+	const std::string_view before = content.substr(0, nul);
+	return 1 + static_cast<size_t>(std::count(before.begin(), before.end(), '\n'));
 }
 
 }  // namespace rfa

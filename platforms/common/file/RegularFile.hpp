@@ -3,6 +3,7 @@
 
 #include <cstddef>
 #include <string>
+#include <string_view>
 
 namespace rfa
 {
@@ -15,5 +16,9 @@ inline constexpr size_t kMaxShellFileBytes = 1 << 20;
 /// refused without blocking (opened O_NONBLOCK, checked with fstat on the open descriptor, so the
 /// path cannot be swapped in between). False with `error` set ("PATH: not a regular file").
 bool read_regular_file(const std::string &path, size_t max_bytes, std::string &content, std::string &error);
+
+/// The 1-based line of the first NUL byte in `content`, 0 if there is none. A script or parameter
+/// file is text: a NUL would cut a word (and every message quoting it) short where C strings end.
+size_t nul_byte_line(std::string_view content);
 
 }  // namespace rfa

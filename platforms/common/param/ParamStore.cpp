@@ -242,6 +242,10 @@ ParamResult ParamStore::load(const std::string &path)
 		return ParamResult::failure("cannot read " + error);
 	}
 
+	if (const size_t nul_line = nul_byte_line(content); nul_line > 0) {
+		return ParamResult::failure(path + ":" + std::to_string(nul_line) + ": contains a NUL byte");
+	}
+
 	std::istringstream file(content);
 
 	// One slot per parameter: a name given twice is one change, and the last line wins.

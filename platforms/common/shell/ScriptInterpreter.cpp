@@ -154,6 +154,12 @@ int ScriptInterpreter::run_file(const std::string &path, Console &console, int d
 		return kCommandUsage;
 	}
 
+	// Checked before the first line runs: a broken script changes nothing.
+	if (const size_t nul_line = nul_byte_line(content); nul_line > 0) {
+		console.error("[shell] %s:%zu: contains a NUL byte", path.c_str(), nul_line);
+		return kCommandUsage;
+	}
+
 	std::istringstream file(content);
 	std::string line;
 	int line_number = 0;

@@ -44,6 +44,11 @@ TokenizeResult tokenize(std::string_view line,
 		return result;
 	};
 
+	// A NUL would end the word (and every message quoting it) early wherever it becomes a C string.
+	if (line.find('\0') != std::string_view::npos) {
+		return fail("contains a NUL byte");
+	}
+
 	auto expand = [&](std::string & out) -> bool {
 		// line[i] == '$'
 		size_t start = i + 1;

@@ -21,7 +21,7 @@ struct TokenizeResult {
 /// expand variables; 'single quotes' group literally; a backslash escapes the next character;
 /// a word starting with '#' starts a comment. $NAME and ${NAME} expand through `lookup`, and
 /// ${NAME:-fallback} to the fallback when NAME is unset; any other unknown variable is an error,
-/// so a typo never turns into an empty argument. A line whose words grow beyond
+/// so a typo never turns into an empty argument. A NUL byte anywhere is an error. A line whose words grow beyond
 /// kMaxExpandedLineBytes through expansion is an error (`set A $A$A` repeated doubles each time).
 inline constexpr size_t kMaxExpandedLineBytes = 64 * 1024;
 
