@@ -43,6 +43,18 @@ int boot(ScenarioRun &run, ScriptInterpreter &interpreter, const std::filesystem
 	return kCommandOk;
 }
 
+/// Simulation time only passes once `boot` has started the driven simulator: before it, a command
+/// that waits for time or measures the flight would wait forever (or for nothing), a broken scenario.
+bool booted_for(const ScenarioRun &run, const std::string &command, Console &out)
+{
+	if (!run.booted) {
+		out.error("[scenario] '%s' before 'boot': boot must come first (no simulation time passes before it)",
+			  command.c_str());
+	}
+
+	return run.booted;
+}
+
 int wait_until(ScenarioRun &run, const CommandArgs &args, Console &out)
 {
 	WaitUntil wait;
@@ -53,8 +65,7 @@ int wait_until(ScenarioRun &run, const CommandArgs &args, Console &out)
 		return kCommandUsage;
 	}
 
-	if (!run.booted) {
-		out.error("[scenario] wait_until before boot");
+	if (!booted_for(run, "wait_until", out)) {
 		return kCommandUsage;
 	}
 
@@ -85,6 +96,10 @@ int measure(ScenarioRun &run, const CommandArgs &args, Console &out)
 		return kCommandUsage;
 	}
 
+	if (!booted_for(run, "measure", out)) {
+		return kCommandUsage;
+	}
+
 	if (args[1] == "start") {
 		run.observer.metrics.start_window(args.size() == 3 ? args[2] : "");
 
@@ -102,9 +117,8 @@ int must_fail(ScenarioRun &run, ScriptInterpreter &interpreter, const CommandArg
 		return kCommandUsage;
 	}
 
-	if (!run.booted) {
-		// Before boot every module command is refused for want of the module: that proves nothing.
-		out.error("[scenario] must_fail before boot");
+	// Before boot every module command is refused for want of the module: that proves nothing.
+	if (!booted_for(run, "must_fail", out)) {
 		return kCommandUsage;
 	}
 
@@ -156,6 +170,13 @@ void add_scenario_builtins(Shell &shell, ScenarioRun &run, const std::filesystem
 	Console & out) {
 		return must_fail(run, interpreter, args, out);
 	});
+	// The shell's `sleep` would wait for a clock nobody advances; after boot it is unchanged.
+	if (const CommandRegistry::Command *sleep = commands.find("sleep")) {
+		commands.replace("sleep", [&run, shell_sleep = sleep->function](const CommandArgs & args, Console & out) {
+			return booted_for(run, "sleep", out) ? shell_sleep(args, out) : kCommandUsage;
+		});
+	}
+
 	commands.add("expect", "scenario: a condition on a metric, checked at the end", [&run](const CommandArgs & args, Console & out) {
 		return expect(run, args, out);
 	});

@@ -13,8 +13,10 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <string>
 
+#include <file/RegularFile.hpp>
 #include <module/ModuleRegistry.hpp>
 #include <param/param.hpp>
 #include <shell/Shell.hpp>
@@ -34,7 +36,8 @@ namespace
 
 constexpr int kBadScenario = 2;
 
-/// A scenario file holds at least one command: not a directory, nor empty or only comments.
+/// A scenario file is a regular file of at most kMaxShellFileBytes (not /dev/zero, a FIFO or a
+/// directory: those would never end or block) with at least one command, not only comments.
 bool check_scenario_file(const std::string &file, std::string &error)
 {
 	std::error_code code;
@@ -44,12 +47,14 @@ bool check_scenario_file(const std::string &file, std::string &error)
 		return false;
 	}
 
-	std::ifstream in(file);
+	std::string content;
 
-	if (!in) {
-		error = "cannot read " + file;
+	if (!read_regular_file(file, kMaxShellFileBytes, content, error)) {
+		error = "cannot read scenario " + error;
 		return false;
 	}
+
+	std::istringstream in(content);
 
 	for (std::string line; std::getline(in, line);) {
 		const size_t first = line.find_first_not_of(" \t\r");

@@ -16,7 +16,7 @@ add_library(sim_plant STATIC
 	world/WorldFile.cpp
 )
 target_include_directories(sim_plant PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(sim_plant PUBLIC vehicle_model dshot)
+target_link_libraries(sim_plant PUBLIC vehicle_model dshot rfa_file)
 
 rfa_add_module(NAME simulator COMMAND sim REGISTER rfa_register_simulator
 	SRCS SimulatorModule.cpp failure_command.cpp simulator_main.cpp simulator_params.cpp

@@ -10,6 +10,7 @@ import os
 import subprocess
 import sys
 import tempfile
+import time
 import unittest
 
 RFA = None
@@ -20,7 +21,16 @@ DOUBLING = 'set A x\n' + 'set A $A$A\n' * 64
 # test's directory, {file} the scenario file.
 CASES = [
     ('expansion_without_bound', DOUBLING, [], 2, 'makes the line longer than 65536 bytes'),
-    ('must_fail_before_boot', 'must_fail commander arm\n', [], 2, 'must_fail before boot'),
+    ('must_fail_before_boot', 'must_fail commander arm\n', [], 2, "'must_fail' before 'boot'"),
+    ('sleep_before_boot', 'sleep 1\nboot\n', [], 2, "'sleep' before 'boot': boot must come first"),
+    ('sleep_before_boot_line', 'echo hi\nsleep 1\nboot\n', [], 2, "case.rfa:2: 'sleep' failed"),
+    ('wait_until_before_boot', 'wait_until time > 1\nboot\n', [], 2, "'wait_until' before 'boot'"),
+    ('measure_before_boot', 'measure start\nboot\n', [], 2, "'measure' before 'boot'"),
+    ('scenario_dev_zero', None, ['/dev/zero'], 2, '/dev/zero: not a regular file'),
+    ('scenario_fifo', None, ['{fifo}'], 2, 'not a regular file'),
+    ('source_dev_zero', 'source /dev/zero\nboot\n', [], 2, '/dev/zero: not a regular file'),
+    ('source_fifo', 'source {fifo}\nboot\n', [], 2, 'not a regular file'),
+    ('nul_byte', 'echo a\nparam set COM_TKO_ALT\0 5\nboot\n', [], 2, 'case.rfa:2: contains a NUL byte'),
     ('source_of_a_directory', 'source {tmp}\nboot\n', [], 2, "not a regular file"),
     ('source_missing', 'source {tmp}/missing.rfa\nboot\n', [], 2, 'cannot open script'),
     ('source_itself', 'source {file}\n', [], 2, 'nested deeper than 8'),
@@ -43,17 +53,22 @@ class ExitCodes(unittest.TestCase):
     def run_case(self, text, args):
         with tempfile.TemporaryDirectory() as tmp:
             path = os.path.join(tmp, 'case.rfa')
+            fifo = os.path.join(tmp, 'fifo')
+            os.mkfifo(fifo)  # nobody writes it: reading it would block forever
             if text is not None:
                 with open(path, 'w') as f:
-                    f.write(text.replace('{tmp}', tmp).replace('{file}', path))
-            args = [a.replace('{tmp}', tmp).replace('{file}', path) for a in args]
+                    f.write(text.replace('{tmp}', tmp).replace('{file}', path).replace('{fifo}', fifo))
+            args = [a.replace('{tmp}', tmp).replace('{file}', path).replace('{fifo}', fifo) for a in args]
             command = [RFA, 'scenario'] + ([path] if text is not None else []) + args
-            return subprocess.run(command, capture_output=True, text=True, timeout=300)
+            return subprocess.run(command, capture_output=True, text=True, timeout=120)
 
     def test_broken_scenarios_exit_2_with_a_message(self):
         for name, text, args, code, message in CASES:
             with self.subTest(name):
+                start = time.monotonic()
                 result = self.run_case(text, args)
+                # A broken scenario is found at once, not after a stalled clock or a blocked read.
+                self.assertLess(time.monotonic() - start, 4.0, name)
                 self.assertEqual(result.returncode, code, f'{name}: {result.stderr}')
                 self.assertIn(message, result.stderr, name)
                 self.assertNotIn('terminate called', result.stderr, name)

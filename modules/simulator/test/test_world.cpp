@@ -3,6 +3,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <string>
+#include <sys/stat.h>
+#include <unistd.h>
 
 #include <plant/Random.hpp>
 #include <world/WorldFile.hpp>
@@ -144,6 +147,22 @@ TEST(World, FilesLoadAndErrorsNameTheLine)
 	}
 
 	EXPECT_FALSE(load_world_file("/nonexistent.world", world).ok);
+}
+
+TEST(World, FilesMustBeRegular)
+{
+	// WORLD=/dev/zero once read without end at boot, and a FIFO blocked it.
+	const std::string fifo = ::testing::TempDir() + "rfa_world_fifo_" + std::to_string(getpid());
+	ASSERT_EQ(mkfifo(fifo.c_str(), 0600), 0);
+
+	for (const std::string &path : {std::string("/dev/zero"), fifo}) {
+		World world;
+		const WorldLoad result = load_world_file(path, world);
+		EXPECT_FALSE(result.ok) << path;
+		EXPECT_NE(result.error.find(path + ": not a regular file"), std::string::npos) << result.error;
+	}
+
+	unlink(fifo.c_str());
 }
 
 TEST(World, MovingBoxLoopsAndContactIsDetected)

@@ -3,10 +3,10 @@
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
 #include <sstream>
 #include <vector>
 
+#include <file/RegularFile.hpp>
 #include <plant/Random.hpp>
 
 namespace rfa::sim
@@ -226,16 +226,16 @@ WorldLoad load_world_text(const std::string &text, const std::string &name, Worl
 
 WorldLoad load_world_file(const std::string &path, World &world)
 {
-	std::ifstream file(path);
+	// A regular file of at most 1 MiB: a world named /dev/zero or a FIFO would never end or block the boot.
+	std::string content;
+	std::string error;
 
-	if (!file) {
+	if (!read_regular_file(path, kMaxShellFileBytes, content, error)) {
 		world = World();
-		return {false, "cannot read world file " + path};
+		return {false, "cannot read world file " + error};
 	}
 
-	std::stringstream text;
-	text << file.rdbuf();
-	return load_world_text(text.str(), path, world);
+	return load_world_text(content, path, world);
 }
 
 }  // namespace rfa::sim

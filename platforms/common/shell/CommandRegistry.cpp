@@ -19,6 +19,19 @@ bool CommandRegistry::add(std::string name, std::string description, CommandFunc
 	return true;
 }
 
+bool CommandRegistry::replace(std::string_view name, CommandFunction function)
+{
+	auto position = std::lower_bound(_commands.begin(), _commands.end(), name,
+					 [](const Command & c, std::string_view n) { return c.name < n; });
+
+	if (position == _commands.end() || position->name != name) {
+		return false;
+	}
+
+	position->function = std::move(function);
+	return true;
+}
+
 const CommandRegistry::Command *CommandRegistry::find(std::string_view name) const
 {
 	auto position = std::lower_bound(_commands.begin(), _commands.end(), name,

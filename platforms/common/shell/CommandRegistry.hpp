@@ -34,6 +34,10 @@ public:
 	/// False if `name` is taken.
 	bool add(std::string name, std::string description, CommandFunction function);
 
+	/// Swaps the function of an existing command (a program wrapping a shell command with a check
+	/// of its own); false, and nothing changed, if there is no such command.
+	bool replace(std::string_view name, CommandFunction function);
+
 	const Command *find(std::string_view name) const;
 
 	/// Runs args[0] with `args`; an unknown name prints an error and returns kCommandNotFound.
