@@ -35,8 +35,8 @@ if(BUILD_TESTING AND NOT CMAKE_CROSSCOMPILING)
 endif()
 
 # System identification and model checks: the plant alone from a CSV of rpm setpoints.
-add_executable(rfa_plant_replay tools/plant_replay.cpp simulator_params.cpp)
-target_link_libraries(rfa_plant_replay PRIVATE sim_replay_csv vehicle_model_params)
+add_executable(rfa_plant_replay tools/plant_replay.cpp tools/ReplayFiles.cpp simulator_params.cpp)
+target_link_libraries(rfa_plant_replay PRIVATE sim_replay_csv vehicle_model_params rfa_file)
 set_target_properties(rfa_plant_replay PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 
 if(BUILD_TESTING AND NOT CMAKE_CROSSCOMPILING)

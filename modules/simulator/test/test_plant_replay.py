@@ -84,6 +84,98 @@ class PlantReplay(unittest.TestCase):
             self.assertIn('--max-time needs seconds in (0, 86400]', result.stderr, bad)
 
 
+GOOD = '0,0,0,0,0\n0.01,0,0,0,0\n'
+
+
+def run_tool(*args, stdout=subprocess.PIPE):
+    # A short timeout: a refused input or output is found at once, never by blocking or growing.
+    return subprocess.run([TOOL, *args], stdout=stdout, stderr=subprocess.PIPE, text=True, timeout=20)
+
+
+class FilesAndStreams(unittest.TestCase):
+    def setUp(self):
+        self.tmp = tempfile.TemporaryDirectory()
+        self.dir = self.tmp.name
+        self.good = os.path.join(self.dir, 'good.csv')
+        with open(self.good, 'w') as f:
+            f.write(GOOD)
+        self.fifo = os.path.join(self.dir, 'fifo')
+        os.mkfifo(self.fifo)  # nobody opens the other end
+
+    def tearDown(self):
+        self.tmp.cleanup()
+
+    def write(self, name, data):
+        path = os.path.join(self.dir, name)
+        with open(path, 'wb') as f:
+            f.write(data)
+        return path
+
+    def test_inputs_must_be_regular_files(self):
+        # /dev/zero once grew without end (one endless line) and a FIFO blocked forever.
+        for args in (['/dev/zero'], [self.fifo], [self.dir], ['--airframe', '/dev/zero', self.good],
+                     ['--airframe', self.fifo, self.good]):
+            result = run_tool(*args)
+            self.assertEqual(result.returncode, 2, args)
+            self.assertIn('not a regular file', result.stderr, args)
+            self.assertEqual(result.stdout, '', args)
+
+    def test_input_size_and_line_caps(self):
+        # The cap follows --max-time (96 bytes per millisecond, at least 1 MiB).
+        big = self.write('big.csv', b'0,0,0,0,0\n' + b'#' * (1 << 20) + b'\n')
+        result = run_tool('--max-time', '1', big)
+        self.assertEqual(result.returncode, 2)
+        self.assertIn('larger than 1048576 bytes', result.stderr)
+        self.assertEqual(run_tool('--max-time', '20', big, stdout=subprocess.DEVNULL).returncode, 2,
+                         'fits the cap, but a 1 MiB comment is no line')
+        long = self.write('long.csv', b'0,0,0,0,0\n#' + b'x' * 5000 + b'\n')
+        result = run_tool(long)
+        self.assertEqual(result.returncode, 2)
+        self.assertIn('long.csv:2: line longer than 4096 bytes', result.stderr)
+
+    def test_nul_byte_in_airframe(self):
+        airframe = self.write('air', b'param set-default VEH_RPM_MAX 20000\nparam set-default VEH_MASS\x00 1\n')
+        result = run_tool('--airframe', airframe, self.good)
+        self.assertEqual(result.returncode, 2)
+        self.assertIn('air:2: contains a NUL byte', result.stderr)
+
+    def test_output_must_be_a_regular_or_new_file(self):
+        # -o /dev/full once exited 0 with every row lost.
+        for target in ('/dev/full', '/dev/null', self.dir, self.fifo):
+            result = run_tool('-o', target, self.good)
+            self.assertEqual(result.returncode, 2, target)
+            self.assertIn('not a regular file', result.stderr, target)
+        new = os.path.join(self.dir, 'new.csv')
+        self.assertEqual(run_tool('-o', new, self.good).returncode, 0)
+        old = self.write('old.csv', b'x' * 100000)
+        self.assertEqual(run_tool('-o', old, self.good).returncode, 0)
+        stdout = run_tool('-o', '-', self.good)
+        self.assertEqual(stdout.returncode, 0, stdout.stderr)
+        with open(new) as f:
+            self.assertEqual(f.read(), stdout.stdout)
+        with open(old) as f:
+            self.assertEqual(f.read(), stdout.stdout, 'an existing file is replaced whole')
+        self.assertEqual(len(stdout.stdout.splitlines()), 12)
+
+    def test_a_failed_write_is_an_error(self):
+        with open('/dev/full', 'w') as full:
+            result = run_tool(self.good, stdout=full)
+        self.assertEqual(result.returncode, 1)
+        self.assertIn('writing stdout: No space left on device', result.stderr)
+
+    def test_a_long_replay_streams(self):
+        # 200 s of setpoints at 1 kHz (~4.6 MB): two passes over the file, the rows never held whole.
+        lines = ''.join(f'{i / 1000:.3f},100,100,100,100\n' for i in range(200001))
+        path = self.write('long_replay.csv', lines.encode())
+        out = os.path.join(self.dir, 'out.csv')
+        result = run_tool('--no-noise', '-o', out, path)
+        self.assertEqual(result.returncode, 0, result.stderr)
+        with open(out) as f:
+            rows = f.read().splitlines()
+        self.assertEqual(len(rows), 200002)
+        self.assertTrue(rows[-1].startswith('200.000,'), rows[-1])
+
+
 if __name__ == '__main__':
     TOOL, AIRFRAME = sys.argv.pop(1), sys.argv.pop(1)
     unittest.main(verbosity=2)

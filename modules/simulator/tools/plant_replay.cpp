@@ -8,23 +8,28 @@
 // time), an optional header line starting with "t", '#' comments, and failure lines in the
 // syntax of the `failure` command ("failure motor off -i 0 -t 2.5"). Times are non-negative and
 // increase, up to --max-time (default 600 s); rpm lie in [0, VEH_RPM_MAX]. Any bad line is refused
-// with its line number before anything is written.
+// with its line number before anything is written. INPUT and the airframe must be regular files
+// (INPUT at most 96 bytes per millisecond of --max-time, streamed in two passes); OUT is a regular
+// or new file, or "-" for stdout (the default). Exit 0, 2 on a bad command line or input, 1 when
+// the output could not be written.
 // OUTPUT: t,x,y,z,qw,qx,qy,qz,vx,vy,vz,p,q,r,w0,w1,w2,w3 (world ENU position and velocity,
 // body rates, rotor speeds in rpm).
 #include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <fstream>
-#include <iostream>
+#include <algorithm>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <vector>
 
+#include <file/RegularFile.hpp>
 #include <param/param.hpp>
 #include <plant/Simulation.hpp>
 
 #include "ReplayCsv.hpp"
+#include "ReplayFiles.hpp"
 
 #include "../simulator_params.hpp"
 
@@ -55,16 +60,23 @@ std::vector<std::string> split_words(const std::string &line)
 	return out;
 }
 
-/// Applies an airframe file's `param set-default NAME VALUE` (or `param set`) lines.
+/// Applies an airframe file's `param set-default NAME VALUE` (or `param set`) lines. A regular
+/// file of at most kMaxShellFileBytes without NUL bytes, as the shell's scripts.
 bool load_airframe(const std::string &path, std::string &error)
 {
-	std::ifstream file(path);
+	std::string content;
 
-	if (!file) {
-		error = "cannot read airframe " + path;
+	if (!rfa::read_regular_file(path, rfa::kMaxShellFileBytes, content, error)) {
+		error = "cannot read airframe " + error;
 		return false;
 	}
 
+	if (const size_t nul_line = rfa::nul_byte_line(content); nul_line > 0) {
+		error = path + ":" + std::to_string(nul_line) + ": contains a NUL byte";
+		return false;
+	}
+
+	std::istringstream file(content);
 	std::string line;
 	int number = 0;
 
@@ -91,6 +103,29 @@ bool load_airframe(const std::string &path, std::string &error)
 	}
 
 	return true;
+}
+
+/// The next setpoint of the second pass; the first pass has checked every line already, so a line
+/// that is missing or parses differently now means the file changed under the replay.
+bool next_setpoint(rfa::sim::ReplayInput &file, Row &row, bool &changed)
+{
+	std::string line, error;
+
+	while (file.next(line, error)) {
+		const rfa::sim::ReplayLine parsed = rfa::sim::parse_replay_line(line);
+
+		if (parsed.kind == rfa::sim::ReplayLine::Kind::setpoint) {
+			row = Row{parsed.time_s, parsed.rpm};
+			return true;
+		}
+
+		if (parsed.kind == rfa::sim::ReplayLine::Kind::error) {
+			break;
+		}
+	}
+
+	changed = true;
+	return false;
 }
 
 /// --max-time: a finite plain decimal in (0, kLargestReplayMaxTime_s].
@@ -185,21 +220,21 @@ int main(int argc, char *argv[])
 		return fail("airframe: " + error);
 	}
 
-	std::ifstream file(input);
+	rfa::sim::ReplayInput file;
 
-	if (!file) {
-		return fail("cannot read " + input);
+	if (!file.open(input, rfa::sim::max_replay_csv_bytes(max_time_s), error)) {
+		return fail(error);
 	}
 
+	// First pass: every line checked before anything is written; only the count and the last time kept.
 	rfa::sim::Simulation sim(config);
 	const rfa::sim::ReplayLimits limits{config.plant.vehicle.rpm_max, max_time_s};
-	std::vector<Row> rows;
+	std::optional<double> last_time_s;
+	size_t setpoints = 0;
 	std::string line;
-	int number = 0;
 
-	while (std::getline(file, line)) {
-		number++;
-		const std::string where = input + ":" + std::to_string(number) + ": ";
+	while (file.next(line, error)) {
+		const std::string where = input + ":" + std::to_string(file.line_number()) + ": ";
 		const rfa::sim::ReplayLine parsed = rfa::sim::parse_replay_line(line);
 
 		if (parsed.kind == rfa::sim::ReplayLine::Kind::error) {
@@ -215,54 +250,74 @@ int main(int argc, char *argv[])
 			continue;
 		}
 
-		const std::string wrong = rfa::sim::check_setpoint(
-			parsed, rows.empty() ? std::nullopt : std::optional<double>(rows.back().time_s), limits);
+		const std::string wrong = rfa::sim::check_setpoint(parsed, last_time_s, limits);
 
 		if (!wrong.empty()) {
 			return fail(where + wrong);
 		}
 
-		rows.push_back(Row{parsed.time_s, parsed.rpm});
+		last_time_s = parsed.time_s;
+		setpoints++;
 	}
 
-	if (rows.empty()) {
+	if (!error.empty()) {
+		return fail(error);
+	}
+
+	if (setpoints == 0) {
 		return fail(input + ": no setpoint lines");
 	}
 
-	std::ofstream out_file;
-	std::ostream *out = &std::cout;
+	rfa::sim::ReplayOutput out;
 
-	if (!output.empty()) {
-		out_file.open(output);
-
-		if (!out_file) {
-			return fail("cannot write " + output);
-		}
-
-		out = &out_file;
+	if (!out.open(output.empty() ? "-" : output, error)) {
+		return fail("cannot write " + error);
 	}
 
+	// Second pass: the setpoints streamed again, two at a time (the one held and the next).
+	bool changed = false;
+	Row current{}, next{};
+
+	if (!file.rewind(error)) {
+		return fail(error);
+	}
+
+	size_t streamed = next_setpoint(file, current, changed) ? 1 : 0;
+	bool have_next = streamed < setpoints && next_setpoint(file, next, changed);
 	sim.reset(rfa::sim::RigidBodyState{}, true);
-	*out << "t,x,y,z,qw,qx,qy,qz,vx,vy,vz,p,q,r,w0,w1,w2,w3\n";
-	size_t current = 0;
+	const char header[] = "t,x,y,z,qw,qx,qy,qz,vx,vy,vz,p,q,r,w0,w1,w2,w3\n";
+	out.write(header, sizeof(header) - 1);
 	char buf[512];
 
-	while (sim.time_s() <= rows.back().time_s + 1e-9) {
-		while (current + 1 < rows.size() && rows[current + 1].time_s <= sim.time_s() + 1e-9) {
-			current++;
+	while (sim.time_s() <= *last_time_s + 1e-9 && !out.failed() && !changed) {
+		while (have_next && next.time_s <= sim.time_s() + 1e-9) {
+			current = next;
+			streamed++;
+			have_next = streamed < setpoints && next_setpoint(file, next, changed);
 		}
 
 		const auto &s = sim.plant().state();
-		std::snprintf(buf, sizeof(buf), "%.3f,%.6f,%.6f,%.6f,%.7f,%.7f,%.7f,%.7f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.1f,%.1f,%.1f,%.1f\n",
+		const int length = std::snprintf(buf, sizeof(buf), "%.3f,%.6f,%.6f,%.6f,%.7f,%.7f,%.7f,%.7f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.1f,%.1f,%.1f,%.1f\n",
 			      sim.time_s(), s.position_m.x(), s.position_m.y(), s.position_m.z(), s.attitude.w(), s.attitude.x(),
 			      s.attitude.y(), s.attitude.z(), s.velocity_m_s.x(), s.velocity_m_s.y(), s.velocity_m_s.z(),
 			      s.angular_velocity_rad_s.x(), s.angular_velocity_rad_s.y(), s.angular_velocity_rad_s.z(),
 			      sim.plant().motor(0).speed_rpm(), sim.plant().motor(1).speed_rpm(), sim.plant().motor(2).speed_rpm(),
 			      sim.plant().motor(3).speed_rpm());
-		*out << buf;
+		out.write(buf, static_cast<size_t>(std::clamp(length, 0, static_cast<int>(sizeof(buf) - 1))));
 		sim.sensors();
-		const auto &rpm = rows[current].time_s <= sim.time_s() + 1e-9 ? rows[current].rpm : std::array<double, 4> {};
+		const auto &rpm = current.time_s <= sim.time_s() + 1e-9 ? current.rpm : std::array<double, 4> {};
 		sim.step(rpm);
+	}
+
+	if (changed) {
+		out.finish(error);
+		return fail(input + ": changed while it was replayed");
+	}
+
+	// A lost output is a failed run (1), not a bad command line (2).
+	if (!out.finish(error)) {
+		std::fprintf(stderr, "rfa_plant_replay: %s\n", error.c_str());
+		return 1;
 	}
 
 	return 0;
