@@ -33,6 +33,8 @@ add_library(rfa_posix STATIC
 	daemon.cpp
 	InstanceLock.cpp
 	Protocol.cpp
+	Reception.cpp
+	RequestReader.cpp
 	SocketPath.cpp
 	ThreadedExecutor.cpp
 )

@@ -54,30 +54,6 @@ private:
 	bool _connected{true};
 };
 
-/// Counts a running ordinary (not priority) command for as long as it lives.
-class OrdinarySlot
-{
-public:
-	explicit OrdinarySlot(std::atomic<int> &running) : _running(running) {}
-	~OrdinarySlot()
-	{
-		if (_counted) {
-			_running.fetch_sub(1, std::memory_order_relaxed);
-		}
-	}
-
-	/// False when the ordinary commands already fill their share of the threads.
-	bool take(int limit)
-	{
-		_counted = true;
-		return _running.fetch_add(1, std::memory_order_relaxed) < limit;
-	}
-
-private:
-	std::atomic<int> &_running;
-	bool _counted{false};
-};
-
 sockaddr_un address_of(const std::string &path)
 {
 	sockaddr_un address{};
@@ -86,11 +62,12 @@ sockaddr_un address_of(const std::string &path)
 	return address;
 }
 
-void reply_error(int fd, const char *text, int32_t status)
+/// Below the work queues and the simulator (nice 0), per thread on Linux; raising it back needs
+/// privileges, so a command cannot undo it. Not SCHED_IDLE: any busy process on the machine would
+/// then starve the shell, `commander land` included.
+void lower_this_thread()
 {
-	const Clock::time_point deadline = Clock::now() + std::chrono::milliseconds(200);
-	protocol::send_frame(fd, protocol::kOutput, text, static_cast<uint32_t>(std::strlen(text)), deadline);
-	protocol::send_frame(fd, protocol::kExit, &status, sizeof(status), deadline);
+	setpriority(PRIO_PROCESS, static_cast<id_t>(gettid()), CommandServer::kNice);
 }
 
 }  // namespace
@@ -130,9 +107,15 @@ bool CommandServer::start(int instance, std::string &error)
 	}
 
 	_stopping.store(false);
+	_reception = std::thread([this] {
+		lower_this_thread();
+		Reception reception(_listen_fd, _wake_pipe[0], kRequestTimeout,
+				    [this](Request &&request) { dispatch(std::move(request)); });
+		reception.run();
+	});
 
-	for (std::thread &thread : _threads) {
-		thread = std::thread([this] { serve(); });
+	for (int i = 0; i < kWorkers; i++) {
+		_workers[static_cast<size_t>(i)] = std::thread([this, i] { work(i >= kPriorityReserve); });
 	}
 
 	return true;
@@ -140,18 +123,38 @@ bool CommandServer::start(int instance, std::string &error)
 
 void CommandServer::stop()
 {
-	_stopping.store(true);
+	{
+		const std::lock_guard lock(_mutex);  // a worker between its check and its wait sees it
+		_stopping.store(true);
+	}
+
+	_work_ready.notify_all();
 
 	if (_wake_pipe[1] >= 0) {
-		const char byte = 0;  // never read: the pipe stays readable and wakes every thread
+		const char byte = 0;
 		[[maybe_unused]] const ssize_t ignored = write(_wake_pipe[1], &byte, 1);
 	}
 
-	for (std::thread &thread : _threads) {
+	if (_reception.joinable()) {
+		_reception.join();
+	}
+
+	for (std::thread &thread : _workers) {
 		if (thread.joinable()) {
 			thread.join();
 		}
 	}
+
+	// Taken but never run: their clients see the connection close.
+	for (std::deque<Request> *queue : {&_priority_queue, &_ordinary_queue}) {
+		for (const Request &request : *queue) {
+			close(request.fd);
+		}
+
+		queue->clear();
+	}
+
+	_ordinary_in_flight = 0;
 
 	for (int *fd : {&_listen_fd, &_wake_pipe[0], &_wake_pipe[1]}) {
 		if (*fd >= 0) {
@@ -168,62 +171,82 @@ void CommandServer::stop()
 	_lock.release();  // after the unlink: the next daemon finds no socket of ours
 }
 
-void CommandServer::serve()
+void CommandServer::dispatch(Request &&request)
 {
-	// Below the work queues and the simulator (nice 0), per thread on Linux; raising it back needs
-	// privileges, so a command cannot undo it. Not SCHED_IDLE: any busy process on the machine would
-	// then starve the shell, `commander land` included.
-	setpriority(PRIO_PROCESS, static_cast<id_t>(gettid()), kNice);
+	const bool priority = is_priority(request.args);
+	bool queued = false;
+
+	{
+		const std::lock_guard lock(_mutex);
+
+		if (priority) {
+			queued = _priority_queue.size() < kMaxQueuedPriority;
+		} else {
+			queued = _ordinary_in_flight < kWorkers - kPriorityReserve;
+			_ordinary_in_flight += queued ? 1 : 0;
+		}
+
+		if (queued) {
+			(priority ? _priority_queue : _ordinary_queue).push_back(std::move(request));
+		}
+	}
+
+	if (queued) {
+		_work_ready.notify_all();  // the wait predicates tell reserved and ordinary workers apart
+		return;
+	}
+
+	// One try without waiting: the reception thread must not block, and the buffer is still empty.
+	protocol::send_short_reply(request.fd, "ERROR [rfa] busy: too many commands running, try again\n", kCommandFailed,
+				   Clock::now());
+	close(request.fd);
+}
+
+void CommandServer::work(bool runs_ordinary)
+{
+	lower_this_thread();
 
 	for (;;) {
-		pollfd fds[2] = {{_listen_fd, POLLIN, 0}, {_wake_pipe[0], POLLIN, 0}};
+		Request request;
+		bool ordinary = false;
 
-		if (poll(fds, 2, -1) < 0) {
-			if (errno == EINTR) {
-				continue;
+		{
+			std::unique_lock lock(_mutex);
+			_work_ready.wait(lock, [&] {
+				return _stopping.load() || !_priority_queue.empty() || (runs_ordinary && !_ordinary_queue.empty());
+			});
+
+			if (_stopping.load()) {
+				return;
 			}
 
-			return;
+			// Priority first: an ordinary worker that comes free takes a waiting `commander land`.
+			ordinary = _priority_queue.empty();
+			std::deque<Request> &queue = ordinary ? _ordinary_queue : _priority_queue;
+			request = std::move(queue.front());
+			queue.pop_front();
 		}
 
-		if (fds[1].revents != 0) {
-			return;
-		}
+		handle(request);
+		close(request.fd);
 
-		// Every idle thread wakes on a connection; the non-blocking accept gives it to one of them.
-		const int client = accept4(_listen_fd, nullptr, nullptr, SOCK_CLOEXEC);
-
-		if (client >= 0) {
-			handle(client);
-			close(client);
+		if (ordinary) {
+			const std::lock_guard lock(_mutex);
+			_ordinary_in_flight--;
 		}
 	}
 }
 
-void CommandServer::handle(int client_fd)
+void CommandServer::handle(const Request &request)
 {
-	std::vector<std::string> args;
-
-	if (!protocol::receive_request(client_fd, args, Clock::now() + kRequestTimeout)) {
-		reply_error(client_fd, "ERROR [rfa] malformed or incomplete request\n", kCommandUsage);
-		return;
-	}
-
-	OrdinarySlot slot(_ordinary_running);
-
-	if (!is_priority(args) && !slot.take(kWorkers - kPriorityReserve)) {
-		reply_error(client_fd, "ERROR [rfa] busy: too many commands running, try again\n", kCommandFailed);
-		return;
-	}
-
 	// Tells the client the daemon took the command: from here on it may run as long as it needs.
-	if (!protocol::send_frame(client_fd, protocol::kAccepted, nullptr, 0, Clock::now() + kOutputTimeout)) {
+	if (!protocol::send_frame(request.fd, protocol::kAccepted, nullptr, 0, Clock::now() + kOutputTimeout)) {
 		return;
 	}
 
-	SocketConsole console(client_fd, _stopping);
-	const int32_t status = _shell.run_args(args, console);
-	protocol::send_frame(client_fd, protocol::kExit, &status, sizeof(status), Clock::now() + kOutputTimeout);
+	SocketConsole console(request.fd, _stopping);
+	const int32_t status = _shell.run_args(request.args, console);
+	protocol::send_frame(request.fd, protocol::kExit, &status, sizeof(status), Clock::now() + kOutputTimeout);
 }
 
 }  // namespace rfa

@@ -4,30 +4,39 @@
 #include <array>
 #include <atomic>
 #include <chrono>
+#include <condition_variable>
+#include <cstddef>
+#include <deque>
+#include <mutex>
 #include <string>
 #include <thread>
 
 #include <shell/Shell.hpp>
 
 #include "InstanceLock.hpp"
+#include "Reception.hpp"
 
 namespace rfa
 {
 
 /// Accepts client connections on the instance's Unix socket and runs their commands through the
-/// shell, streaming output back. A fixed pool of threads serves clients concurrently, so a long
-/// command (listener -n, sleep, source) or a slow client never holds up another client. Priority
-/// commands (commander ..., shutdown: short, and what stops a flight) always find a thread: the
-/// others may occupy at most kWorkers - kPriorityReserve threads and are refused as busy beyond.
-/// The threads run at nice kNice, below the work queues and the simulator: shell load must not
-/// reach the control loop.
+/// shell, streaming output back. One thread receives the requests of all connections (Reception);
+/// a fixed pool of workers runs the complete ones, so a long command (listener -n, sleep, source),
+/// a slow client or a silent connection never holds up another client. Priority commands
+/// (commander ..., shutdown: short, and what stops a flight) always find a worker: kPriorityReserve
+/// workers run nothing else, the others take them before ordinary commands; ordinary commands
+/// occupy at most kWorkers - kPriorityReserve workers and are refused as busy beyond. The threads
+/// run at nice kNice, below the work queues and the simulator: shell load must not reach the
+/// control loop.
 class CommandServer
 {
 public:
 	static constexpr int kWorkers = 16;
 	static constexpr int kPriorityReserve = 4;
+	/// Priority requests waiting for a worker beyond this are refused as busy: no unbounded queue.
+	static constexpr size_t kMaxQueuedPriority = 64;
 	static constexpr int kNice = 10;
-	/// A client has this long to send its whole request...
+	/// A client has this long from its connection to send its whole request...
 	static constexpr std::chrono::seconds kRequestTimeout{2};
 	/// ...and must take each frame of output within this long, or it is dropped and its command cancelled.
 	static constexpr std::chrono::seconds kOutputTimeout{5};
@@ -47,8 +56,10 @@ public:
 	static bool is_priority(const CommandArgs &args);
 
 private:
-	void serve();
-	void handle(int client_fd);
+	/// On the reception thread: queues `request` for a worker, or refuses it as busy.
+	void dispatch(Request &&request);
+	void work(bool runs_ordinary);
+	void handle(const Request &request);
 
 	Shell &_shell;
 	std::string _path;
@@ -56,8 +67,15 @@ private:
 	int _listen_fd{-1};
 	int _wake_pipe[2] {-1, -1};
 	std::atomic<bool> _stopping{false};
-	std::atomic<int> _ordinary_running{0};
-	std::array<std::thread, kWorkers> _threads;
+
+	std::mutex _mutex;
+	std::condition_variable _work_ready;
+	std::deque<Request> _priority_queue;
+	std::deque<Request> _ordinary_queue;
+	int _ordinary_in_flight{0};  // queued or running; bounds _ordinary_queue too
+
+	std::thread _reception;
+	std::array<std::thread, kWorkers> _workers;
 };
 
 }  // namespace rfa

@@ -115,40 +115,16 @@ bool send_request(int fd, const std::vector<std::string> &args, Clock::time_poin
 	return true;
 }
 
-bool receive_request(int fd, std::vector<std::string> &args, Clock::time_point deadline)
-{
-	uint32_t header[2];
-
-	if (!read_all(fd, header, sizeof(header), deadline) || header[0] != kMagic || header[1] == 0
-	    || header[1] > kMaxArgs) {
-		return false;
-	}
-
-	args.clear();
-
-	for (uint32_t i = 0; i < header[1]; i++) {
-		uint32_t length = 0;
-
-		if (!read_all(fd, &length, sizeof(length), deadline) || length > kMaxArgLength) {
-			return false;
-		}
-
-		std::string arg(length, '\0');
-
-		if (!read_all(fd, arg.data(), length, deadline)) {
-			return false;
-		}
-
-		args.push_back(std::move(arg));
-	}
-
-	return true;
-}
-
 bool send_frame(int fd, uint8_t kind, const void *payload, uint32_t length, Clock::time_point deadline)
 {
 	return write_all(fd, &kind, 1, deadline) && write_all(fd, &length, sizeof(length), deadline)
 	       && write_all(fd, payload, length, deadline);
+}
+
+bool send_short_reply(int fd, std::string_view text, int32_t status, Clock::time_point deadline)
+{
+	return send_frame(fd, kOutput, text.data(), static_cast<uint32_t>(text.size()), deadline)
+	       && send_frame(fd, kExit, &status, sizeof(status), deadline);
 }
 
 }  // namespace rfa::protocol

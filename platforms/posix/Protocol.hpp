@@ -11,6 +11,7 @@
 #include <chrono>
 #include <cstdint>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace rfa::protocol
@@ -31,9 +32,10 @@ bool write_all(int fd, const void *data, size_t length, Clock::time_point deadli
 bool read_all(int fd, void *data, size_t length, Clock::time_point deadline);
 
 bool send_request(int fd, const std::vector<std::string> &args, Clock::time_point deadline);
-/// False for a malformed or truncated request, or one not complete by `deadline`.
-bool receive_request(int fd, std::vector<std::string> &args, Clock::time_point deadline);
+// The daemon reads requests with RequestReader.hpp: in pieces, from many clients at once.
 
 bool send_frame(int fd, uint8_t kind, const void *payload, uint32_t length, Clock::time_point deadline);
+/// A whole reply without running a command: `text` as output, then `status`.
+bool send_short_reply(int fd, std::string_view text, int32_t status, Clock::time_point deadline);
 
 }  // namespace rfa::protocol

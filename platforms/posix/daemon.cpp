@@ -10,6 +10,7 @@
 #include <iostream>
 #include <optional>
 #include <string>
+#include <sys/resource.h>
 #include <thread>
 #include <unistd.h>
 
@@ -111,6 +112,18 @@ void handle_termination_signals(Shell &shell)
 	}).detach();
 }
 
+/// Up to the hard limit, which needs no privilege: every connection waiting to send its request
+/// holds a descriptor, and the server admits as many as a quarter of the limit (Reception).
+void raise_descriptor_limit()
+{
+	rlimit limit{};
+
+	if (getrlimit(RLIMIT_NOFILE, &limit) == 0 && limit.rlim_cur < limit.rlim_max) {
+		limit.rlim_cur = limit.rlim_max;
+		setrlimit(RLIMIT_NOFILE, &limit);
+	}
+}
+
 void run_prompt(Shell &shell)
 {
 	FdConsole console(STDOUT_FILENO);
@@ -186,6 +199,7 @@ int daemon_main(int argc, char *argv[])
 
 	Shell shell;
 	handle_termination_signals(shell);
+	raise_descriptor_limit();
 	ThreadedExecutor executor(Scheduler::global());
 
 	if (options.realtime) {

@@ -1,7 +1,9 @@
 #!/usr/bin/python3
 # SPDX-License-Identifier: MIT
 """End to end: an `rfa -d` daemon in the background, driven by rfa-<command> clients."""
+import collections
 import os
+import resource
 import selectors
 import signal
 import socket
@@ -10,12 +12,16 @@ import struct
 import subprocess
 import sys
 import tempfile
+import threading
 import time
 import unittest
 
 BIN = None
 INSTANCE = '5'
 HANG_LIMIT_S = 120  # only catches a hang; nothing waits for a fixed time
+# How much slower than a plain build the daemon runs: the sanitizer trees set it (test/shell/CMakeLists.txt).
+TIME_FACTOR = float(os.environ.get('RFA_TEST_TIME_FACTOR', '1'))
+REQUEST_TIMEOUT_S = 2  # CommandServer::kRequestTimeout
 
 
 def start_daemon(workdir, *extra):
@@ -101,6 +107,53 @@ def poll_until(condition, deadline_s, what):
 def request_reply(*args):
     with raw_request(*args) as sock:
         return read_reply(sock)
+
+
+class Crowd:
+    """Connections that never complete a request, held open by a thread: `silent` ones send nothing,
+    `slow` ones one byte of a request every `byte_every_s`. Each one the daemon closes (at its request
+    timeout, or to make room) is replaced at once; `replies` counts the status it was sent."""
+    REQUEST = struct.pack('=IIII', 0x31414652, 1, 3, 0) + b'ver'
+
+    def __init__(self, silent, slow, byte_every_s=3.0):
+        self.byte_every_s = byte_every_s
+        self.selector = selectors.DefaultSelector()
+        self.replies = collections.Counter()
+        self.stop = threading.Event()
+        for _ in range(silent):
+            self._open(slow=False)
+        for _ in range(slow):
+            self._open(slow=True)
+        self.thread = threading.Thread(target=self._run)
+        self.thread.start()
+
+    def _open(self, slow):
+        sock = socket.socket(socket.AF_UNIX, socket.SOCK_STREAM)
+        sock.connect(socket_path())
+        # data: bytes sent so far, or None for a silent one; the time of the next byte.
+        self.selector.register(sock, selectors.EVENT_READ, [0 if slow else None, time.monotonic()])
+
+    def _run(self):
+        while not self.stop.is_set():
+            for key, _ in self.selector.select(timeout=0.1):
+                self.selector.unregister(key.fileobj)
+                key.fileobj.settimeout(HANG_LIMIT_S)
+                self.replies[read_reply(key.fileobj)[0]] += 1
+                key.fileobj.close()
+                self._open(slow=key.data[0] is not None)
+            now = time.monotonic()
+            for key in list(self.selector.get_map().values()):
+                sent, due = key.data
+                if sent is not None and now >= due and sent < len(self.REQUEST) - 1:  # never the last byte
+                    key.fileobj.send(self.REQUEST[sent:sent + 1])
+                    key.data[:] = [sent + 1, now + self.byte_every_s]
+
+    def close(self):
+        self.stop.set()
+        self.thread.join()
+        for key in list(self.selector.get_map().values()):
+            key.fileobj.close()
+        self.selector.close()
 
 
 class DaemonFixture(unittest.TestCase):
@@ -352,10 +405,21 @@ class ChannelTest(DaemonFixture):
     def test_clients_that_hang_up_or_stop_reading_free_their_thread(self):
         # As many ordinary commands as the daemon runs at once (CommandServer: 16 threads, 4 kept for
         # priority commands), half from killed clients, half from clients that never read.
-        killed = [subprocess.Popen([os.path.join(BIN, 'rfa-listener'), '--instance', INSTANCE, 'sensor_imu', '-n',
-                                    '1000000'], stdout=subprocess.DEVNULL) for _ in range(6)]
+        # Each one known to run before the check: the unread ones hold their thread only until
+        # their output times out (5 s), so polling for `busy` could miss it on a stalled machine.
+        outputs = [os.path.join(self.tmp.name, f'listener-{i}') for i in range(6)]
+        killed = []
+        for path in outputs:
+            with open(path, 'wb') as output:
+                killed.append(subprocess.Popen([os.path.join(BIN, 'rfa-listener'), '--instance', INSTANCE, 'sensor_imu',
+                                                '-n', '1000000'], stdout=output))
+        poll_until(lambda: all(os.path.getsize(path) > 0 for path in outputs), 30 * TIME_FACTOR,
+                   'the listeners of the clients to kill print')
         unread = [raw_request('listener', 'sensor_imu', '-n', '1000000') for _ in range(6)]
-        poll_until(lambda: 'busy' in client('param', 'get', 'VEH_MASS')[1], 30, 'the ordinary threads fill up')
+        for sock in unread:
+            sock.settimeout(HANG_LIMIT_S)
+            self.assertEqual(sock.recv(5, socket.MSG_WAITALL)[:1], b'a', 'the daemon took the command')
+        self.assertIn('busy', client('param', 'get', 'VEH_MASS')[1], 'the ordinary threads are full')
         status, out, took = timed_client('commander', 'status')
         self.assertEqual(status, 0, 'priority commands still run: ' + out)
         for proc in killed:
@@ -363,13 +427,14 @@ class ChannelTest(DaemonFixture):
             proc.wait()
         # Cancelled at once for the killed ones; after the 5 s output timeout for the others. Then
         # a full set of ordinary commands runs again, none refused as busy.
-        poll_until(lambda: client('param', 'get', 'VEH_MASS')[0] == 0, 30, 'a thread comes free')
+        poll_until(lambda: client('param', 'get', 'VEH_MASS')[0] == 0, 30 * TIME_FACTOR, 'a thread comes free')
 
+        # Long enough (about 1.5 s at 4x) to run all at once: the set fits only beside no gone client.
         def full_set_runs():
             procs = [subprocess.Popen([os.path.join(BIN, 'rfa-listener'), '--instance', INSTANCE, 'sensor_imu', '-n',
-                                       '100'], stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL) for _ in range(12)]
+                                       '2000'], stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL) for _ in range(12)]
             return all([proc.wait(timeout=HANG_LIMIT_S) == 0 for proc in procs])
-        poll_until(full_set_runs, 30, 'the commands of gone clients stop')
+        poll_until(full_set_runs, 30 * TIME_FACTOR, 'the commands of gone clients stop')
         for sock in unread:
             sock.settimeout(2)
             drained = 0
@@ -380,6 +445,33 @@ class ChannelTest(DaemonFixture):
                 drained += len(chunk)
             self.assertLess(drained, 8 << 20, 'the daemon dropped the client that did not read')
             sock.close()
+
+    def test_silent_and_slow_connections_delay_no_command(self):
+        # Before a reception thread read all requests, each connection took a command thread from
+        # accept() on: 30 silent ones delayed `commander status` by 9.5 s, 160 made land and disarm
+        # unreachable. 400 is beyond the daemon's 256 pending connections: the oldest go.
+        latency_s = 1.0 * TIME_FACTOR
+        for silent, slow in ((200, 0), (0, 20), (400, 20)):
+            crowd = Crowd(silent, slow)
+            try:
+                # Past one request timeout: the crowd is dropped and reconnects meanwhile.
+                end = time.monotonic() + 1.5 * REQUEST_TIMEOUT_S
+                while time.monotonic() < end:
+                    for command, expected in ((['commander', 'status'], 'disarmed'),
+                                              (['commander', 'land'], 'land refused: not armed'),
+                                              (['commander', 'disarm'], 'disarm refused: not armed'),
+                                              (['param', 'get', 'VEH_MASS'], '1.15')):
+                        status, out, took = timed_client(*command)
+                        self.assertIn(expected, out, (silent, slow, command))
+                        self.assertLess(took, latency_s, (silent, slow, command))
+            finally:
+                crowd.close()
+            self.assertTrue(set(crowd.replies) <= {1, 2}, crowd.replies)
+            if silent > 256:  # each one dropped before its timeout, and replaced at once
+                self.assertGreater(crowd.replies[1], 0, 'the oldest pending connections make room')
+            else:
+                self.assertEqual(crowd.replies[1], 0, 'nobody dropped below the bound')
+                self.assertGreater(crowd.replies[2], 0, 'incomplete requests are refused at their timeout')
 
     def test_socket_is_private_and_errors_escape_what_they_echo(self):
         self.assertEqual(stat.S_IMODE(os.stat(socket_path()).st_mode), 0o600)
@@ -500,4 +592,7 @@ class WithoutDaemonTest(unittest.TestCase):
 
 if __name__ == '__main__':
     BIN = os.path.abspath(sys.argv.pop(1))
+    # The crowds of ChannelTest hold hundreds of sockets.
+    soft, hard = resource.getrlimit(resource.RLIMIT_NOFILE)
+    resource.setrlimit(resource.RLIMIT_NOFILE, (hard, hard))
     unittest.main(verbosity=2)
