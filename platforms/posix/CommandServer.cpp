@@ -131,7 +131,7 @@ void CommandServer::stop()
 	_work_ready.notify_all();
 
 	if (_wake_pipe[1] >= 0) {
-		const char byte = 0;
+		const char byte = 0;  // wakes the reception thread out of its poll()
 		[[maybe_unused]] const ssize_t ignored = write(_wake_pipe[1], &byte, 1);
 	}
 
