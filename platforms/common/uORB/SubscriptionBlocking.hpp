@@ -19,6 +19,7 @@ class SubscriptionBlocking : public SubscriptionCallback
 public:
 	explicit SubscriptionBlocking(const orb_metadata *meta, uint8_t instance = 0, Bus &bus = Bus::global()) :
 		SubscriptionCallback(meta, instance, bus) {}
+	~SubscriptionBlocking() override { unregister_callback(); }  // before the mutex goes (SubscriptionCallback.hpp)
 
 	void call() override
 	{

@@ -16,6 +16,7 @@ class SubscriptionCallbackWorkItem final : public SubscriptionCallback
 public:
 	SubscriptionCallbackWorkItem(rfa::WorkItem *item, Topic<T> topic, uint8_t instance = 0, Bus &bus = Bus::global()) :
 		SubscriptionCallback(topic.meta, instance, bus), _item(item) {}
+	~SubscriptionCallbackWorkItem() override { unregister_callback(); }  // see SubscriptionCallback.hpp
 
 	void call() override { _item->ScheduleNow(); }
 
