@@ -60,6 +60,13 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 	FUZZ_CHECK(status == rfa::kCommandOk || status == rfa::kCommandFailed || status == rfa::kCommandUsage
 		   || status == rfa::kCommandNotFound);
 
+	// A file with a NUL byte is refused whole before its first line runs; line by line it is not.
+	if (text.find('\0') != std::string::npos) {
+		FUZZ_CHECK(status == rfa::kCommandUsage);
+		FUZZ_CHECK(file_recorder.calls.empty());
+		return 0;
+	}
+
 	Recorder line_recorder;
 	rfa::ScriptInterpreter line_interpreter(line_recorder.commands);
 	rfa::StringConsole line_console;

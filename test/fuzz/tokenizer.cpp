@@ -92,7 +92,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 		FUZZ_CHECK(again.words == result.words);
 	}
 
-	if (line.find_first_of("#'\"\\$") == std::string_view::npos) {
+	// A plain line (no quote, comment, escape, variable or NUL byte, which is refused) splits on blanks.
+	if (line.find_first_of(std::string_view("#'\"\\$\0", 6)) == std::string_view::npos) {
 		FUZZ_CHECK(result.ok);
 		FUZZ_CHECK(result.words == split_on_space(line));
 	}
