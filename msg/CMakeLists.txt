@@ -13,6 +13,7 @@ rfa_add_msgs(FILES
 	RotorFailureStatus.msg
 	SensorImu.msg
 	SensorLidarPoints.msg
+	SimVehicle.msg
 	SimulatorStatus.msg
 	Trajectory.msg
 	VehicleAngularAcceleration.msg

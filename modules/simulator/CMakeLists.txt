@@ -10,6 +10,7 @@ add_library(sim_plant STATIC
 	plant/QuadrotorPlant.cpp
 	plant/SensorModels.cpp
 	plant/Simulation.cpp
+	plant/VehicleDeviation.cpp
 	plant/Wind.cpp
 	world/Shapes.cpp
 	world/World.cpp
@@ -30,6 +31,7 @@ target_link_libraries(sim_replay_csv PUBLIC sim_plant)
 
 if(BUILD_TESTING AND NOT CMAKE_CROSSCOMPILING)
 	rfa_add_test(NAME test_plant SRCS test/test_plant.cpp test/test_simulation.cpp test/test_failure_injection.cpp
+		test/test_vehicle_deviation.cpp
 		test/test_world.cpp test/test_shapes.cpp test/test_lidar.cpp test/test_replay_csv.cpp LIBS sim_replay_csv)
 	target_compile_definitions(test_plant PRIVATE RFA_ROMFS_DIR="${PROJECT_SOURCE_DIR}/ROMFS")
 endif()

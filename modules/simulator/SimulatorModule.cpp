@@ -46,6 +46,47 @@ void to_odometry(const RigidBodyState &state, uint64_t now_us, uint64_t sample_u
 	out.valid = true;
 }
 
+sim_vehicle_s to_sim_vehicle(const Simulation &simulation)
+{
+	const SimulatorConfig &config = simulation.config();
+	const VehicleTruth &t = simulation.plant().truth();
+	const VehicleDeviation &d = config.plant.deviation;
+	sim_vehicle_s v{};
+	v.timestamp = simulation.time_us();
+	v.seed = config.seed;
+	v.uncertainty = static_cast<float>(config.uncertainty);
+	v.exact = d.exact();
+	v.mass_kg = static_cast<float>(t.mass_kg);
+
+	for (int i = 0; i < 3; i++) {
+		v.cog_offset_m[i] = static_cast<float>(t.cog_offset_m[i]);
+		v.inertia_kg_m2[i] = static_cast<float>(t.inertia_kg_m2[i]);
+		v.drag_kg_s[i] = static_cast<float>(t.drag_kg_s[i]);
+		v.imu_misalignment_rad[i] = static_cast<float>(d.imu_misalignment_rad[i]);
+		v.accel_scale[i] = static_cast<float>(d.accel_scale[i]);
+		v.gyro_scale[i] = static_cast<float>(d.gyro_scale[i]);
+	}
+
+	for (int i = 0; i < 4; i++) {
+		v.thrust_coefficient_n_rpm2[i] = static_cast<float>(t.rotors[i].thrust_coefficient_n_rpm2);
+		v.yaw_torque_coefficient_m[i] = static_cast<float>(t.rotors[i].yaw_torque_coefficient_m);
+		v.motor_time_constant_s[i] = static_cast<float>(t.rotors[i].time_constant_s);
+		v.rpm_max[i] = static_cast<float>(t.rotors[i].rpm_max);
+	}
+
+	v.yaw_damping_n_m_s = static_cast<float>(t.yaw_damping_n_m_s);
+	v.rotor_inertia_kg_m2 = static_cast<float>(t.rotor_inertia_kg_m2);
+	return v;
+}
+
+/// "+3.1 %" of a flown value against its model value.
+std::string relative(double flown, double model)
+{
+	char text[32];
+	std::snprintf(text, sizeof(text), "%+.1f %%", model != 0.0 ? (flown / model - 1.0) * 100.0 : 0.0);
+	return text;
+}
+
 FailureRequest request_from_command(const vehicle_command_s &command)
 {
 	FailureRequest request;
@@ -135,6 +176,7 @@ int SimulatorModule::start(const CommandArgs &args, Console &console)
 	_imu_pub.advertise();
 	_esc_pub.advertise();
 	_status_pub.advertise();
+	_vehicle_pub.publish(to_sim_vehicle(*_simulation));
 	_ack_pub.advertise();
 	_command_sub.subscribe();
 
@@ -209,7 +251,50 @@ int SimulatorModule::status(Console &console)
 	}
 
 	console.print("failures injected: %u, pending: %u\n", s.failures_injected, s.failures_pending);
+	print_vehicle(console);
 	return kCommandOk;
+}
+
+void SimulatorModule::print_vehicle(Console &console)
+{
+	sim_vehicle_s v{};
+
+	if (!_vehicle_sub.copy(v)) {
+		return;
+	}
+
+	const VehicleModel &m = _simulation->config().plant.vehicle;
+
+	if (v.exact) {
+		console.print("vehicle: the airframe model itself (SIM_UNCERTAINTY %.2f, seed %llu)\n", static_cast<double>(v.uncertainty),
+			      static_cast<unsigned long long>(v.seed));
+		return;
+	}
+
+	console.print("vehicle drawn with SIM_UNCERTAINTY %.2f, seed %llu (flown against the model):\n",
+		      static_cast<double>(v.uncertainty), static_cast<unsigned long long>(v.seed));
+	console.print("  mass %.4f kg (%s), CoG offset [%.1f %.1f %.1f] mm\n", static_cast<double>(v.mass_kg),
+		      relative(v.mass_kg, m.mass_kg).c_str(), v.cog_offset_m[0] * 1e3, v.cog_offset_m[1] * 1e3, v.cog_offset_m[2] * 1e3);
+	console.print("  inertia [%.3e %.3e %.3e] kg m^2 (%s, %s, %s)\n", static_cast<double>(v.inertia_kg_m2[0]),
+		      static_cast<double>(v.inertia_kg_m2[1]), static_cast<double>(v.inertia_kg_m2[2]),
+		      relative(v.inertia_kg_m2[0], m.inertia_xx_kg_m2).c_str(), relative(v.inertia_kg_m2[1], m.inertia_yy_kg_m2).c_str(),
+		      relative(v.inertia_kg_m2[2], m.inertia_zz_kg_m2).c_str());
+	console.print("  rotor  k_n            kappa_t        sigma          rpm max\n");
+
+	for (int i = 0; i < 4; i++) {
+		console.print("  %5d  %-13s  %-13s  %-13s  %s\n", i, relative(v.thrust_coefficient_n_rpm2[i], m.thrust_coefficient_n_rpm2).c_str(),
+			      relative(v.yaw_torque_coefficient_m[i], m.yaw_torque_coefficient_m).c_str(),
+			      relative(v.motor_time_constant_s[i], m.motor_time_constant_s).c_str(), relative(v.rpm_max[i], m.rpm_max).c_str());
+	}
+
+	console.print("  drag (%s, %s, %s), yaw damping %s, rotor inertia %.2e kg m^2\n",
+		      relative(v.drag_kg_s[0], m.drag_x_kg_s).c_str(), relative(v.drag_kg_s[1], m.drag_y_kg_s).c_str(),
+		      relative(v.drag_kg_s[2], m.drag_z_kg_s).c_str(), relative(v.yaw_damping_n_m_s, m.yaw_damping_n_m_s).c_str(),
+		      static_cast<double>(v.rotor_inertia_kg_m2));
+	console.print("  IMU misalignment [%.2f %.2f %.2f] deg, accel scale %s %s %s, gyro scale %s %s %s\n",
+		      v.imu_misalignment_rad[0] * 57.29578, v.imu_misalignment_rad[1] * 57.29578, v.imu_misalignment_rad[2] * 57.29578,
+		      relative(v.accel_scale[0], 1.0).c_str(), relative(v.accel_scale[1], 1.0).c_str(), relative(v.accel_scale[2], 1.0).c_str(),
+		      relative(v.gyro_scale[0], 1.0).c_str(), relative(v.gyro_scale[1], 1.0).c_str(), relative(v.gyro_scale[2], 1.0).c_str());
 }
 
 void SimulatorModule::run()

@@ -12,6 +12,7 @@
 #include <uORB/topics/rotor_failure_status.hpp>
 #include <uORB/topics/sensor_imu.hpp>
 #include <uORB/topics/sensor_lidar_points.hpp>
+#include <uORB/topics/sim_vehicle.hpp>
 #include <uORB/topics/simulator_status.hpp>
 #include <uORB/topics/vehicle_command.hpp>
 #include <uORB/topics/vehicle_command_ack.hpp>
@@ -46,6 +47,7 @@ private:
 	void publish_oracle();
 	void handle_commands();
 	void publish_sensors(const SensorOutputs &outputs);
+	void print_vehicle(Console &console);
 	void publish_status(bool force);
 	void publish_lidar(std::span<const LidarReturn> returns);
 	std::array<double, 4> rotor_setpoints();
@@ -67,6 +69,7 @@ private:
 	uORB::Publication<vehicle_odometry_s> _groundtruth_pub{topic::vehicle_odometry_groundtruth};
 	uORB::Publication<vehicle_odometry_s> _odometry_pub{topic::vehicle_odometry};
 	uORB::Publication<simulator_status_s> _status_pub{topic::simulator_status};
+	uORB::Publication<sim_vehicle_s> _vehicle_pub{topic::sim_vehicle};
 	uORB::Publication<sensor_lidar_points_s> _lidar_pub{topic::sensor_lidar_points};
 	uORB::Publication<rotor_failure_status_s> _oracle_pub{topic::rotor_failure_oracle};
 	rotor_failure_status_s _oracle{};
@@ -74,6 +77,7 @@ private:
 	sensor_lidar_points_s _lidar_packet{};
 	uORB::Publication<vehicle_command_ack_s> _ack_pub{topic::vehicle_command_ack};
 	uORB::Subscription<simulator_status_s> _status_sub{topic::simulator_status};
+	uORB::Subscription<sim_vehicle_s> _vehicle_sub{topic::sim_vehicle};
 };
 
 }  // namespace rfa::sim

@@ -42,6 +42,27 @@ SimulatorConfig simulator_config_from_params()
 	c.lidar.noise = noise;
 	c.lidar.range_noise_m = param_get<ParamId::SIM_LIDAR_STD>();
 
+	// The flown airframe's own deviations from the model; the per-seed draw comes on top.
+	VehicleDeviation &d = c.plant.deviation;
+	d.mass_scale = param_get<ParamId::SIM_MASS_SCL>();
+	d.cog_offset_m = {param_get<ParamId::SIM_COG_X>(), param_get<ParamId::SIM_COG_Y>(), param_get<ParamId::SIM_COG_Z>()};
+	d.inertia_scale = {param_get<ParamId::SIM_IXX_SCL>(), param_get<ParamId::SIM_IYY_SCL>(), param_get<ParamId::SIM_IZZ_SCL>()};
+	d.thrust_coefficient_scale = {param_get<ParamId::SIM_KN_SCL0>(), param_get<ParamId::SIM_KN_SCL1>(),
+				      param_get<ParamId::SIM_KN_SCL2>(), param_get<ParamId::SIM_KN_SCL3>()};
+	d.yaw_torque_scale = {param_get<ParamId::SIM_KT_SCL0>(), param_get<ParamId::SIM_KT_SCL1>(),
+			      param_get<ParamId::SIM_KT_SCL2>(), param_get<ParamId::SIM_KT_SCL3>()};
+	d.time_constant_scale = {param_get<ParamId::SIM_TAU_SCL0>(), param_get<ParamId::SIM_TAU_SCL1>(),
+				 param_get<ParamId::SIM_TAU_SCL2>(), param_get<ParamId::SIM_TAU_SCL3>()};
+	d.rpm_max_scale = {param_get<ParamId::SIM_RPM_SCL0>(), param_get<ParamId::SIM_RPM_SCL1>(),
+			   param_get<ParamId::SIM_RPM_SCL2>(), param_get<ParamId::SIM_RPM_SCL3>()};
+	d.drag_scale = {param_get<ParamId::SIM_DRAGX_SCL>(), param_get<ParamId::SIM_DRAGY_SCL>(), param_get<ParamId::SIM_DRAGZ_SCL>()};
+	d.yaw_damping_scale = param_get<ParamId::SIM_KDPSI_SCL>();
+	d.imu_misalignment_rad = {param_get<ParamId::SIM_IMU_ROT_X>(), param_get<ParamId::SIM_IMU_ROT_Y>(),
+				  param_get<ParamId::SIM_IMU_ROT_Z>()};
+	d.accel_scale = Eigen::Vector3d::Constant(param_get<ParamId::SIM_ACC_SCL>());
+	d.gyro_scale = Eigen::Vector3d::Constant(param_get<ParamId::SIM_GYR_SCL>());
+	c.uncertainty = param_get<ParamId::SIM_UNCERTAINTY>();
+
 	c.seed = static_cast<uint64_t>(param_get<ParamId::SIM_SEED>());
 	c.dt_us = static_cast<uint32_t>(param_get<ParamId::SIM_DT_US>());
 	c.esc_delay_us = static_cast<uint32_t>(param_get<ParamId::SIM_ESC_DELAY_US>());

@@ -217,6 +217,270 @@ parameters:
     unit: s
     description: Time constant of a jammed rotor stopping.
     reboot_required: true
+  SIM_UNCERTAINTY:
+    type: float
+    default: 0.0
+    min: 0.0
+    max: 2.0
+    unit: ''
+    description: "Plant versus model: 0 = the plant is the controller's model (exact); 1 = a typical real vehicle: per-seed parameter spreads (mass +-5 %, CoG +-5 mm, inertia +-15 %, per rotor k_n +-8 %, kappa_t +-20 %, sigma +-30 %, max speed +-5 %, drag +-30 %, yaw damping +-30 %, rotor inertia +-20 %, IMU misalignment +-1 deg, accel scale +-2 %, gyro scale +-1 %, uniform) and the unmodelled aerodynamic, battery and vibration effects; values between scale the spreads."
+    reboot_required: true
+  SIM_MASS_SCL:
+    type: float
+    default: 1.0
+    min: 0.5
+    max: 2.0
+    unit: ''
+    description: "Flown mass over the airframe model VEH_MASS (1: as modelled); per-seed draws multiply on top."
+    reboot_required: true
+  SIM_COG_X:
+    type: float
+    default: 0.0
+    min: -0.05
+    max: 0.05
+    unit: 'm'
+    description: "CoG offset from the rotors' centre, body x (0: as modelled)."
+    reboot_required: true
+  SIM_COG_Y:
+    type: float
+    default: 0.0
+    min: -0.05
+    max: 0.05
+    unit: 'm'
+    description: "CoG offset from the rotors' centre, body y (0: as modelled)."
+    reboot_required: true
+  SIM_COG_Z:
+    type: float
+    default: 0.0
+    min: -0.05
+    max: 0.05
+    unit: 'm'
+    description: "CoG offset from the rotors' centre, body z (0: as modelled)."
+    reboot_required: true
+  SIM_IXX_SCL:
+    type: float
+    default: 1.0
+    min: 0.5
+    max: 2.0
+    unit: ''
+    description: "Flown inertia I_xx over VEH_IXX (1: as modelled)."
+    reboot_required: true
+  SIM_IYY_SCL:
+    type: float
+    default: 1.0
+    min: 0.5
+    max: 2.0
+    unit: ''
+    description: "Flown inertia I_yy over VEH_IYY (1: as modelled)."
+    reboot_required: true
+  SIM_IZZ_SCL:
+    type: float
+    default: 1.0
+    min: 0.5
+    max: 2.0
+    unit: ''
+    description: "Flown inertia I_zz over VEH_IZZ (1: as modelled)."
+    reboot_required: true
+  SIM_KN_SCL0:
+    type: float
+    default: 1.0
+    min: 0.5
+    max: 1.5
+    unit: ''
+    description: "Rotor 0 thrust coefficient over VEH_KN (1: as modelled)."
+    reboot_required: true
+  SIM_KN_SCL1:
+    type: float
+    default: 1.0
+    min: 0.5
+    max: 1.5
+    unit: ''
+    description: "Rotor 1 thrust coefficient over VEH_KN (1: as modelled)."
+    reboot_required: true
+  SIM_KN_SCL2:
+    type: float
+    default: 1.0
+    min: 0.5
+    max: 1.5
+    unit: ''
+    description: "Rotor 2 thrust coefficient over VEH_KN (1: as modelled)."
+    reboot_required: true
+  SIM_KN_SCL3:
+    type: float
+    default: 1.0
+    min: 0.5
+    max: 1.5
+    unit: ''
+    description: "Rotor 3 thrust coefficient over VEH_KN (1: as modelled)."
+    reboot_required: true
+  SIM_KT_SCL0:
+    type: float
+    default: 1.0
+    min: 0.3
+    max: 2.0
+    unit: ''
+    description: "Rotor 0 yaw torque coefficient over VEH_KAPPA_T (1: as modelled)."
+    reboot_required: true
+  SIM_KT_SCL1:
+    type: float
+    default: 1.0
+    min: 0.3
+    max: 2.0
+    unit: ''
+    description: "Rotor 1 yaw torque coefficient over VEH_KAPPA_T (1: as modelled)."
+    reboot_required: true
+  SIM_KT_SCL2:
+    type: float
+    default: 1.0
+    min: 0.3
+    max: 2.0
+    unit: ''
+    description: "Rotor 2 yaw torque coefficient over VEH_KAPPA_T (1: as modelled)."
+    reboot_required: true
+  SIM_KT_SCL3:
+    type: float
+    default: 1.0
+    min: 0.3
+    max: 2.0
+    unit: ''
+    description: "Rotor 3 yaw torque coefficient over VEH_KAPPA_T (1: as modelled)."
+    reboot_required: true
+  SIM_TAU_SCL0:
+    type: float
+    default: 1.0
+    min: 0.3
+    max: 3.0
+    unit: ''
+    description: "Rotor 0 motor time constant over VEH_MOT_TAU (1: as modelled)."
+    reboot_required: true
+  SIM_TAU_SCL1:
+    type: float
+    default: 1.0
+    min: 0.3
+    max: 3.0
+    unit: ''
+    description: "Rotor 1 motor time constant over VEH_MOT_TAU (1: as modelled)."
+    reboot_required: true
+  SIM_TAU_SCL2:
+    type: float
+    default: 1.0
+    min: 0.3
+    max: 3.0
+    unit: ''
+    description: "Rotor 2 motor time constant over VEH_MOT_TAU (1: as modelled)."
+    reboot_required: true
+  SIM_TAU_SCL3:
+    type: float
+    default: 1.0
+    min: 0.3
+    max: 3.0
+    unit: ''
+    description: "Rotor 3 motor time constant over VEH_MOT_TAU (1: as modelled)."
+    reboot_required: true
+  SIM_RPM_SCL0:
+    type: float
+    default: 1.0
+    min: 0.5
+    max: 1.5
+    unit: ''
+    description: "Rotor 0 maximum speed over VEH_RPM_MAX (1: as modelled)."
+    reboot_required: true
+  SIM_RPM_SCL1:
+    type: float
+    default: 1.0
+    min: 0.5
+    max: 1.5
+    unit: ''
+    description: "Rotor 1 maximum speed over VEH_RPM_MAX (1: as modelled)."
+    reboot_required: true
+  SIM_RPM_SCL2:
+    type: float
+    default: 1.0
+    min: 0.5
+    max: 1.5
+    unit: ''
+    description: "Rotor 2 maximum speed over VEH_RPM_MAX (1: as modelled)."
+    reboot_required: true
+  SIM_RPM_SCL3:
+    type: float
+    default: 1.0
+    min: 0.5
+    max: 1.5
+    unit: ''
+    description: "Rotor 3 maximum speed over VEH_RPM_MAX (1: as modelled)."
+    reboot_required: true
+  SIM_DRAGX_SCL:
+    type: float
+    default: 1.0
+    min: 0.0
+    max: 3.0
+    unit: ''
+    description: "Flown drag coefficient, body x, over VEH_DRAG_* (1: as modelled)."
+    reboot_required: true
+  SIM_DRAGY_SCL:
+    type: float
+    default: 1.0
+    min: 0.0
+    max: 3.0
+    unit: ''
+    description: "Flown drag coefficient, body y, over VEH_DRAG_* (1: as modelled)."
+    reboot_required: true
+  SIM_DRAGZ_SCL:
+    type: float
+    default: 1.0
+    min: 0.0
+    max: 3.0
+    unit: ''
+    description: "Flown drag coefficient, body z, over VEH_DRAG_* (1: as modelled)."
+    reboot_required: true
+  SIM_KDPSI_SCL:
+    type: float
+    default: 1.0
+    min: 0.0
+    max: 3.0
+    unit: ''
+    description: "Flown yaw damping over VEH_KDPSI (1: as modelled)."
+    reboot_required: true
+  SIM_IMU_ROT_X:
+    type: float
+    default: 0.0
+    min: -0.2
+    max: 0.2
+    unit: 'rad'
+    description: "IMU misalignment, rotation vector x from the body to the sensor axes (0: aligned)."
+    reboot_required: true
+  SIM_IMU_ROT_Y:
+    type: float
+    default: 0.0
+    min: -0.2
+    max: 0.2
+    unit: 'rad'
+    description: "IMU misalignment, rotation vector y from the body to the sensor axes (0: aligned)."
+    reboot_required: true
+  SIM_IMU_ROT_Z:
+    type: float
+    default: 0.0
+    min: -0.2
+    max: 0.2
+    unit: 'rad'
+    description: "IMU misalignment, rotation vector z from the body to the sensor axes (0: aligned)."
+    reboot_required: true
+  SIM_ACC_SCL:
+    type: float
+    default: 1.0
+    min: 0.8
+    max: 1.2
+    unit: ''
+    description: "Accelerometer scale factor (1: exact)."
+    reboot_required: true
+  SIM_GYR_SCL:
+    type: float
+    default: 1.0
+    min: 0.8
+    max: 1.2
+    unit: ''
+    description: "Gyroscope scale factor (1: exact)."
+    reboot_required: true
   SYS_FAILURE_EN:
     type: int32
     default: 0

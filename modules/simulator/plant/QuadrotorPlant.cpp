@@ -31,20 +31,29 @@ void QuadrotorPlant::set_params(const PlantParams &params)
 {
 	_params = params;
 	const VehicleModel &v = params.vehicle;
+	_truth = flown_vehicle(v, params.motor.rotor_inertia_kg_m2, params.deviation);
 	_geometry.rotor_distance_m = v.rotor_distance_m;
 	_geometry.yaw_torque_coefficient_m = v.yaw_torque_coefficient_m;
 	_effectiveness = effectiveness_matrix(_geometry);
-	_inertia_diag = {v.inertia_xx_kg_m2, v.inertia_yy_kg_m2, v.inertia_zz_kg_m2};
+	_inertia_diag = _truth.inertia_kg_m2;
 
-	MotorParams motor = params.motor;
-	motor.time_constant_s = v.motor_time_constant_s;
-	motor.rpm_max = v.rpm_max;
-	motor.rpm_idle = v.rpm_idle;
-	motor.thrust_coefficient_n_rpm2 = v.thrust_coefficient_n_rpm2;
-	motor.yaw_torque_coefficient_m = v.yaw_torque_coefficient_m;
+	for (int i = 0; i < 4; i++) {
+		const RotorTruth &rotor = _truth.rotors[i];
+		// Thrust acts at the rotor, torques are about the (possibly offset) CoG.
+		const Eigen::Vector3d arm = _geometry.position(i) - _truth.cog_offset_m;
+		const Eigen::Vector3d torque_per_newton = arm.cross(Eigen::Vector3d::UnitZ());
+		_effectiveness(1, i) = torque_per_newton.x();
+		_effectiveness(2, i) = torque_per_newton.y();
+		_effectiveness(3, i) = RotorGeometry::kYawSign[i] * rotor.yaw_torque_coefficient_m;
 
-	for (Motor &m : _motors) {
-		m.set_params(motor);
+		MotorParams motor = params.motor;
+		motor.time_constant_s = rotor.time_constant_s;
+		motor.rpm_max = rotor.rpm_max;
+		motor.rpm_idle = v.rpm_idle;
+		motor.thrust_coefficient_n_rpm2 = rotor.thrust_coefficient_n_rpm2;
+		motor.yaw_torque_coefficient_m = rotor.yaw_torque_coefficient_m;
+		motor.rotor_inertia_kg_m2 = _truth.rotor_inertia_kg_m2;
+		_motors[i].set_params(motor);
 	}
 }
 
@@ -67,10 +76,10 @@ void QuadrotorPlant::reset(const RigidBodyState &state, bool on_ground)
 QuadrotorPlant::Derivative QuadrotorPlant::derivative(const RigidBodyState &s, const Eigen::Vector4d &thrusts_n,
 		const Eigen::Vector3d &rotor_momentum_body, const Eigen::Vector3d &reaction_torque_body) const
 {
-	const VehicleModel &v = _params.vehicle;
+	const VehicleTruth &v = _truth;
 	const Eigen::Matrix3d R = s.attitude.toRotationMatrix();
 	const Eigen::Vector4d wrench = _effectiveness * thrusts_n;
-	const Eigen::Vector3d drag_diag{v.drag_x_kg_s, v.drag_y_kg_s, v.drag_z_kg_s};
+	const Eigen::Vector3d &drag_diag = v.drag_kg_s;
 	const Eigen::Vector3d relative_velocity = s.velocity_m_s - _wind.velocity_m_s();
 
 	// Eq. (1): m a = T z_B - R D R^T v + m g
@@ -115,8 +124,8 @@ void QuadrotorPlant::step(double dt_s, const std::array<double, 4> &rpm_setpoint
 		thrusts[i] = _motors[i].thrust_n();
 		// Rotors with yaw torque -kappa_t spin about +z_B, and the other way round.
 		const double spin = -RotorGeometry::kYawSign[i];
-		rotor_momentum.z() += spin * _params.motor.rotor_inertia_kg_m2 * _motors[i].speed_rad_s();
-		reaction.z() -= spin * _params.motor.rotor_inertia_kg_m2 * _motors[i].acceleration_rad_s2();
+		rotor_momentum.z() += spin * _truth.rotor_inertia_kg_m2 * _motors[i].speed_rad_s();
+		reaction.z() -= spin * _truth.rotor_inertia_kg_m2 * _motors[i].acceleration_rad_s2();
 	}
 
 	_wind.step(dt_s);
@@ -125,7 +134,7 @@ void QuadrotorPlant::step(double dt_s, const std::array<double, 4> &rpm_setpoint
 	if (_contact == ContactState::on_ground) {
 		const double lift_n = (_state.attitude * Eigen::Vector3d(0.0, 0.0, thrusts.sum())).z();
 
-		if (lift_n <= _params.vehicle.mass_kg * _params.gravity_m_s2) {
+		if (lift_n <= _truth.mass_kg * _params.gravity_m_s2) {
 			_acceleration_m_s2.setZero();
 			_angular_acceleration_rad_s2.setZero();
 			return;

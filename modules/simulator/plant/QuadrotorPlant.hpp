@@ -11,6 +11,7 @@
 #include <vehicle_model/VehicleModel.hpp>
 
 #include "Motor.hpp"
+#include "VehicleDeviation.hpp"
 #include "Wind.hpp"
 
 namespace rfa::sim
@@ -32,7 +33,8 @@ enum class CrashReason { none, impact_speed, tilt, obstacle };
 const char *to_string(CrashReason reason);
 
 struct PlantParams {
-	VehicleModel vehicle{};
+	VehicleModel vehicle{};    ///< the airframe's model, what the controller and detector believe
+	VehicleDeviation deviation{};  ///< how the flown airframe differs from it (default: not at all)
 	MotorParams motor{};       ///< time constant, limits, k_n, kappa_t are taken from `vehicle`
 	bool gyroscopic_effects{true};
 	bool ground{true};
@@ -43,7 +45,8 @@ struct PlantParams {
 };
 
 /// The quadrotor of the paper's Eqs. (1)-(6) plus what the controller does not model: rotor
-/// gyroscopic and reaction torques, ground contact, wind, and rotor failures.
+/// gyroscopic and reaction torques, ground contact, wind, rotor failures, and an airframe that
+/// may differ from the model (VehicleDeviation: mass, CoG, inertia, per-rotor coefficients).
 ///
 /// Integration: motors advance exactly over the step with the held setpoints, then the rigid
 /// body takes one RK4 step with those rotor thrusts (quaternion renormalised).
@@ -57,6 +60,8 @@ public:
 
 	void set_params(const PlantParams &params);
 	const PlantParams &params() const { return _params; }
+	/// The vehicle that flies: `vehicle` with `deviation` applied.
+	const VehicleTruth &truth() const { return _truth; }
 
 	void set_wind(const WindParams &wind, uint64_t seed) { _wind = Wind(wind, seed); }
 	void set_obstacle_contact(ObstacleContact contact) { _obstacle_contact = std::move(contact); }
@@ -107,6 +112,7 @@ private:
 	void record_contact(const Eigen::Vector3d &velocity_m_s, const Eigen::Quaterniond &attitude);
 
 	PlantParams _params;
+	VehicleTruth _truth{};
 	RotorGeometry _geometry;
 	Eigen::Matrix4d _effectiveness;
 	Eigen::Vector3d _inertia_diag;

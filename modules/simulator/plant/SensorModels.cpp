@@ -18,7 +18,7 @@ ImuSample ImuModel::sample(const QuadrotorPlant &plant, double dt_s)
 	const Eigen::Matrix3d R = s.attitude.toRotationMatrix();
 	const Eigen::Vector3d &w = s.angular_velocity_rad_s;
 	const Eigen::Vector3d &alpha = plant.angular_acceleration_rad_s2();
-	const Eigen::Vector3d &r = _params.lever_arm_m;
+	const Eigen::Vector3d r = _params.lever_arm_m - plant.truth().cog_offset_m;  // the IMU sits on the frame, the CoG moved
 
 	// Specific force at the CoG, then at the lever arm: the spin shows as centripetal acceleration.
 	const Eigen::Vector3d gravity{0.0, 0.0, -plant.params().gravity_m_s2};
@@ -68,6 +68,21 @@ ImuSample ImuModel::sample(const QuadrotorPlant &plant, double dt_s)
 	}
 
 	Eigen::Vector3d gyro = w + impact_rate;
+
+	// A sensor mounted a little rotated, with scale errors of its own (noise and bias are its own too).
+	const VehicleDeviation &mounting = plant.params().deviation;
+
+	if (!mounting.imu_exact()) {
+		const double angle = mounting.imu_misalignment_rad.norm();
+		Eigen::Matrix3d to_sensor = Eigen::Matrix3d::Identity();
+
+		if (angle > 0.0) {
+			to_sensor = Eigen::AngleAxisd(angle, mounting.imu_misalignment_rad / angle).toRotationMatrix().transpose();
+		}
+
+		accel = mounting.accel_scale.cwiseProduct(to_sensor * accel);
+		gyro = mounting.gyro_scale.cwiseProduct(to_sensor * gyro);
+	}
 
 	if (_params.noise) {
 		_accel_bias += noise(_params.accel_bias_walk_m_s2_sqrt_s * std::sqrt(dt_s));

@@ -15,11 +15,18 @@ uint64_t stream_seed(uint64_t seed, uint64_t stream)
 	return seed * 0x9E3779B97F4A7C15ull + stream * 0xD1B54A32D192ED03ull + 1;
 }
 
+SimulatorConfig with_drawn_vehicle(SimulatorConfig config)
+{
+	const VehicleDeviation drawn = draw_deviation(config.uncertainty, stream_seed(config.seed, 5));
+	config.plant.deviation = config.plant.deviation.combined(drawn);
+	return config;
+}
+
 }  // namespace
 
 Simulation::Simulation(const SimulatorConfig &config) :
-	_config(config),
-	_plant(config.plant),
+	_config(with_drawn_vehicle(config)),
+	_plant(_config.plant),
 	_imu(config.imu, stream_seed(config.seed, 1)),
 	_odometry_noise(config.odometry, stream_seed(config.seed, 2)),
 	_lidar(config.lidar, stream_seed(config.seed, 4))

@@ -27,6 +27,9 @@ struct SimulatorConfig {
 	LidarParams lidar{};
 	bool lidar_enabled{true};
 	uint64_t seed{1};
+	/// Plant versus model (SIM_UNCERTAINTY): 0 the plant is the model; 1 a typical airframe, drawn
+	/// per seed (UncertaintySpread) on top of plant.deviation.
+	double uncertainty{0.0};
 	uint32_t dt_us{1000};
 	uint32_t imu_interval_us{3000};          ///< 333 Hz
 	uint32_t groundtruth_interval_us{4000};  ///< 250 Hz, also the odometry stand-in
@@ -93,6 +96,7 @@ public:
 
 	uint64_t time_us() const { return _time_us; }
 	double time_s() const { return static_cast<double>(_time_us) * 1e-6; }
+	/// The configuration as flown: plant.deviation includes the per-seed draw.
 	const SimulatorConfig &config() const { return _config; }
 	QuadrotorPlant &plant() { return _plant; }
 	const QuadrotorPlant &plant() const { return _plant; }

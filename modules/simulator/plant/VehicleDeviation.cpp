@@ -1,0 +1,108 @@
+// SPDX-License-Identifier: MIT
+#include "VehicleDeviation.hpp"
+
+#include "Random.hpp"
+
+namespace rfa::sim
+{
+
+namespace
+{
+
+bool ones(const Eigen::Vector3d &v) { return v == Eigen::Vector3d::Ones(); }
+bool ones(const std::array<double, 4> &a) { return a == std::array<double, 4> {1.0, 1.0, 1.0, 1.0}; }
+
+std::array<double, 4> times(const std::array<double, 4> &a, const std::array<double, 4> &b)
+{
+	return {a[0] * b[0], a[1] * b[1], a[2] * b[2], a[3] * b[3]};
+}
+
+}  // namespace
+
+bool VehicleDeviation::exact() const
+{
+	return mass_scale == 1.0 && cog_offset_m.isZero(0.0) && ones(inertia_scale) && ones(thrust_coefficient_scale)
+	       && ones(yaw_torque_scale) && ones(time_constant_scale) && ones(rpm_max_scale) && ones(drag_scale)
+	       && yaw_damping_scale == 1.0 && rotor_inertia_scale == 1.0 && imu_exact();
+}
+
+bool VehicleDeviation::imu_exact() const
+{
+	return imu_misalignment_rad.isZero(0.0) && ones(accel_scale) && ones(gyro_scale);
+}
+
+VehicleDeviation VehicleDeviation::combined(const VehicleDeviation &o) const
+{
+	VehicleDeviation d;
+	d.mass_scale = mass_scale * o.mass_scale;
+	d.cog_offset_m = cog_offset_m + o.cog_offset_m;
+	d.inertia_scale = inertia_scale.cwiseProduct(o.inertia_scale);
+	d.thrust_coefficient_scale = times(thrust_coefficient_scale, o.thrust_coefficient_scale);
+	d.yaw_torque_scale = times(yaw_torque_scale, o.yaw_torque_scale);
+	d.time_constant_scale = times(time_constant_scale, o.time_constant_scale);
+	d.rpm_max_scale = times(rpm_max_scale, o.rpm_max_scale);
+	d.drag_scale = drag_scale.cwiseProduct(o.drag_scale);
+	d.yaw_damping_scale = yaw_damping_scale * o.yaw_damping_scale;
+	d.rotor_inertia_scale = rotor_inertia_scale * o.rotor_inertia_scale;
+	d.imu_misalignment_rad = imu_misalignment_rad + o.imu_misalignment_rad;
+	d.accel_scale = accel_scale.cwiseProduct(o.accel_scale);
+	d.gyro_scale = gyro_scale.cwiseProduct(o.gyro_scale);
+	return d;
+}
+
+VehicleDeviation draw_deviation(double uncertainty, uint64_t seed, const UncertaintySpread &s)
+{
+	VehicleDeviation d;
+
+	if (!(uncertainty > 0.0)) {
+		return d;
+	}
+
+	Random random(seed);
+	// The order of the draws is part of the format: a seed names one vehicle for good.
+	auto offset = [&](double half_width) { return random.uniform(-1.0, 1.0) * uncertainty * half_width; };
+	auto scale = [&](double half_width) { return 1.0 + offset(half_width); };
+	auto vector_scale = [&](double half_width) { return Eigen::Vector3d(scale(half_width), scale(half_width), scale(half_width)); };
+	auto vector_offset = [&](double half_width) { return Eigen::Vector3d(offset(half_width), offset(half_width), offset(half_width)); };
+
+	d.mass_scale = scale(s.mass);
+	d.cog_offset_m = vector_offset(s.cog_m);
+	d.inertia_scale = vector_scale(s.inertia);
+
+	for (int i = 0; i < 4; i++) {
+		d.thrust_coefficient_scale[i] = scale(s.thrust_coefficient);
+		d.yaw_torque_scale[i] = scale(s.yaw_torque);
+		d.time_constant_scale[i] = scale(s.time_constant);
+		d.rpm_max_scale[i] = scale(s.rpm_max);
+	}
+
+	d.drag_scale = vector_scale(s.drag);
+	d.yaw_damping_scale = scale(s.yaw_damping);
+	d.rotor_inertia_scale = scale(s.rotor_inertia);
+	d.imu_misalignment_rad = vector_offset(s.imu_misalignment_rad);
+	d.accel_scale = vector_scale(s.accel_scale);
+	d.gyro_scale = vector_scale(s.gyro_scale);
+	return d;
+}
+
+VehicleTruth flown_vehicle(const VehicleModel &m, double rotor_inertia_kg_m2, const VehicleDeviation &d)
+{
+	VehicleTruth t;
+	t.mass_kg = m.mass_kg * d.mass_scale;
+	t.cog_offset_m = d.cog_offset_m;
+	t.inertia_kg_m2 = Eigen::Vector3d(m.inertia_xx_kg_m2, m.inertia_yy_kg_m2, m.inertia_zz_kg_m2).cwiseProduct(d.inertia_scale);
+
+	for (int i = 0; i < 4; i++) {
+		t.rotors[i].thrust_coefficient_n_rpm2 = m.thrust_coefficient_n_rpm2 * d.thrust_coefficient_scale[i];
+		t.rotors[i].yaw_torque_coefficient_m = m.yaw_torque_coefficient_m * d.yaw_torque_scale[i];
+		t.rotors[i].time_constant_s = m.motor_time_constant_s * d.time_constant_scale[i];
+		t.rotors[i].rpm_max = m.rpm_max * d.rpm_max_scale[i];
+	}
+
+	t.drag_kg_s = Eigen::Vector3d(m.drag_x_kg_s, m.drag_y_kg_s, m.drag_z_kg_s).cwiseProduct(d.drag_scale);
+	t.yaw_damping_n_m_s = m.yaw_damping_n_m_s * d.yaw_damping_scale;
+	t.rotor_inertia_kg_m2 = rotor_inertia_kg_m2 * d.rotor_inertia_scale;
+	return t;
+}
+
+}  // namespace rfa::sim

@@ -1,0 +1,81 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+#include <array>
+#include <cstdint>
+
+#include <Eigen/Core>
+
+#include <vehicle_model/VehicleModel.hpp>
+
+namespace rfa::sim
+{
+
+/// How the airframe that flies differs from the model the controller and detector hold (VEH_*):
+/// scale factors (1 = as modelled) and offsets (0 = as modelled). The default is the model itself.
+struct VehicleDeviation {
+	double mass_scale{1.0};
+	Eigen::Vector3d cog_offset_m{Eigen::Vector3d::Zero()};  ///< CoG from the rotors' centre, body frame FLU
+	Eigen::Vector3d inertia_scale{Eigen::Vector3d::Ones()};
+	std::array<double, 4> thrust_coefficient_scale{1.0, 1.0, 1.0, 1.0};  ///< k_n per rotor
+	std::array<double, 4> yaw_torque_scale{1.0, 1.0, 1.0, 1.0};          ///< kappa_t per rotor
+	std::array<double, 4> time_constant_scale{1.0, 1.0, 1.0, 1.0};       ///< sigma per rotor
+	std::array<double, 4> rpm_max_scale{1.0, 1.0, 1.0, 1.0};
+	Eigen::Vector3d drag_scale{Eigen::Vector3d::Ones()};
+	double yaw_damping_scale{1.0};
+	double rotor_inertia_scale{1.0};
+	Eigen::Vector3d imu_misalignment_rad{Eigen::Vector3d::Zero()};  ///< rotation vector, body to sensor axes
+	Eigen::Vector3d accel_scale{Eigen::Vector3d::Ones()};
+	Eigen::Vector3d gyro_scale{Eigen::Vector3d::Ones()};
+
+	/// True if nothing deviates: the plant is the model, bit for bit.
+	bool exact() const;
+	bool imu_exact() const;
+
+	/// This deviation and then `other` on top: scales multiply, offsets add.
+	VehicleDeviation combined(const VehicleDeviation &other) const;
+};
+
+/// Half-widths of the uniform spreads at SIM_UNCERTAINTY 1: a typical small quadrotor against its
+/// identified model (relative unless the name says otherwise).
+struct UncertaintySpread {
+	double mass{0.05};
+	double cog_m{0.005};
+	double inertia{0.15};
+	double thrust_coefficient{0.08};
+	double yaw_torque{0.20};
+	double time_constant{0.30};
+	double rpm_max{0.05};
+	double drag{0.30};
+	double yaw_damping{0.30};
+	double rotor_inertia{0.20};
+	double imu_misalignment_rad{0.0174533};  ///< 1 deg per axis
+	double accel_scale{0.02};
+	double gyro_scale{0.01};
+};
+
+/// Each quantity uniform in +-(uncertainty * spread), in a fixed order from `seed`: the same seed and
+/// uncertainty draw the same vehicle on every platform. uncertainty 0 gives the exact model.
+VehicleDeviation draw_deviation(double uncertainty, uint64_t seed, const UncertaintySpread &spread = {});
+
+/// The flown vehicle in absolute terms, for the plant, `sim status` and the log.
+struct RotorTruth {
+	double thrust_coefficient_n_rpm2;
+	double yaw_torque_coefficient_m;
+	double time_constant_s;
+	double rpm_max;
+};
+
+struct VehicleTruth {
+	double mass_kg;
+	Eigen::Vector3d cog_offset_m;
+	Eigen::Vector3d inertia_kg_m2;  ///< principal moments about the CoG
+	std::array<RotorTruth, 4> rotors;
+	Eigen::Vector3d drag_kg_s;
+	double yaw_damping_n_m_s;
+	double rotor_inertia_kg_m2;
+};
+
+VehicleTruth flown_vehicle(const VehicleModel &model, double rotor_inertia_kg_m2, const VehicleDeviation &deviation);
+
+}  // namespace rfa::sim
