@@ -4,11 +4,14 @@
 
 Every run is one `rfa scenario` in lockstep (deterministic for its seed); runs go in parallel on
 the cores available. The failure instant of each run is drawn uniformly from the row's window,
-from a generator seeded by row and seed, so that a table is reproducible. Writes a Markdown table
-in the paper's layout and two CSV files (one line per run, one per row and method).
+from a generator seeded by row and seed, so that a table is reproducible. Every row runs against
+the exact plant (SIM_UNCERTAINTY 0: the plant is the controller's model) and against typical
+airframes drawn per seed (SIM_UNCERTAINTY 1: parameter spreads and unmodelled effects), side by
+side. Writes a Markdown table in the paper's layout and two CSV files (one line per run, one per
+row, method and uncertainty).
 
 Usage: ftc_benchmark.py BUILD_DIR [--seeds N] [--no-failure-runs N] [--jobs N]
-                        [--methods composite,fixeda,unifp] [--out DIR]
+                        [--methods composite,fixeda,unifp] [--uncertainty 0,1] [--out DIR]
 """
 import argparse
 import concurrent.futures
@@ -43,13 +46,13 @@ METHOD_TITLES = {'composite': 'Our method (composite)', 'fixeda': 'FixedA (recon
 PASSIVE = {'unifp'}  # no failure information: FDD metrics do not apply
 
 
-def run_scenario(rfa, scenario, seed, env_vars, method):
+def run_scenario(rfa, scenario, seed, env_vars, method, uncertainty):
     env = dict(os.environ)
     env.update({f'RFA_{k}': str(v) for k, v in env_vars.items()})
     fdd_method, controller = METHODS[method]
     env['RFA_CONTROLLER'] = controller
     command = [rfa, 'scenario', os.path.join(SCENARIOS, scenario), '--seed', str(seed), '--set',
-               f'FDD_METHOD={fdd_method}']
+               f'FDD_METHOD={fdd_method}', '--set', f'SIM_UNCERTAINTY={uncertainty}']
     proc = subprocess.run(command, env=env, stdout=subprocess.PIPE, stderr=subprocess.DEVNULL, text=True)
     lines = [line for line in proc.stdout.splitlines() if line.startswith('{')]
     if proc.returncode == 2 or not lines:
@@ -91,6 +94,7 @@ def evaluate(kind, result):
         'success': success if kind == 'failure' else not result['crashed'],
         'crashed': result['crashed'],
         'min_altitude_m': result['min_altitude_m'],
+        'altitude_drop_m': result['altitude_drop_m'],
         'max_spin_rad_s': result['max_spin_rad_s'],
         'rmse_after_m': after.get('rmse_m'),
     }
@@ -108,6 +112,7 @@ def summarise(records, passive=False):
         'mdr': None if passive else 100.0 * sum(not r['detected'] for r in records) / n,
         'far': None if passive else 100.0 * sum(r['false_alarm'] for r in records) / n,
         'min_altitude_m': min(r['min_altitude_m'] for r in records),
+        'altitude_drop_m': statistics.mean(r['altitude_drop_m'] for r in records),
         'max_spin_rad_s': max(r['max_spin_rad_s'] for r in records),
         'rmse_after_m': statistics.mean(rmses) if rmses else None,
     }
@@ -124,8 +129,15 @@ def main():
     parser.add_argument('--no-failure-runs', type=int, default=50)
     parser.add_argument('--jobs', type=int, default=os.cpu_count() or 1)
     parser.add_argument('--methods', default='composite,fixeda,unifp')
+    parser.add_argument('--uncertainty', default='0,1', help='SIM_UNCERTAINTY values, each a set of columns')
     parser.add_argument('--out', default=None)
     args = parser.parse_args()
+    try:
+        uncertainties = [float(u) for u in args.uncertainty.split(',') if u]
+    except ValueError:
+        uncertainties = []
+    if not uncertainties or any(not 0.0 <= u <= 2.0 for u in uncertainties):
+        parser.error(f'--uncertainty takes values in [0, 2], comma separated (got {args.uncertainty})')
 
     methods = [m for m in args.methods.split(',') if m]
     unknown = [m for m in methods if m not in METHODS]
@@ -141,15 +153,17 @@ def main():
     jobs += [no_failure_job(m, s) for m in methods for s in range(1, args.no_failure_runs + 1)]
     yaw_runs = (args.no_failure_runs + 1) // 2
     jobs += [yaw_manoeuvre_job(m, s) for m in methods for s in range(1, yaw_runs + 1)]
+    jobs = [job + (u,) for u in uncertainties for job in jobs]
+    columns = [(m, u) for m in methods for u in uncertainties]
     print(f'FTC benchmark: {len(jobs)} scenario runs on {args.jobs} cores', flush=True)
     started = time.monotonic()
     records = []
     with concurrent.futures.ThreadPoolExecutor(max_workers=args.jobs) as pool:
-        futures = {pool.submit(run_scenario, rfa, job[4], job[3], job[5], job[2]): job for job in jobs}
+        futures = {pool.submit(run_scenario, rfa, job[4], job[3], job[5], job[2], job[6]): job for job in jobs}
         for done, future in enumerate(concurrent.futures.as_completed(futures), 1):
-            kind, name, method, seed, scenario, env = futures[future]
+            kind, name, method, seed, scenario, env, uncertainty = futures[future]
             record = evaluate(kind, future.result())
-            record.update({'row': name, 'method': method, 'seed': seed,
+            record.update({'row': name, 'method': method, 'uncertainty': uncertainty, 'seed': seed,
                            'failure_time_s': env.get('FAILURE_TIME_S', '')})
             records.append(record)
             if done % 10 == 0 or done == len(jobs):
@@ -157,7 +171,7 @@ def main():
                 print(f'  {done}/{len(jobs)} runs, {elapsed:.0f} s, about {elapsed / done * (len(jobs) - done):.0f} s left',
                       flush=True)
 
-    records.sort(key=lambda r: (r['row'], r['method'], r['seed']))
+    records.sort(key=lambda r: (r['row'], r['method'], r['uncertainty'], r['seed']))
     with open(os.path.join(out, 'ftc_runs.csv'), 'w', newline='') as f:
         writer = csv.DictWriter(f, fieldnames=list(records[0].keys()))
         writer.writeheader()
@@ -167,30 +181,38 @@ def main():
     if args.no_failure_runs:
         row_names += [no_failure_job(methods[0], 1)[1], yaw_manoeuvre_job(methods[0], 1)[1]]
     goals = {row[0]: row[5] for row in ROWS}
-    summary = {(name, m): summarise([r for r in records if r['row'] == name and r['method'] == m], m in PASSIVE)
-               for name in row_names for m in methods}
+    summary = {(name, column): summarise([r for r in records if r['row'] == name and (r['method'], r['uncertainty']) == column],
+                                         column[0] in PASSIVE)
+               for name in row_names for column in columns}
     with open(os.path.join(out, 'ftc_summary.csv'), 'w', newline='') as f:
         writer = csv.writer(f)
         fields = list(next(iter(summary.values())).keys())
-        writer.writerow(['row', 'method'] + fields)
-        for (name, m), s in summary.items():
-            writer.writerow([name, m] + [s[k] for k in fields])
+        writer.writerow(['row', 'method', 'uncertainty'] + fields)
+        for (name, (m, u)), s in summary.items():
+            writer.writerow([name, m, u] + [s[k] for k in fields])
 
-    lines = [f'| | metric | ' + ' | '.join(METHOD_TITLES[m] for m in methods) + ' |',
-             '|---|---|' + '---|' * len(methods)]
+    def column_title(column):
+        m, u = column
+        return f'{METHOD_TITLES[m]}, ' + ('exact model' if u == 0 else f'SIM_UNCERTAINTY {u:g}')
+
+    lines = [f'| | metric | ' + ' | '.join(column_title(c) for c in columns) + ' |',
+             '|---|---|' + '---|' * len(columns)]
     metrics = [('FDD time mean (s)', lambda s: fmt(s['fdd_mean_s'])), ('FDD time max (s)', lambda s: fmt(s['fdd_max_s'])),
                ('SucR (%)', lambda s: fmt(s['sucr'], 1)), ('MDR (%)', lambda s: fmt(s['mdr'], 1)),
                ('FAR (%)', lambda s: fmt(s['far'], 1)), ('MiniA (m)', lambda s: fmt(s['min_altitude_m'])),
+               ('altitude drop mean (m)', lambda s: fmt(s['altitude_drop_m'])),
                ('max spin (rad/s)', lambda s: fmt(s['max_spin_rad_s'], 1)),
                ('RMSE after failure (m)', lambda s: fmt(s['rmse_after_m']))]
     for name in row_names:
         no_failure = name not in goals
-        title = f'**{name}** ({summary[(name, methods[0])]["runs"]} runs each)'
+        title = f'**{name}** ({summary[(name, columns[0])]["runs"]} runs each)'
         if not no_failure:
             title += f', goal FDD <= {goals[name]:.2f} s'
         shown = [metrics[4]] + [metrics[2]] if no_failure else metrics
         for i, (label, value) in enumerate(shown):
-            lines.append(f'| {title if i == 0 else ""} | {label} | ' + ' | '.join(value(summary[(name, m)]) for m in methods) + ' |')
+            lines.append(f'| {title if i == 0 else ""} | {label} | ' + ' | '.join(value(summary[(name, c)]) for c in columns) + ' |')
+    lines += ['', 'Paper, real flights (paper_results.md): altitude drop 0.55 m (1.0 m to 0.45 m) at a propeller strike while '
+              'hovering; tracking RMSE 0.14 m on the 1.0 m/s figure-eight without a propeller (the headline scenario).']
     table = '\n'.join(lines)
     with open(os.path.join(out, 'ftc_table.md'), 'w') as f:
         f.write(table + '\n')

@@ -1,49 +1,67 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: MIT
-# `make run`: flies the headline SITL scenario headless and prints the outcome.
+# `make run`: flies the headline SITL scenario headless, twice: against the exact plant (the
+# controller's own model) and against a typical airframe (SIM_UNCERTAINTY 1, seed 1: parameter
+# spreads and unmodelled effects), and prints the outcome of both side by side.
 # Usage: Tools/sitl/run.sh BUILD_DIR
 set -u
 build=${1:?usage: run.sh BUILD_DIR}
 src=$(cd "$(dirname "$0")/../.." && pwd)
 out="$build/rootfs/run"
 mkdir -p "$out"
-json="$out/headline.json"
-echo "Flying test/sitl/scenarios/headline.rfa (lockstep, as fast as the CPU allows) ..."
-"$build/bin/rfa" scenario "$src/test/sitl/scenarios/headline.rfa" --json "$json" --log-dir "$out" > "$out/headline.log" 2>&1
-status=$?
-/usr/bin/python3 - "$json" <<'PY'
+status=0
+echo "Flying test/sitl/scenarios/headline.rfa (lockstep, as fast as the CPU allows), exact plant and SIM_UNCERTAINTY 1 ..."
+for variant in exact uncertain; do
+	uncertainty=0
+	[ "$variant" = uncertain ] && uncertainty=1
+	mkdir -p "$out/$variant"
+	"$build/bin/rfa" scenario "$src/test/sitl/scenarios/headline.rfa" --set "SIM_UNCERTAINTY=$uncertainty" \
+		--json "$out/headline_$variant.json" --log-dir "$out/$variant" > "$out/headline_$variant.log" 2>&1 || status=1
+done
+/usr/bin/python3 - "$out/headline_exact.json" "$out/headline_uncertain.json" <<'PY' || status=1
 import json, sys
-r = json.load(open(sys.argv[1]))
-w = r.get('windows', {})
-f = r['failures'][0] if r['failures'] else None
-print(f"result: {r['result']}   crashed: {r['crashed']}")
-d = r.get('detection')
-if f:
-    print(f"failure: {f['unit']} {f['type']} on rotor {f['rotor']} at {f['time_s']:.2f} s")
-if d:
+runs = [json.load(open(path)) for path in sys.argv[1:]]
+
+def detection(r):
+    d = r.get('detection')
+    if not d:
+        return 'nothing'
     fdd = r.get('fdd_time_s')
-    fdd_text = f"{fdd * 1000:.0f} ms after the failure" if fdd is not None else "not the injected failure"
-    print(f"detected: rotor {d['rotor']} {d['type']} by the {d['detector'].replace('_', ' ')}, "
-          f"{fdd_text} (paper: 184 ms while tracking)")
-elif f:
-    print("detected: nothing")
-print(f"spin after the failure: max {r['max_spin_rad_s']:.1f} rad/s (paper: 11.0)")
-print(f"min altitude after the failure: {r['min_altitude_m']:.2f} m")
-for name in ('before_failure', 'after_failure'):
-    if name in w:
-        print(f"tracking RMSE {name.replace('_', ' ')}: {w[name]['rmse_m']:.3f} m (max {w[name]['max_error_m']:.3f} m)")
-print(f"simulated {r['sim_time_s']:.1f} s in {r['wall_time_s']:.1f} s ({r['realtime_factor']:.1f}x real time)")
+    return f"rotor {d['rotor']} {d['type']}, " + (f"{fdd * 1000:.0f} ms" if fdd is not None else 'not the injected failure')
+
+def window(r, name, key):
+    w = r.get('windows', {}).get(name)
+    return f"{w[key]:.3f} m" if w else '-'
+
+rows = [
+    ('result', lambda r: f"{r['result']}{' (CRASHED)' if r['crashed'] else ''}", ''),
+    ('failure', lambda r: ', '.join(f"{f['unit']} {f['type']} on rotor {f['rotor']} at {f['time_s']:.2f} s"
+                                    for f in r['failures']) or 'none', ''),
+    ('detected', detection, 'paper: 184 ms while tracking'),
+    ('spin after the failure', lambda r: f"{r['max_spin_rad_s']:.1f} rad/s", 'paper: 11.0'),
+    ('altitude lost to the failure', lambda r: f"{r['altitude_drop_m']:.3f} m", 'paper, hovering: 0.55'),
+    ('tracking RMSE before the failure', lambda r: window(r, 'before_failure', 'rmse_m'), ''),
+    ('tracking RMSE after the failure', lambda r: window(r, 'after_failure', 'rmse_m'), 'paper, real flight: 0.14'),
+    ('max error after the failure', lambda r: window(r, 'after_failure', 'max_error_m'), ''),
+    ('simulated', lambda r: f"{r['sim_time_s']:.1f} s in {r['wall_time_s']:.1f} s", ''),
+]
+print(f"{'':34} {'exact model':38} {'SIM_UNCERTAINTY 1 (seed 1)':38}")
+for label, value, paper in rows:
+    print(f"{label:34} {value(runs[0]):38} {value(runs[1]):38} {paper}")
+sys.exit(0 if all(r['result'] == 'success' for r in runs) else 1)
 PY
-echo "summary: $json"
-echo "console output: $out/headline.log"
-log=$(/usr/bin/python3 -c 'import json, sys; print(json.load(open(sys.argv[1])).get("log") or "")' "$json")
-if [ -n "$log" ]; then
-	echo "flight log (ULog): $log"
-	if /usr/bin/python3 "$src/Tools/plot/flight_report.py" "$log" -o "$out/report" > /dev/null; then
-		echo "flight report: $out/report/index.html"
-	else
-		echo "flight report: failed (see above)"
-		status=1
+for variant in exact uncertain; do
+	json="$out/headline_$variant.json"
+	echo "$variant: summary $json, console output $out/headline_$variant.log"
+	log=$(/usr/bin/python3 -c 'import json, sys; print(json.load(open(sys.argv[1])).get("log") or "")' "$json" 2>/dev/null)
+	if [ -n "$log" ]; then
+		echo "  flight log (ULog): $log"
+		if /usr/bin/python3 "$src/Tools/plot/flight_report.py" "$log" -o "$out/report_$variant" > /dev/null; then
+			echo "  flight report: $out/report_$variant/index.html"
+		else
+			echo "  flight report: failed (see above)"
+			status=1
+		fi
 	fi
-fi
+done
 exit $status

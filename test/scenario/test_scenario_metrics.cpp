@@ -37,12 +37,24 @@ TEST(ScenarioMetrics, AfterTheFailureAltitudeSpinAndSuccess)
 	m.sample(16.0, {0.5, 0, 1}, {0, 0, 1}, 11.0);
 	m.sample(20.0, {0, 0, 0.0}, {0, 0, 0.0}, 0.0, true);  // landing: not a minimum
 	EXPECT_NEAR(m.min_altitude_m(), 0.6, 1e-12);
+	EXPECT_NEAR(m.altitude_drop_m(), 0.4, 1e-12) << "1.0 m reference, 0.6 m reached; the landing does not count";
 	EXPECT_NEAR(m.max_spin_rad_s(), 11.5, 1e-12);
 	EXPECT_NEAR(m.max_error_after_settle_m(), 0.5, 1e-12);
 	EXPECT_TRUE(m.success());
 
 	m.sample(21.0, {1.5, 0, 1}, {0, 0, 1}, 0.0);
 	EXPECT_FALSE(m.success()) << "more than 1 m off after settling";
+}
+
+TEST(ScenarioMetrics, AltitudeDropIsMeasuredAgainstTheReference)
+{
+	ScenarioMetrics m;
+	m.sample(1.0, {0, 0, 0.5}, {0, 0, 1.0}, 0.0);  // before any failure: no drop
+	EXPECT_EQ(m.altitude_drop_m(), 0.0);
+	m.failure({2.0, "motor", "off", 1});
+	m.sample(2.5, {0, 0, 1.2}, {0, 0, 1.5}, 0.0);  // a descending reference is no loss: 0.3 below it
+	m.sample(3.0, {0, 0, 1.4}, {0, 0, 1.0}, 0.0);  // above the reference: nothing
+	EXPECT_NEAR(m.altitude_drop_m(), 0.3, 1e-12);
 }
 
 TEST(ScenarioMetrics, ACrashIsNoSuccess)

@@ -54,6 +54,10 @@ constexpr Metric kMetrics[] = {
 		[](const ScenarioMetrics & m) { return m.max_touchdown_speed_m_s(); }, SummaryFormat::kFixed, 3
 	},
 	{
+		"altitude_drop_m", "m", "largest height below the reference from the first failure on (the altitude lost to it); the landing at the end does not count; 0 without a failure",
+		[](const ScenarioMetrics & m) { return m.altitude_drop_m(); }, SummaryFormat::kFixed, 4
+	},
+	{
 		"failures", "", "number of injected failures",
 		[](const ScenarioMetrics & m) { return static_cast<double>(m.failures().size()); }, SummaryFormat::kRecords, 0
 	},

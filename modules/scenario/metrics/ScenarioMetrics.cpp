@@ -70,6 +70,7 @@ void ScenarioMetrics::sample(double time_s, const Eigen::Vector3d &position, con
 	if (!_failures.empty() && time_s >= _failures.front().time_s) {
 		if (!landing) {
 			_min_altitude_after_m = std::min(_min_altitude_after_m, position.z());
+			_altitude_drop_m = std::max(_altitude_drop_m, reference.z() - position.z());
 		}
 		_max_spin_rad_s = std::max(_max_spin_rad_s, std::abs(yaw_rate_rad_s));
 

@@ -66,6 +66,8 @@ public:
 	double max_error_m() const { return _max_error_m; }
 	double min_altitude_m() const { return _failures.empty() ? _min_altitude_all_m : _min_altitude_after_m; }
 	double max_spin_rad_s() const { return _max_spin_rad_s; }
+	/// Largest height below the reference from the first failure on (0 without a failure).
+	double altitude_drop_m() const { return _altitude_drop_m; }
 	double max_error_after_settle_m() const { return _max_error_after_settle_m; }
 	double current_error_m() const { return _current_error_m; }
 	bool crashed() const { return _crashed; }
@@ -94,6 +96,7 @@ private:
 	double _current_error_m{0.0};
 	double _min_altitude_all_m{std::numeric_limits<double>::infinity()};
 	double _min_altitude_after_m{std::numeric_limits<double>::infinity()};
+	double _altitude_drop_m{0.0};
 	double _max_spin_rad_s{0.0};
 	double _max_error_after_settle_m{0.0};
 	bool _crashed{false};
