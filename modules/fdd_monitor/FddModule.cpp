@@ -72,6 +72,7 @@ DetectorSettings FddModule::detector_settings_from_params(const VehicleModel &ve
 	settings.motor_confirm_s = param_get<ParamId::FDD_MOT_CONF>();
 	settings.response_threshold = param_get<ParamId::FDD_RESP_GAMMA>();
 	settings.response_confirm_s = param_get<ParamId::FDD_RESP_CONF>();
+	settings.motor_time_constant_tolerance = param_get<ParamId::FDD_MOT_TAU_TOL>();
 	settings.propeller_threshold = param_get<ParamId::FDD_GAMMA_P>();
 	settings.propeller_confirm_s = param_get<ParamId::FDD_PROP_CONF>();
 	settings.degraded_threshold = param_get<ParamId::FDD_DEGR_GAMMA>();

@@ -37,6 +37,13 @@ parameters:
     max: 1.0
     unit: s
     description: How long the motor response must stay below FDD_RESP_GAMMA.
+  FDD_MOT_TAU_TOL:
+    type: float
+    default: 1.6
+    min: 1.0
+    max: 10.0
+    unit: ''
+    description: "Motor time constant tolerance k: a healthy motor's lag lies within [VEH_MOT_TAU / k, VEH_MOT_TAU * k], and the motor index and response compare with the slowest such motor (1: the model exactly; 1.6 covers a real motor 35 % off its identified lag)."
   FDD_GAMMA_P:
     type: float
     default: 0.8

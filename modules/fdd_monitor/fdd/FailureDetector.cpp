@@ -104,6 +104,10 @@ bool DetectorSettings::valid(std::string *reason) const
 		return fail("takeoff thresholds must be positive");
 	}
 
+	if (!(motor_time_constant_tolerance >= 1.0 && motor_time_constant_tolerance <= 10.0)) {
+		return fail("motor time constant tolerance must be in [1, 10]");
+	}
+
 	if (!(motor_time_constant_s > 0.0 && rpm_max > 0.0)) {
 		return fail("motor time constant and maximum rpm must be positive");
 	}
@@ -204,11 +208,18 @@ void FailureDetector::update_motor_indices(const DetectorInput &in, const Eigen:
 {
 	const DetectorSettings &s = _settings;
 
-	// The speed a healthy motor would have now: the first-order lag of the plant's motors.
+	// The lowest speed a healthy motor could have now: the first-order lag of the plant's motors,
+	// the slowest allowed time constant while speeding up and the fastest while slowing down (a
+	// real motor is not its model; by comparison of the lag equations no healthy one falls below).
 	if (_modelled_rpm[0] < 0.0 || !in.armed) {
 		_modelled_rpm = in.measured_rpm;
 	} else {
-		_modelled_rpm += (command - _modelled_rpm) * (1.0 - std::exp(-_dt_s / s.motor_time_constant_s));
+		const double k = s.motor_time_constant_tolerance;
+
+		for (int i = 0; i < 4; i++) {
+			const double tau_s = command[i] >= _modelled_rpm[i] ? s.motor_time_constant_s * k : s.motor_time_constant_s / k;
+			_modelled_rpm[i] += (command[i] - _modelled_rpm[i]) * (1.0 - std::exp(-_dt_s / tau_s));
+		}
 	}
 
 	for (int i = 0; i < 4; i++) {

@@ -31,6 +31,9 @@ struct DetectorSettings {
 	double takeoff_acceleration_threshold_m_s2{3.0}; ///< gamma_Q for the horizontal acceleration
 	double takeoff_confirm_s{0.004};
 	double motor_time_constant_s{0.030};
+	/// A healthy motor's time constant lies within [sigma / k, sigma * k]: the expected speed is the
+	/// slowest such motor's (1: exactly the model's sigma).
+	double motor_time_constant_tolerance{1.0};
 	double rpm_max{25000.0};
 
 	/// Every invariant; on failure `reason` names the first one violated.

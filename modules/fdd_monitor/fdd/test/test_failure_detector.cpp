@@ -27,7 +27,9 @@ class PlantFeed
 public:
 	/// `sensor_filters`: the IMU signals go through the sensors module's filters (angular
 	/// acceleration 30 Hz, specific force 60 Hz), as on the bus.
-	explicit PlantFeed(FlightPhase phase = FlightPhase::flying, bool sensor_filters = false)
+	/// `deviation`: how the simulated airframe differs from the detector's model.
+	explicit PlantFeed(FlightPhase phase = FlightPhase::flying, bool sensor_filters = false,
+			   const rfa::sim::VehicleDeviation &deviation = {}, const DetectorSettings &settings = {})
 		: _phase(phase), _sensor_filters(sensor_filters)
 	{
 		_alpha_filter.configure(kRate_hz, 30.0);
@@ -35,6 +37,7 @@ public:
 
 		rfa::sim::PlantParams params;
 		params.ground = false;
+		params.deviation = deviation;
 		_plant.set_params(params);
 		rfa::sim::RigidBodyState start;
 		start.position_m = {0, 0, 5};
@@ -46,7 +49,7 @@ public:
 
 		_command.fill(kHoverRpm);
 		ObserverModel model;
-		EXPECT_TRUE(detector.configure(DetectorSettings{}, model, kRate_hz));
+		EXPECT_TRUE(detector.configure(settings, model, kRate_hz));
 		EXPECT_TRUE(fixed_time.configure(FixedTimeSettings{}, model, kRate_hz));
 	}
 
@@ -302,6 +305,55 @@ TEST(FailureDetector, CoastingMotorIsFoundByItsResponseWithin200ms)
 		ASSERT_EQ(feed.detector.failed_rotor(), rotor);
 		EXPECT_EQ(feed.detector.rotors()[rotor].state, RotorState::motor_failed);
 	}
+}
+
+TEST(FailureDetector, MotorsSlowerOrFasterThanTheModelAreNoFailure)
+{
+	// Real motors lag up to about 50 % slower or 35 % faster than the identified sigma: spin-up from rest (arming), then
+	// steps up and down of every rotor.
+	rfa::sim::VehicleDeviation deviation;
+	deviation.time_constant_scale = {1.5, 0.65, 1.3, 0.72};
+	const std::array<double, 7> steps_rpm{kHoverRpm, 20000, 8000, 22000, 6000, 18000, kHoverRpm};
+
+	auto detections = [&](double tolerance) {
+		DetectorSettings settings;
+		settings.motor_time_constant_tolerance = tolerance;
+		PlantFeed feed(FlightPhase::flying, false, deviation, settings);
+
+		for (int i = 0; i < 4; i++) {
+			feed.plant().motor(i).set_speed_rpm(0.0);
+		}
+
+		for (double rpm : steps_rpm) {
+			feed.command().fill(rpm);
+
+			if (feed.run_until_detection(0.3) >= 0.0) {
+				return feed.detector.failed_rotor();
+			}
+		}
+
+		return -1;
+	};
+
+	EXPECT_EQ(detections(1.6), -1) << "FDD_MOT_TAU_TOL 1.6: a healthy slow motor is no failure";
+	EXPECT_GE(detections(1.0), 0) << "the model's sigma alone takes the slow motor for a failed one";
+
+	// The tolerance leaves a real coasting motor found as fast as before.
+	DetectorSettings settings;
+	settings.motor_time_constant_tolerance = 1.6;
+	PlantFeed feed(FlightPhase::flying, false, deviation, settings);
+	feed.run_until_detection(0.2);
+	feed.plant().motor(0).fail_motor(rfa::sim::MotorFailure::freewheel);
+	double t = -1.0;
+
+	for (int k = 0; k < 40 && t < 0.0; k++) {
+		feed.command()[0] = std::min(25000.0, feed.command()[0] + 150.0);
+		t = feed.run_until_detection(0.005) >= 0.0 ? (k + 1) * 0.005 : -1.0;
+	}
+
+	EXPECT_GT(t, 0.0);
+	EXPECT_LE(t, 0.2);
+	EXPECT_EQ(feed.detector.failed_rotor(), 0);
 }
 
 TEST(FailureDetector, PartialLossIsDegradedWithAnEstimate)
