@@ -4,6 +4,7 @@ rfa_add_params(simulator_params.yaml)
 
 # The plant as a plain library: no bus, no threads (tests and rfa_plant_replay use it directly).
 add_library(sim_plant STATIC
+	plant/Battery.cpp
 	plant/FailureInjection.cpp
 	plant/Lidar.cpp
 	plant/Motor.cpp
@@ -30,7 +31,7 @@ target_link_libraries(sim_replay_csv PUBLIC sim_plant)
 
 if(BUILD_TESTING AND NOT CMAKE_CROSSCOMPILING)
 	rfa_add_test(NAME test_plant SRCS test/test_plant.cpp test/test_simulation.cpp test/test_failure_injection.cpp
-		test/test_world.cpp test/test_shapes.cpp test/test_lidar.cpp test/test_replay_csv.cpp LIBS sim_replay_csv)
+		test/test_world.cpp test/test_shapes.cpp test/test_lidar.cpp test/test_replay_csv.cpp test/test_battery.cpp LIBS sim_replay_csv)
 	target_compile_definitions(test_plant PRIVATE RFA_ROMFS_DIR="${PROJECT_SOURCE_DIR}/ROMFS")
 endif()
 
