@@ -22,7 +22,7 @@ void Motor::step(double dt_s, double setpoint_rpm)
 	switch (_failure) {
 	case MotorFailure::none: {
 			const bool armed = setpoint_rpm > 0.0 && std::isfinite(setpoint_rpm);
-			const double target = armed ? std::clamp(setpoint_rpm, _params.rpm_idle, _params.rpm_max) : 0.0;
+			const double target = armed ? std::clamp(setpoint_rpm, _params.rpm_idle, _rpm_max_effective) : 0.0;
 			const double tau = _propeller_attached ? _params.time_constant_s : _params.time_constant_s * _params.unloaded_factor;
 			_speed_rpm = target + (_speed_rpm - target) * std::exp(-dt_s / tau);
 			break;

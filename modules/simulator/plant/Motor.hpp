@@ -35,9 +35,18 @@ struct MotorParams {
 class Motor
 {
 public:
-	explicit Motor(const MotorParams &params = {}) : _params(params) {}
+	explicit Motor(const MotorParams &params = {}) : _params(params), _rpm_max_effective(params.rpm_max) {}
 
-	void set_params(const MotorParams &params) { _params = params; }
+	/// Also restores the top speed to rpm_max.
+	void set_params(const MotorParams &params)
+	{
+		_params = params;
+		_rpm_max_effective = params.rpm_max;
+	}
+
+	/// Top speed the supply allows from now on (a sagging battery), at least the idle speed [rpm].
+	void set_rpm_max_effective(double rpm) { _rpm_max_effective = rpm > _params.rpm_idle ? rpm : _params.rpm_idle; }
+	double rpm_max_effective() const { return _rpm_max_effective; }
 
 	/// Advances by dt_s with the ESC's speed setpoint; a setpoint <= 0 means disarmed (no drive).
 	void step(double dt_s, double setpoint_rpm);
@@ -64,6 +73,7 @@ public:
 
 private:
 	MotorParams _params;
+	double _rpm_max_effective;  ///< rpm_max unless the supply limits it
 	double _speed_rpm{0.0};
 	double _acceleration_rad_s2{0.0};
 	MotorFailure _failure{MotorFailure::none};
