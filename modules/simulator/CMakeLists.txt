@@ -31,7 +31,8 @@ target_link_libraries(sim_replay_csv PUBLIC sim_plant)
 
 if(BUILD_TESTING AND NOT CMAKE_CROSSCOMPILING)
 	rfa_add_test(NAME test_plant SRCS test/test_plant.cpp test/test_simulation.cpp test/test_failure_injection.cpp
-		test/test_world.cpp test/test_shapes.cpp test/test_lidar.cpp test/test_replay_csv.cpp test/test_battery.cpp LIBS sim_replay_csv)
+		test/test_world.cpp test/test_shapes.cpp test/test_lidar.cpp test/test_replay_csv.cpp test/test_aerodynamics.cpp
+		test/test_battery.cpp LIBS sim_replay_csv)
 	target_compile_definitions(test_plant PRIVATE RFA_ROMFS_DIR="${PROJECT_SOURCE_DIR}/ROMFS")
 endif()
 

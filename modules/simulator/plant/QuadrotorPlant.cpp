@@ -22,6 +22,13 @@ const char *to_string(CrashReason reason)
 	return "?";
 }
 
+double ground_effect_ratio(double height_m, double radius_m)
+{
+	const double h = std::max(height_m, 0.5 * radius_m);
+	const double x = radius_m / (4.0 * h);
+	return 1.0 / (1.0 - x * x);
+}
+
 QuadrotorPlant::QuadrotorPlant(const PlantParams &params)
 {
 	set_params(params);
@@ -46,6 +53,8 @@ void QuadrotorPlant::set_params(const PlantParams &params)
 	for (Motor &m : _motors) {
 		m.set_params(motor);
 	}
+
+	_battery.set_params(params.effects.battery);
 }
 
 void QuadrotorPlant::reset(const RigidBodyState &state, bool on_ground)
@@ -58,10 +67,53 @@ void QuadrotorPlant::reset(const RigidBodyState &state, bool on_ground)
 	_impact_speed_m_s = 0.0;
 	_acceleration_m_s2.setZero();
 	_angular_acceleration_rad_s2.setZero();
+	_battery.reset();
 
 	if (on_ground) {
 		rest_on_ground();
 	}
+}
+
+QuadrotorPlant::RotorLoads QuadrotorPlant::rotor_loads(const RigidBodyState &s, const Eigen::Vector4d &thrusts_n) const
+{
+	const UnmodelledEffects &e = _params.effects;
+	const Eigen::Matrix3d R = s.attitude.toRotationMatrix();
+	const Eigen::Vector3d air_velocity_body = R.transpose() * (s.velocity_m_s - _wind.velocity_m_s());
+	RotorLoads loads{thrusts_n, Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
+
+	for (int i = 0; i < 4; i++) {
+		const Motor &motor = _motors[i];
+
+		if (!motor.propeller_attached()) {
+			continue;
+		}
+
+		// What is left of the blades scales their drag and inflow terms as it scales k_n.
+		const double blades = 1.0 - motor.thrust_loss();
+		const double w_rad_s = motor.speed_rad_s();
+		const Eigen::Vector3d r = _geometry.position(i);
+		const Eigen::Vector3d v = air_velocity_body + s.angular_velocity_rad_s.cross(r);
+
+		// Blade element theory, linear in the inflow (Hoffmann et al. 2007, AIAA GNC): climbing
+		// through the rotor disc lowers the blades' angle of attack.
+		double thrust_n = std::max(0.0, thrusts_n[i] - blades * e.inflow_n_s2_m * w_rad_s * v.z());
+
+		// Ground effect, Cheeseman & Bennett 1955 (ARC R&M 3021), from the hub's height.
+		if (e.ground_effect && _params.ground) {
+			const double height_m = s.position_m.z() + (R * r).z() + e.gear_height_m;
+			thrust_n *= ground_effect_ratio(height_m, e.propeller_radius_m);
+		}
+
+		loads.thrusts_n[i] = thrust_n;
+
+		// Rotor drag / blade flapping, F = -k_rd w v_inplane (Mahony, Kumar, Corke 2012, IEEE RAM;
+		// Faessler et al. 2018, RA-L), applied at the hub.
+		const Eigen::Vector3d force_n = -blades * e.rotor_drag_n_s2_m * w_rad_s * Eigen::Vector3d(v.x(), v.y(), 0.0);
+		loads.force_n += force_n;
+		loads.torque_n_m += r.cross(force_n);
+	}
+
+	return loads;
 }
 
 QuadrotorPlant::Derivative QuadrotorPlant::derivative(const RigidBodyState &s, const Eigen::Vector4d &thrusts_n,
@@ -69,14 +121,26 @@ QuadrotorPlant::Derivative QuadrotorPlant::derivative(const RigidBodyState &s, c
 {
 	const VehicleModel &v = _params.vehicle;
 	const Eigen::Matrix3d R = s.attitude.toRotationMatrix();
-	const Eigen::Vector4d wrench = _effectiveness * thrusts_n;
+	RotorLoads loads;
+
+	if (_params.effects.enabled) {
+		loads = rotor_loads(s, thrusts_n);
+	}
+
+	// The yaw torque stays kappa_t times each rotor's actual thrust.
+	const Eigen::Vector4d &thrusts = _params.effects.enabled ? loads.thrusts_n : thrusts_n;
+	const Eigen::Vector4d wrench = _effectiveness * thrusts;
 	const Eigen::Vector3d drag_diag{v.drag_x_kg_s, v.drag_y_kg_s, v.drag_z_kg_s};
 	const Eigen::Vector3d relative_velocity = s.velocity_m_s - _wind.velocity_m_s();
 
 	// Eq. (1): m a = T z_B - R D R^T v + m g
 	const Eigen::Vector3d drag_world = -R * drag_diag.asDiagonal() * (R.transpose() * relative_velocity);
-	const Eigen::Vector3d acceleration = (R.col(2) * wrench[0] + drag_world) / v.mass_kg
-					     - Eigen::Vector3d(0.0, 0.0, _params.gravity_m_s2);
+	Eigen::Vector3d acceleration = (R.col(2) * wrench[0] + drag_world) / v.mass_kg
+				       - Eigen::Vector3d(0.0, 0.0, _params.gravity_m_s2);
+
+	if (_params.effects.enabled) {
+		acceleration += R * loads.force_n / v.mass_kg;
+	}
 
 	// Eq. (3): I alpha = tau - w x I w - A(r), plus the rotors' gyroscopic and reaction torques.
 	const Eigen::Vector3d &w = s.angular_velocity_rad_s;
@@ -87,6 +151,10 @@ QuadrotorPlant::Derivative QuadrotorPlant::derivative(const RigidBodyState &s, c
 	if (_params.gyroscopic_effects) {
 		torque -= w.cross(rotor_momentum_body);
 		torque += reaction_torque_body;
+	}
+
+	if (_params.effects.enabled) {
+		torque += loads.torque_n_m;
 	}
 
 	// Eq. (2): q' = 1/2 q (x) [0, w]
@@ -110,6 +178,15 @@ void QuadrotorPlant::step(double dt_s, const std::array<double, 4> &rpm_setpoint
 	Eigen::Vector3d rotor_momentum = Eigen::Vector3d::Zero();
 	Eigen::Vector3d reaction = Eigen::Vector3d::Zero();
 
+	if (battery_modelled()) {
+		// Top speed follows the terminal voltage of the last step (motor speed ~ KV * V).
+		const double rpm_max = _params.vehicle.rpm_max * _battery.voltage_v() / _params.effects.battery_reference_v;
+
+		for (Motor &m : _motors) {
+			m.set_rpm_max_effective(rpm_max);
+		}
+	}
+
 	for (int i = 0; i < 4; i++) {
 		_motors[i].step(dt_s, rpm_setpoints[i]);
 		thrusts[i] = _motors[i].thrust_n();
@@ -122,8 +199,26 @@ void QuadrotorPlant::step(double dt_s, const std::array<double, 4> &rpm_setpoint
 	_wind.step(dt_s);
 	_time_s += dt_s;
 
+	double total_thrust_n = thrusts.sum();
+
+	if (_params.effects.enabled) {
+		const RotorLoads loads = rotor_loads(_state, thrusts);
+		total_thrust_n = loads.thrusts_n.sum();
+
+		if (battery_modelled()) {
+			// Shaft power: the propeller's drag torque kappa_t T_i times its speed.
+			double shaft_power_w = 0.0;
+
+			for (int i = 0; i < 4; i++) {
+				shaft_power_w += _params.vehicle.yaw_torque_coefficient_m * loads.thrusts_n[i] * _motors[i].speed_rad_s();
+			}
+
+			_battery.step(dt_s, shaft_power_w / _params.effects.drive_efficiency);
+		}
+	}
+
 	if (_contact == ContactState::on_ground) {
-		const double lift_n = (_state.attitude * Eigen::Vector3d(0.0, 0.0, thrusts.sum())).z();
+		const double lift_n = (_state.attitude * Eigen::Vector3d(0.0, 0.0, total_thrust_n)).z();
 
 		if (lift_n <= _params.vehicle.mass_kg * _params.gravity_m_s2) {
 			_acceleration_m_s2.setZero();

@@ -10,6 +10,7 @@
 #include <vehicle_model/RotorGeometry.hpp>
 #include <vehicle_model/VehicleModel.hpp>
 
+#include "Battery.hpp"
 #include "Motor.hpp"
 #include "Wind.hpp"
 
@@ -31,6 +32,34 @@ enum class CrashReason { none, impact_speed, tilt, obstacle };
 
 const char *to_string(CrashReason reason);
 
+/// What a real 5-inch quadrotor does that the controller's model (Eqs. 1-6) leaves out. Nothing
+/// of it acts unless `enabled` (SIM_UNCERTAINTY > 0): otherwise the plant is the model, exactly.
+struct UnmodelledEffects {
+	bool enabled{false};
+	/// Rotor drag / blade flapping, F_i = -k_rd w_i v_inplane_i [N/(rad/s * m/s)]: four rotors at
+	/// hover speed (1480 rad/s) add 0.2 kg/s of horizontal drag.
+	double rotor_drag_n_s2_m{3.4e-5};
+	/// Thrust lost to axial inflow, T_i = k_n w_i^2 - k_in w_i v_axial_i [N/(rad/s * m/s)]: a 2 m/s
+	/// climb at hover speed loses 8 % of the thrust.
+	double inflow_n_s2_m{7.6e-5};
+	bool ground_effect{true};           ///< only where the plant has a ground
+	double propeller_radius_m{0.0635};  ///< 5-inch propeller
+	double gear_height_m{0.04};         ///< rotor plane above the ground when resting
+	BatteryParams battery{};            ///< resistance 0: ideal supply, no top-speed limit
+	double drive_efficiency{0.7};       ///< shaft power / battery power of motor and ESC
+	double battery_reference_v{15.2};   ///< terminal voltage at which the vehicle's rpm_max holds
+
+	bool valid() const
+	{
+		return rotor_drag_n_s2_m >= 0.0 && inflow_n_s2_m >= 0.0 && propeller_radius_m > 0.0 && gear_height_m >= 0.0
+		       && battery.valid() && drive_efficiency > 0.0 && drive_efficiency <= 1.0 && battery_reference_v > 0.0;
+	}
+};
+
+/// Cheeseman & Bennett 1955: T_IGE / T_OGE = 1 / (1 - (R / 4h)^2) at rotor height h above the
+/// ground, h clamped at R / 2 (ratio 4/3) to stay off the singularity at h = R / 4.
+double ground_effect_ratio(double height_m, double radius_m);
+
 struct PlantParams {
 	VehicleModel vehicle{};
 	MotorParams motor{};       ///< time constant, limits, k_n, kappa_t are taken from `vehicle`
@@ -40,13 +69,16 @@ struct PlantParams {
 	double crash_tilt_rad{70.0 * 3.14159265358979323846 / 180.0};
 	double body_radius_m{0.15};   ///< sphere around the CoG used for obstacle contact
 	double gravity_m_s2{9.80665};
+	UnmodelledEffects effects{};
 };
 
 /// The quadrotor of the paper's Eqs. (1)-(6) plus what the controller does not model: rotor
-/// gyroscopic and reaction torques, ground contact, wind, and rotor failures.
+/// gyroscopic and reaction torques, ground contact, wind, rotor failures and, when enabled, the
+/// UnmodelledEffects (rotor drag, inflow, ground effect, battery sag).
 ///
 /// Integration: motors advance exactly over the step with the held setpoints, then the rigid
-/// body takes one RK4 step with those rotor thrusts (quaternion renormalised).
+/// body takes one RK4 step with those rotor thrusts (quaternion renormalised); with the effects
+/// enabled, each RK4 stage turns them into the rotor loads at its own state.
 class QuadrotorPlant
 {
 public:
@@ -90,6 +122,19 @@ public:
 	double time_s() const { return _time_s; }
 	Eigen::Vector3d wind_m_s() const { return _wind.velocity_m_s(); }
 
+	/// The battery is stepped only with the effects enabled and a resistance > 0.
+	bool battery_modelled() const { return _params.effects.enabled && _params.effects.battery.resistance_ohm > 0.0; }
+	const Battery &battery() const { return _battery; }
+
+	/// Per-rotor thrusts and the rotor drag in the body frame at `state`, from thrusts k_n w^2 and
+	/// the motors' current speeds: what the UnmodelledEffects make of them (public for the tests).
+	struct RotorLoads {
+		Eigen::Vector4d thrusts_n;
+		Eigen::Vector3d force_n;       ///< rotor drag, body frame
+		Eigen::Vector3d torque_n_m;    ///< r_i x F_i, body frame
+	};
+	RotorLoads rotor_loads(const RigidBodyState &state, const Eigen::Vector4d &thrusts_n) const;
+
 	/// Time derivative for RK4 with fixed rotor thrusts; public for the derivative tests.
 	struct Derivative {
 		Eigen::Vector3d velocity;
@@ -112,6 +157,7 @@ private:
 	Eigen::Vector3d _inertia_diag;
 	std::array<Motor, 4> _motors;
 	Wind _wind;
+	Battery _battery;
 	ObstacleContact _obstacle_contact;
 
 	RigidBodyState _state;

@@ -65,6 +65,18 @@ ImuSample ImuModel::sample(const QuadrotorPlant &plant, double dt_s)
 			accel.x() += amplitude * std::cos(_rotor_phase_rad[i]);
 			accel.y() += amplitude * std::sin(_rotor_phase_rad[i]);
 		}
+
+		if (_params.rotor_vibration && motor.propeller_attached()) {
+			// A residual imbalance spins with the rotor: force m e w^2 (rotating unbalance, e.g. Rao,
+			// "Mechanical Vibrations"); the blades add their passing harmonic.
+			const double spin = -RotorGeometry::kYawSign[i];
+			const double amplitude = _params.rotor_vibration_gain * motor.speed_rad_s() * motor.speed_rad_s();
+			const double blade_phase_rad = _params.propeller_blades * _rotor_phase_rad[i];
+			const double along_x = amplitude * (std::cos(_rotor_phase_rad[i]) + 0.5 * std::cos(blade_phase_rad));
+			accel.x() += along_x;
+			accel.y() += spin * amplitude * (std::sin(_rotor_phase_rad[i]) + 0.5 * std::sin(blade_phase_rad));
+			accel.z() += 0.5 * along_x;
+		}
 	}
 
 	Eigen::Vector3d gyro = w + impact_rate;

@@ -23,6 +23,12 @@ struct ImuParams {
 	/// Vibration of a damaged propeller: amplitude = gain * loss * w^2 (w in rad/s) [m/s^2],
 	/// in the body x-y plane at the rotor's frequency (about 3 m/s^2 for 40 % loss at hover).
 	double vibration_gain{3.4e-6};
+	/// Vibration of every rotor with a propeller (imbalance, blade pass), only with
+	/// `rotor_vibration` on (SIM_UNCERTAINTY > 0): amplitude gain * w^2 [m/s^2] rotating in body
+	/// x-y at the rotor frequency (half of it in z), half of all that at the blade-pass frequency.
+	bool rotor_vibration{false};
+	double rotor_vibration_gain{4.56e-7};  ///< m/s^2 / (rad/s)^2: 1.0 m/s^2 for one rotor at hover speed
+	int propeller_blades{3};
 	/// A contact stops (and levels) the vehicle within one plant step; the skids spread that over
 	/// this long, which is what the accelerometer and gyro feel [s].
 	double contact_duration_s{0.02};
