@@ -112,6 +112,11 @@ int SimulatorModule::start(const CommandArgs &args, Console &console)
 		return kCommandFailed;
 	}
 
+	if (!config.plant.effects.valid()) {
+		console.error("[sim] unmodelled-effect parameters (SIM_RDRAG ... SIM_BAT_*) out of range");
+		return kCommandFailed;
+	}
+
 	World world;
 
 	if (!world_path.empty()) {
@@ -153,6 +158,12 @@ int SimulatorModule::start(const CommandArgs &args, Console &console)
 		      world_path.empty() ? "empty" : world_path.c_str(), _simulation->world().obstacle_count(), config.dt_us,
 		      static_cast<unsigned long long>(config.seed), _speed > 0 ? std::to_string(_speed).c_str() : "max",
 		      config.lidar_enabled ? "on" : "off");
+
+	if (config.plant.effects.enabled) {
+		console.print("sim: unmodelled effects on: rotor drag, inflow, ground effect, rotor vibration, battery %s\n",
+			      _simulation->plant().battery_modelled() ? "sag" : "ideal");
+	}
+
 	return kCommandOk;
 }
 
@@ -209,6 +220,12 @@ int SimulatorModule::status(Console &console)
 	}
 
 	console.print("failures injected: %u, pending: %u\n", s.failures_injected, s.failures_pending);
+
+	if (_battery_modelled.load()) {
+		console.print("battery %.2f V, %.1f A, charge %.1f %%\n", _battery_voltage_v.load(), _battery_current_a.load(),
+			      _battery_soc.load() * 100.0);
+	}
+
 	return kCommandOk;
 }
 
@@ -458,6 +475,13 @@ void SimulatorModule::publish_status(bool force)
 	s.contact = contact;
 	s.crash_reason = static_cast<uint8_t>(plant.crash_reason());
 	_status_pub.publish(s);
+
+	if (plant.battery_modelled()) {
+		_battery_voltage_v = plant.battery().voltage_v();
+		_battery_current_a = plant.battery().current_a();
+		_battery_soc = plant.battery().state_of_charge();
+		_battery_modelled = true;
+	}
 }
 
 std::array<double, 4> SimulatorModule::rotor_setpoints()

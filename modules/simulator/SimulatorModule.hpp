@@ -59,6 +59,11 @@ private:
 	double _realtime_factor{0.0};
 	uint8_t _last_contact{255};
 	uint32_t _last_failures_applied{0};
+	/// The simulated battery for `sim status`, written by the simulation thread.
+	std::atomic<bool> _battery_modelled{false};
+	std::atomic<double> _battery_voltage_v{0.0};
+	std::atomic<double> _battery_current_a{0.0};
+	std::atomic<double> _battery_soc{0.0};
 
 	uORB::Subscription<actuator_motors_s> _actuator_sub{topic::actuator_motors};
 	uORB::Subscription<vehicle_command_s> _command_sub{topic::vehicle_command};

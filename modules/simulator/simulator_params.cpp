@@ -42,6 +42,26 @@ SimulatorConfig simulator_config_from_params()
 	c.lidar.noise = noise;
 	c.lidar.range_noise_m = param_get<ParamId::SIM_LIDAR_STD>();
 
+	// Plant versus model: the unmodelled effects act only with SIM_UNCERTAINTY above 0; at 0 the
+	// plant is the controller's model and every run is as without them.
+	const bool uncertain = param_get<ParamId::SIM_UNCERTAINTY>() > 0.0f;
+	UnmodelledEffects &e = c.plant.effects;
+	e.enabled = uncertain;
+	e.rotor_drag_n_s2_m = param_get<ParamId::SIM_RDRAG>();
+	e.inflow_n_s2_m = param_get<ParamId::SIM_INFLOW>();
+	e.ground_effect = param_get<ParamId::SIM_GND_EFF>() != 0;
+	e.propeller_radius_m = param_get<ParamId::SIM_PROP_RAD>();
+	e.gear_height_m = param_get<ParamId::SIM_GEAR_HGT>();
+	e.battery.cells = static_cast<int>(param_get<ParamId::SIM_BAT_CELLS>());
+	e.battery.capacity_ah = param_get<ParamId::SIM_BAT_CAP>();
+	e.battery.resistance_ohm = param_get<ParamId::SIM_BAT_R>();
+	e.battery.initial_soc = param_get<ParamId::SIM_BAT_SOC>();
+	e.drive_efficiency = param_get<ParamId::SIM_BAT_EFF>();
+	e.battery_reference_v = param_get<ParamId::SIM_BAT_V_REF>();
+	c.imu.rotor_vibration = uncertain;
+	c.imu.rotor_vibration_gain = param_get<ParamId::SIM_VIB_ROTOR>();
+	c.imu.propeller_blades = static_cast<int>(param_get<ParamId::SIM_PROP_BLADES>());
+
 	c.seed = static_cast<uint64_t>(param_get<ParamId::SIM_SEED>());
 	c.dt_us = static_cast<uint32_t>(param_get<ParamId::SIM_DT_US>());
 	c.esc_delay_us = static_cast<uint32_t>(param_get<ParamId::SIM_ESC_DELAY_US>());

@@ -247,3 +247,115 @@ parameters:
     max: 1
     unit: ''
     description: Tests only. Publish rotor_failure_oracle from the simulator at the instant a failure takes effect (perfect detection; fdd passes it on with FDD_METHOD 2).
+  SIM_UNCERTAINTY:
+    type: float
+    default: 0.0
+    min: 0.0
+    max: 2.0
+    unit: ''
+    description: "Plant versus model: 0 = the plant is the controller's model (exact); 1 = a typical real vehicle: per-seed parameter spreads and the unmodelled aerodynamic, battery and vibration effects; values between scale the spreads."
+    reboot_required: true
+  SIM_RDRAG:
+    type: float
+    default: 3.4e-5
+    min: 0.0
+    max: 1.0e-3
+    unit: N/(rad/s m/s)
+    description: Rotor drag (blade flapping) per rotor, F = -k w v_inplane; 3.4e-5 gives 0.2 kg/s of horizontal drag from four rotors at hover speed. Only with SIM_UNCERTAINTY > 0.
+    reboot_required: true
+  SIM_INFLOW:
+    type: float
+    default: 7.6e-5
+    min: 0.0
+    max: 1.0e-3
+    unit: N/(rad/s m/s)
+    description: Thrust lost to axial inflow per rotor, T = k_n w^2 - k w v_axial; 7.6e-5 loses 8 % at a 2 m/s climb at hover speed. Only with SIM_UNCERTAINTY > 0.
+    reboot_required: true
+  SIM_GND_EFF:
+    type: int32
+    default: 1
+    min: 0
+    max: 1
+    unit: ''
+    description: Ground effect on the rotor thrust (Cheeseman & Bennett). Only with SIM_UNCERTAINTY > 0.
+    reboot_required: true
+  SIM_PROP_RAD:
+    type: float
+    default: 0.0635
+    min: 0.01
+    max: 0.5
+    unit: m
+    description: Propeller radius, for the ground effect (0.0635 m, 5-inch).
+    reboot_required: true
+  SIM_GEAR_HGT:
+    type: float
+    default: 0.04
+    min: 0.0
+    max: 0.5
+    unit: m
+    description: Height of the rotor plane above the ground when the vehicle rests, for the ground effect.
+    reboot_required: true
+  SIM_BAT_CELLS:
+    type: int32
+    default: 4
+    min: 1
+    max: 12
+    unit: ''
+    description: LiPo cells in series of the simulated battery. Only with SIM_UNCERTAINTY > 0.
+    reboot_required: true
+  SIM_BAT_CAP:
+    type: float
+    default: 1.5
+    min: 0.05
+    max: 100.0
+    unit: Ah
+    description: Capacity of the simulated battery.
+    reboot_required: true
+  SIM_BAT_R:
+    type: float
+    default: 0.04
+    min: 0.0
+    max: 1.0
+    unit: ohm
+    description: Internal resistance of the simulated battery pack; its terminal voltage limits the motors' top speed. 0 = ideal supply (the battery effect off).
+    reboot_required: true
+  SIM_BAT_SOC:
+    type: float
+    default: 1.0
+    min: 0.0
+    max: 1.0
+    unit: ''
+    description: State of charge of the simulated battery at the start.
+    reboot_required: true
+  SIM_BAT_EFF:
+    type: float
+    default: 0.7
+    min: 0.1
+    max: 1.0
+    unit: ''
+    description: Efficiency of motors and ESCs, shaft power over battery power.
+    reboot_required: true
+  SIM_BAT_V_REF:
+    type: float
+    default: 15.2
+    min: 1.0
+    max: 60.0
+    unit: V
+    description: Battery terminal voltage at which the airframe's VEH_RPM_MAX holds; the top speed scales with the voltage.
+    reboot_required: true
+  SIM_VIB_ROTOR:
+    type: float
+    default: 4.56e-7
+    min: 0.0
+    max: 1.0e-4
+    unit: m/s^2/(rad/s)^2
+    description: IMU vibration of each rotor with a propeller (imbalance) per squared rotor speed; 4.56e-7 gives 1 m/s^2 for one rotor at hover speed, half of it at blade pass. Only with SIM_UNCERTAINTY > 0.
+    reboot_required: true
+  SIM_PROP_BLADES:
+    type: int32
+    default: 3
+    min: 1
+    max: 6
+    unit: ''
+    description: Propeller blades, for the blade-pass harmonic of the IMU vibration.
+    reboot_required: true
