@@ -72,6 +72,7 @@ CommanderSettings settings_from_params()
 	s.land_depth_m = param_get<ParamId::COM_LAND_DEPTH>();
 	s.touchdown_altitude_m = param_get<ParamId::COM_TD_ALT_MAX>();
 	s.touchdown_speed_m_s = param_get<ParamId::COM_TD_VEL_MAX>();
+	s.touchdown_horizontal_speed_m_s = param_get<ParamId::COM_TD_XY_MAX>();
 	s.touchdown_lag_m = param_get<ParamId::COM_TD_LAG>();
 	s.dead_reckoning_land_depth_m = param_get<ParamId::COM_DR_LAND_DEP>();
 	s.crash_tilt_rad = param_get<ParamId::COM_CRASH_TILT>() * M_PI / 180.0;

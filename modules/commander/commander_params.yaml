@@ -63,7 +63,14 @@ parameters:
     min: 0.01
     max: 1.0
     unit: m/s
-    description: Touchdown while landing needs the speed below this (and the altitude below COM_TD_ALT_MAX).
+    description: Touchdown while landing needs the vertical speed below this (and the altitude below COM_TD_ALT_MAX, and the horizontal speed below COM_TD_XY_MAX).
+  COM_TD_XY_MAX:
+    type: float
+    default: 0.5
+    min: 0.01
+    max: 5.0
+    unit: m/s
+    description: Touchdown while landing needs the horizontal speed below this (as PX4's LNDMC_XY_VEL_MAX; a vehicle spinning on three rotors circles a few centimetres about its centre); ignored on the IMU alone, whose horizontal drift says nothing about the ground.
   COM_TD_LAG:
     type: float
     default: 0.3

@@ -31,6 +31,7 @@ bool CommanderSettings::valid(std::string *reason) const
 		{land_speed_m_s, "COM_LAND_SPEED must be > 0"},
 		{touchdown_altitude_m, "COM_TD_ALT_MAX must be > 0"},
 		{touchdown_speed_m_s, "COM_TD_VEL_MAX must be > 0"},
+		{touchdown_horizontal_speed_m_s, "COM_TD_XY_MAX must be > 0"},
 		{touchdown_lag_m, "COM_TD_LAG must be > 0"},
 		{dead_reckoning_land_depth_m, "COM_DR_LAND_DEP must be > 0"},
 		{crash_tilt_rad, "COM_CRASH_TILT must be > 0"},

@@ -20,7 +20,8 @@ struct CommanderSettings {
 	double land_speed_m_s{0.4};              ///< COM_LAND_SPEED: peak descent speed
 	double land_depth_m{0.1};                ///< COM_LAND_DEPTH: landing aims this far below the ground
 	double touchdown_altitude_m{0.05};       ///< COM_TD_ALT_MAX: on the ground below this altitude ...
-	double touchdown_speed_m_s{0.15};        ///< COM_TD_VEL_MAX: ... and below this speed
+	double touchdown_speed_m_s{0.15};        ///< COM_TD_VEL_MAX: ... and below this vertical speed
+	double touchdown_horizontal_speed_m_s{0.5};  ///< COM_TD_XY_MAX: ... and below this horizontal speed
 	double touchdown_lag_m{0.3};             ///< COM_TD_LAG: on the ground also when the landing reference
 	                                         ///< is this far below the vehicle at touchdown speed
 	uint64_t disarm_delay_us{1000000};       ///< COM_DISARM_LAND: on the ground this long, then disarm

@@ -435,8 +435,8 @@ void FlightStateMachine::detect_touchdown(const VehicleInputs &vehicle, uint64_t
 	// Slow, and either low or held up by the ground while the reference went on down. The second
 	// is what a landing on the IMU alone ends with; the first needs a trustworthy altitude. On the
 	// IMU alone only the vertical speed counts: its horizontal drift says nothing about the ground.
-	const double speed_m_s = vehicle.dead_reckoning ? std::abs(vehicle.velocity_m_s.z()) : vehicle.velocity_m_s.norm();
-	const bool slow = speed_m_s < _settings.touchdown_speed_m_s;
+	const bool slow = std::abs(vehicle.velocity_m_s.z()) < _settings.touchdown_speed_m_s
+			  && (vehicle.dead_reckoning || vehicle.velocity_m_s.head<2>().norm() < _settings.touchdown_horizontal_speed_m_s);
 	const bool low = !vehicle.dead_reckoning && vehicle.position_m.z() < _settings.touchdown_altitude_m;
 	const bool held_up = reference_position(vehicle, now_us).z() < vehicle.position_m.z() - _settings.touchdown_lag_m;
 

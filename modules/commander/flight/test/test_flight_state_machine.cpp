@@ -768,6 +768,28 @@ TEST_F(FlightStateMachineTest, TouchdownTimerRestartsWhenTheVehicleLeavesTheGrou
 	EXPECT_GT(now_us - touchdown_us, 1500000u);
 }
 
+TEST_F(FlightStateMachineTest, SpinningOnThreeRotorsTouchesDownByItsVerticalSpeed)
+{
+	// Low and not sinking, the CoG circling at 0.28 m/s about the spin axis (three rotors, 10 rad/s).
+	start_landing();
+	vehicle.position_m.z() = 0.007;
+	vehicle.velocity_m_s = Eigen::Vector3d(0.28, 0.0, 0.01);
+	step(20000);
+	step(fsm.settings().disarm_delay_us + 1);
+	expect_state(ArmingState::disarmed, FlightPhase::landed, NavState::idle);
+}
+
+TEST_F(FlightStateMachineTest, SlidingOverTheGroundIsNoTouchdown)
+{
+	// Low and not sinking, but faster than COM_TD_XY_MAX over the ground.
+	start_landing();
+	vehicle.position_m.z() = 0.01;
+	vehicle.velocity_m_s = Eigen::Vector3d(0.6, 0.0, 0.0);
+	step(20000);
+	step(2000000);
+	expect_state(ArmingState::armed, FlightPhase::landing, NavState::land);
+}
+
 TEST_F(FlightStateMachineTest, NoTouchdownOutsideTheLandingPhase)
 {
 	// Low and slow, but close below the reference (not held down: that is a crash, see below).
