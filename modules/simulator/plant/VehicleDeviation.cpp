@@ -62,8 +62,15 @@ VehicleDeviation draw_deviation(double uncertainty, uint64_t seed, const Uncerta
 	// The order of the draws is part of the format: a seed names one vehicle for good.
 	auto offset = [&](double half_width) { return random.uniform(-1.0, 1.0) * uncertainty * half_width; };
 	auto scale = [&](double half_width) { return 1.0 + offset(half_width); };
-	auto vector_scale = [&](double half_width) { return Eigen::Vector3d(scale(half_width), scale(half_width), scale(half_width)); };
-	auto vector_offset = [&](double half_width) { return Eigen::Vector3d(offset(half_width), offset(half_width), offset(half_width)); };
+	// One statement per draw: the order of a constructor's arguments is the compiler's choice.
+	auto vector_offset = [&](double half_width) {
+		Eigen::Vector3d v;
+		v.x() = offset(half_width);
+		v.y() = offset(half_width);
+		v.z() = offset(half_width);
+		return v;
+	};
+	auto vector_scale = [&](double half_width) { return Eigen::Vector3d(Eigen::Vector3d::Ones() + vector_offset(half_width)); };
 
 	d.mass_scale = scale(s.mass);
 	d.cog_offset_m = vector_offset(s.cog_m);

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include <plant/QuadrotorPlant.hpp>
+#include <plant/Random.hpp>
 #include <plant/SensorModels.hpp>
 #include <plant/Simulation.hpp>
 #include <plant/VehicleDeviation.hpp>
@@ -35,6 +36,20 @@ TEST(VehicleDeviation, TheSameSeedDrawsTheSameVehicle)
 	EXPECT_EQ(a.gyro_scale, b.gyro_scale);
 	EXPECT_NE(a.mass_scale, c.mass_scale);
 	EXPECT_NE(a.thrust_coefficient_scale, c.thrust_coefficient_scale);
+}
+
+TEST(VehicleDeviation, TheDrawOrderIsFixed)
+{
+	// The first draws of seed 1, as documented by the draw order (mass, CoG x, y, z, inertia x, ...):
+	// the same numbers from any compiler, so a seed names one vehicle everywhere.
+	rfa::sim::Random random(1);
+	const double mass = 1.0 + random.uniform(-1.0, 1.0) * 0.05;
+	const double cog_x = random.uniform(-1.0, 1.0) * 0.005;
+	const double cog_y = random.uniform(-1.0, 1.0) * 0.005;
+	const VehicleDeviation d = draw_deviation(1.0, 1);
+	EXPECT_EQ(d.mass_scale, mass);
+	EXPECT_EQ(d.cog_offset_m.x(), cog_x);
+	EXPECT_EQ(d.cog_offset_m.y(), cog_y);
 }
 
 TEST(VehicleDeviation, DrawsStayWithinTheirDocumentedSpreads)
