@@ -74,7 +74,8 @@ VehicleDeviation draw_deviation(double uncertainty, uint64_t seed, const Uncerta
 
 	d.mass_scale = scale(s.mass);
 	d.cog_offset_m = vector_offset(s.cog_m);
-	d.inertia_scale = vector_scale(s.inertia);
+	const double inertia_common = scale(s.inertia);
+	d.inertia_scale = inertia_common * vector_scale(s.inertia_axis);
 
 	for (int i = 0; i < 4; i++) {
 		d.thrust_coefficient_scale[i] = scale(s.thrust_coefficient);

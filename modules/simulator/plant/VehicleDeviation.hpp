@@ -41,7 +41,11 @@ struct VehicleDeviation {
 struct UncertaintySpread {
 	double mass{0.05};
 	double cog_m{0.005};
+	/// Inertia: one error common to the three axes (how far the identification is off) and a
+	/// smaller one per axis; independent 15 % per axis would make I_zz - I_xx, the gyroscopic
+	/// coupling a spinning three-rotor flight lives on, anything from 0 to twice the model's.
 	double inertia{0.15};
+	double inertia_axis{0.05};
 	double thrust_coefficient{0.08};
 	double yaw_torque{0.20};
 	double time_constant{0.30};

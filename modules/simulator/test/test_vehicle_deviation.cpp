@@ -40,7 +40,7 @@ TEST(VehicleDeviation, TheSameSeedDrawsTheSameVehicle)
 
 TEST(VehicleDeviation, TheDrawOrderIsFixed)
 {
-	// The first draws of seed 1, as documented by the draw order (mass, CoG x, y, z, inertia x, ...):
+	// The first draws of seed 1, as documented by the draw order (mass, CoG x, y, z, the common inertia, ...):
 	// the same numbers from any compiler, so a seed names one vehicle everywhere.
 	rfa::sim::Random random(1);
 	const double mass = 1.0 + random.uniform(-1.0, 1.0) * 0.05;
@@ -62,6 +62,9 @@ TEST(VehicleDeviation, DrawsStayWithinTheirDocumentedSpreads)
 		const VehicleDeviation d = draw_deviation(1.0, static_cast<uint64_t>(seed));
 		max_mass = std::max(max_mass, std::abs(d.mass_scale - 1.0));
 		max_cog = std::max(max_cog, d.cog_offset_m.cwiseAbs().maxCoeff());
+		// The axes share most of the inertia error: their ratios stay within the per-axis spread.
+		EXPECT_LE(std::abs(d.inertia_scale.z() / d.inertia_scale.x() - 1.0), 2.0 * spread.inertia_axis / (1.0 - spread.inertia_axis));
+		EXPECT_LE(d.inertia_scale.maxCoeff(), (1.0 + spread.inertia) * (1.0 + spread.inertia_axis));
 
 		for (double k : d.thrust_coefficient_scale) {
 			max_kn = std::max(max_kn, std::abs(k - 1.0));
