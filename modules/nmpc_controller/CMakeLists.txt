@@ -2,13 +2,15 @@
 # NMPC: the solver library (RTI SQP, condensing, box QP) and, later, the 200 Hz module.
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 
-add_library(nmpc_solver STATIC nmpc/NmpcSolver.cpp nmpc/QuadrotorModel.cpp nmpc/QuadrotorLinearisation.cpp)
+add_library(nmpc_solver STATIC nmpc/NmpcSolver.cpp nmpc/QuadrotorModel.cpp nmpc/QuadrotorLinearisation.cpp
+	nmpc/DisturbanceObserver.cpp)
 target_include_directories(nmpc_solver PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(nmpc_solver PUBLIC vehicle_model Eigen3::Eigen)
 target_compile_options(nmpc_solver PRIVATE -O3)
 
 if(BUILD_TESTING AND NOT CMAKE_CROSSCOMPILING)
 	rfa_add_test(NAME test_nmpc SRCS nmpc/test/test_model.cpp nmpc/test/test_box_qp.cpp nmpc/test/test_closed_loop.cpp nmpc/test/test_solver_settings.cpp
+		nmpc/test/test_disturbance_observer.cpp
 		LIBS nmpc_solver rfa_test_plant)
 endif()
 

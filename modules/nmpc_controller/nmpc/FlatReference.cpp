@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "FlatReference.hpp"
 
+#include <algorithm>
+
 #include <Eigen/Geometry>
 
 namespace rfa::nmpc
@@ -12,7 +14,10 @@ StageReference flat_reference(const trajectory::FlatState &flat, const ModelPara
 	r.position = flat.position;
 	r.velocity = flat.velocity;
 	const Eigen::Vector3d drag(m.drag_kg_s[0], m.drag_kg_s[1], m.drag_kg_s[2]);
-	Eigen::Vector3d force = m.mass_kg * (flat.acceleration + Eigen::Vector3d(0, 0, m.gravity_m_s2)) + drag.cwiseProduct(flat.velocity);
+	// The estimated disturbance does part of the work: the steady state the cost pulls towards is the
+	// one the disturbed model holds (offset-free tracking).
+	Eigen::Vector3d force = m.mass_kg * (flat.acceleration + Eigen::Vector3d(0, 0, m.gravity_m_s2)) + drag.cwiseProduct(flat.velocity)
+				- m.force_disturbance_n;
 
 	if (force.z() < 0.1 * m.mass_kg * m.gravity_m_s2) {
 		force.z() = 0.1 * m.mass_kg * m.gravity_m_s2;  // never ask for an inverted attitude
@@ -44,7 +49,18 @@ StageReference flat_reference(const trajectory::FlatState &flat, const ModelPara
 		r.rate.setZero();
 
 	} else {
-		r.thrust.setConstant(thrust / 4.0);
+		// M_t's rows are orthogonal (DESIGN.md section 5): t_i = T/4 + sum_j tau_j s_ij / (4 l_j) for the
+		// torque -tau_d that cancels the disturbance, with lever l = a (roll, pitch) or kappa_t (yaw).
+		const double a = m.rotor_distance_m * 0.70710678118654752;
+		const Eigen::Vector3d cancel = -m.torque_disturbance_n_m;
+		const double yaw_lever = m.yaw_torque_coefficient_m > 0.0 ? m.yaw_torque_coefficient_m : 1.0;
+		constexpr double roll[4] = {-1, 1, 1, -1}, pitch[4] = {-1, 1, -1, 1}, yaw[4] = {-1, -1, 1, 1};
+
+		for (int i = 0; i < 4; i++) {
+			const double t = thrust / 4.0 + (cancel.x() * roll[i] + cancel.y() * pitch[i]) / (4.0 * a)
+					 + cancel.z() * yaw[i] / (4.0 * yaw_lever);
+			r.thrust[i] = std::clamp(t, 0.0, m.rotor_thrust_max_n);
+		}
 	}
 
 	r.input = r.thrust;

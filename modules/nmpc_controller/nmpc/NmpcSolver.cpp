@@ -174,6 +174,18 @@ bool NmpcSolver::configure(const ModelParams &model, const SolverSettings &setti
 	return true;
 }
 
+bool NmpcSolver::set_disturbance(const Eigen::Vector3d &force_n, const Eigen::Vector3d &torque_n_m)
+{
+	if (!force_n.allFinite() || !torque_n_m.allFinite()) {
+		return false;
+	}
+
+	_model.force_disturbance_n = force_n;
+	_model.torque_disturbance_n_m = torque_n_m;
+	_prepared = false;
+	return true;
+}
+
 void NmpcSolver::initialise(const StateVector &x0, const InputVector &u)
 {
 	InputVector input = u;

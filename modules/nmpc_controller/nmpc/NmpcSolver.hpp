@@ -111,6 +111,12 @@ public:
 	void set_failed_rotor(int rotor, const StateVector &x0);
 	int failed_rotor() const { return _failed_rotor; }
 
+	/// The disturbance the prediction carries over the whole horizon from the next prepare() on
+	/// (force world frame [N], torque body frame [N m]); refused, changing nothing, if not finite.
+	bool set_disturbance(const Eigen::Vector3d &force_n, const Eigen::Vector3d &torque_n_m);
+	/// The prediction model, with its current disturbance.
+	const ModelParams &model() const { return _model; }
+
 	/// Moves the trajectory forward by `elapsed_s` (a fraction of a node) for the warm start.
 	void advance(double elapsed_s);
 

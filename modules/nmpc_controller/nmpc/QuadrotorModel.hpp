@@ -3,6 +3,7 @@
 
 #include <array>
 #include <cmath>
+#include <string>
 
 #include <Eigen/Core>
 
@@ -29,7 +30,34 @@ using StateMatrix = Eigen::Matrix<double, kNx, kNx>;
 using InputMatrix = Eigen::Matrix<double, kNx, kNu>;
 
 /// The controller's model of the vehicle (paper Eqs. 1-6 plus the rotors' gyroscopic torque): no ground.
-using ModelParams = RigidBodyParams;
+/// The disturbance is what the plant does beyond the model (DisturbanceObserver.hpp), held constant
+/// over the horizon: it adds to v' and w' and so leaves every Jacobian as it is.
+struct ModelParams : RigidBodyParams {
+	ModelParams() = default;
+	/// Implicit: the airframe's rigid body is the model with no disturbance.
+	ModelParams(const RigidBodyParams &rigid) : RigidBodyParams(rigid) {}
+
+	Eigen::Vector3d force_disturbance_n{Eigen::Vector3d::Zero()};     ///< world frame
+	Eigen::Vector3d torque_disturbance_n_m{Eigen::Vector3d::Zero()};  ///< body frame
+
+	/// The rigid body's invariants and finite disturbances.
+	bool valid(std::string *reason = nullptr) const
+	{
+		if (!RigidBodyParams::valid(reason)) {
+			return false;
+		}
+
+		if (!force_disturbance_n.allFinite() || !torque_disturbance_n_m.allFinite()) {
+			if (reason != nullptr) {
+				*reason = "the disturbance must be finite";
+			}
+
+			return false;
+		}
+
+		return true;
+	}
+};
 
 /// Continuous-time derivative of the rigid-body part (p, q, v, w) for given rotor thrusts and
 /// their rates; the thrust entries of the result are left 0 (the motor lag is integrated exactly).
@@ -61,16 +89,18 @@ std::array<S, kNx> rigid_body_derivative(const std::array<S, kNx> &x, const std:
 	dx[idx::q + 1] = 0.5 * (qw * wx + qy * wz - qz * wy);
 	dx[idx::q + 2] = 0.5 * (qw * wy - qx * wz + qz * wx);
 	dx[idx::q + 3] = 0.5 * (qw * wz + qx * wy - qy * wx);
-	dx[idx::v] = (r02 * total - (r00 * bx + r01 * by + r02 * bz)) * inv_m;
-	dx[idx::v + 1] = (r12 * total - (r10 * bx + r11 * by + r12 * bz)) * inv_m;
-	dx[idx::v + 2] = (r22 * total - (r20 * bx + r21 * by + r22 * bz)) * inv_m - m.gravity_m_s2;
+	const Eigen::Vector3d &force_d = m.force_disturbance_n;
+	dx[idx::v] = (r02 * total - (r00 * bx + r01 * by + r02 * bz) + force_d[0]) * inv_m;
+	dx[idx::v + 1] = (r12 * total - (r10 * bx + r11 * by + r12 * bz) + force_d[1]) * inv_m;
+	dx[idx::v + 2] = (r22 * total - (r20 * bx + r21 * by + r22 * bz) + force_d[2]) * inv_m - m.gravity_m_s2;
 
 	// M_t (DESIGN.md section 5): rotor i at (+-a, +-a), yaw torque -+kappa_t per newton.
 	const double a = m.rotor_distance_m * 0.70710678118654752;
 	const double k = m.yaw_torque_coefficient_m;
-	const S tau_x = a * (-thrust[0] + thrust[1] + thrust[2] - thrust[3]);
-	const S tau_y = a * (-thrust[0] + thrust[1] - thrust[2] + thrust[3]);
-	const S tau_z = k * (-thrust[0] - thrust[1] + thrust[2] + thrust[3]) - m.yaw_damping_n_m_s * wz;
+	const Eigen::Vector3d &torque_d = m.torque_disturbance_n_m;
+	const S tau_x = a * (-thrust[0] + thrust[1] + thrust[2] - thrust[3]) + torque_d[0];
+	const S tau_y = a * (-thrust[0] + thrust[1] - thrust[2] + thrust[3]) + torque_d[1];
+	const S tau_z = k * (-thrust[0] - thrust[1] + thrust[2] + thrust[3]) - m.yaw_damping_n_m_s * wz + torque_d[2];
 	const double ixx = m.inertia_kg_m2[0], iyy = m.inertia_kg_m2[1], izz = m.inertia_kg_m2[2];
 	// Rotor angular momentum along z_B: rotors 0, 1 spin about +z, rotors 2, 3 about -z; the speed
 	// follows from the thrust state (w = sqrt(t / k_n) rpm).
