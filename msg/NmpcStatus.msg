@@ -13,9 +13,15 @@ uint8 mode                # MODE_*
 uint8 failed_rotor        # 255: none
 uint8 odometry_source     # ODOMETRY_*: the state the tick flew on
 bool solve_ok
+float32[3] disturbance_force_n     # offset-free NMPC's force disturbance estimate, world frame [N] (0: off)
+float32[3] disturbance_torque_n_m  # torque disturbance estimate, body frame [N m]
+uint8 disturbance_state            # DISTURBANCE_*
 uint8 MODE_NOMINAL = 0
 uint8 MODE_THREE_ROTORS = 1
 uint8 MODE_HOLD_LAST = 2
 uint8 ODOMETRY_PRIMARY = 0   # vehicle_odometry
 uint8 ODOMETRY_INERTIAL = 1  # vehicle_odometry_inertial: IMU dead reckoning, the odometry is lost
 uint8 ODOMETRY_NONE = 2
+uint8 DISTURBANCE_OFF = 0       # NMPC_DOB_EN 0
+uint8 DISTURBANCE_LEARNING = 1  # the estimate learnt from this tick's odometry
+uint8 DISTURBANCE_HELD = 2      # estimate held: low, landed, dead reckoning, or no new sample

@@ -26,6 +26,9 @@ constexpr uint32_t kInterval_us = 5000;  // 200 Hz
 constexpr uint64_t kEscMaxAge_us = 50000;  // older rotor speeds: the thrust states from the last plan
 // The warm start moves the plan by the measured tick, kept within a burst and a stall of the queue.
 constexpr timing::DtLimits kTickDt{kInterval_us * 1e-6, 0.0005, 0.05};
+// The disturbance estimate learns only this far above the ground it stood on: below, ground contact
+// and ground effect (strong within about two rotor diameters, 2 x 0.127 m) are no constant disturbance.
+constexpr double kDisturbanceMinHeight_m = 0.3;
 
 double yaw_of(const vehicle_odometry_s &o)
 {
@@ -78,6 +81,13 @@ int NmpcModule::start(const CommandArgs &args, Console &console)
 		return kCommandFailed;
 	}
 
+	if (!_observer.configure(_model, observer_params_from_params())) {
+		console.error("[nmpc] NMPC_DOB_* parameters are invalid");
+		return kCommandFailed;
+	}
+
+	_observer_enabled = param_get<ParamId::NMPC_DOB_EN>() != 0;
+
 	_motors_pub.advertise();
 	_nmpc_status_pub.advertise();
 	_rejection.advertise();
@@ -106,10 +116,32 @@ SolverSettings NmpcModule::settings_from_params(const VehicleModel &vehicle)
 	return settings;
 }
 
+DisturbanceObserverParams NmpcModule::observer_params_from_params()
+{
+	using params::ParamId;
+	DisturbanceObserverParams p;
+	p.time_constant_s = param_get<ParamId::NMPC_DOB_TAU>();
+	p.force_max_n = param_get<ParamId::NMPC_DOB_FMAX>();
+	p.torque_max_n_m = param_get<ParamId::NMPC_DOB_TMAX>();
+	return p;
+}
+
 void NmpcModule::apply_parameter_changes(uint64_t now_us)
 {
 	std::string reason;
 	_odometry_timeout_us = static_cast<uint64_t>(param_get<params::ParamId::MPC_ODOM_TOUT>()) * 1000;
+	const bool enabled = param_get<params::ParamId::NMPC_DOB_EN>() != 0;
+
+	if (enabled != _observer_enabled) {
+		// Switched either way: start from zero rather than from what was learnt before.
+		_observer.reset();
+		_solver.set_disturbance(Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero());
+		_observer_enabled = enabled;
+	}
+
+	if (!_observer.set_params(observer_params_from_params())) {
+		_rejection.report("NMPC_DOB_* parameters are invalid, the previous ones stay", now_us);
+	}
 
 	// MPC_HORIZON, MPC_DT and MPC_SUBSTEPS need a restart (their reboot flag): the running shape stays.
 	SolverSettings settings = settings_from_params(_vehicle);
@@ -147,6 +179,10 @@ int NmpcModule::status(Console &console)
 		      failed >= 0 ? std::to_string(failed).c_str() : "none", static_cast<unsigned long long>(_solves.load()),
 		      static_cast<unsigned long long>(_failed_solves.load()));
 
+	const char *disturbance_states[] = {"off", "learning", "held"};
+	console.print("disturbance estimate (%s): force %.3f %.3f %.3f N (world), torque %.4f %.4f %.4f N m (body)\n",
+		      disturbance_states[std::min<int>(_disturbance_state.load(), 2)], _disturbance[0].load(), _disturbance[1].load(),
+		      _disturbance[2].load(), _disturbance[3].load(), _disturbance[4].load(), _disturbance[5].load());
 	_rejection.print(console);
 
 	if (times.empty()) {
@@ -182,7 +218,7 @@ const vehicle_odometry_s *NmpcModule::select_odometry(uint64_t now_us, uint8_t &
 	return nullptr;
 }
 
-bool NmpcModule::build_state(const vehicle_odometry_s &o, StateVector &x0)
+bool NmpcModule::build_state(const vehicle_odometry_s &o, StateVector &x0, bool &thrust_measured)
 {
 	for (int i = 0; i < 3; i++) {
 		x0[idx::p + i] = o.position_m[i];
@@ -195,10 +231,13 @@ bool NmpcModule::build_state(const vehicle_odometry_s &o, StateVector &x0)
 	}
 
 	const bool esc_fresh = timing::fresh(_esc.timestamp, hrt_absolute_time(), kEscMaxAge_us);
+	thrust_measured = esc_fresh;
 
 	for (int i = 0; i < 4; i++) {
 		// Measured rotor thrust k_n w^2; without telemetry, the solver's own prediction.
-		x0[idx::t + i] = esc_fresh && ((_esc.online_mask >> i) & 1) ? _thrust_coefficient * _esc.rpm[i] * _esc.rpm[i]
+		const bool online = (_esc.online_mask >> i) & 1;
+		thrust_measured = thrust_measured && (online || i == _solver.failed_rotor());
+		x0[idx::t + i] = esc_fresh && online ? _thrust_coefficient * _esc.rpm[i] * _esc.rpm[i]
 				 : _solver.predicted_state(0)[idx::t + i];
 	}
 
@@ -210,6 +249,28 @@ bool NmpcModule::build_state(const vehicle_odometry_s &o, StateVector &x0)
 
 	x0.segment<4>(idx::q) /= norm;
 	return true;
+}
+
+uint8_t NmpcModule::update_disturbance(const vehicle_odometry_s &odometry, uint8_t source, const StateVector &x0,
+				       bool thrust_measured)
+{
+	if (!_observer_enabled) {
+		return nmpc_status_s::DISTURBANCE_OFF;
+	}
+
+	if (source != _last_source) {
+		_observer.restart_interval();  // two estimators' states do not make one interval
+		_last_source = source;
+	}
+
+	// Learn in the air on the primary odometry with measured thrusts: the IMU dead reckoning drifts,
+	// and the last plan's thrusts would only tell the model what it predicted.
+	const bool airborne = _vehicle_status.flight_phase != vehicle_status_s::PHASE_LANDED
+			      && x0[idx::p + 2] - _ground_z_m > kDisturbanceMinHeight_m;
+	const bool learn = airborne && source == nmpc_status_s::ODOMETRY_PRIMARY && thrust_measured;
+	const DisturbanceUpdate update = _observer.update(odometry.timestamp_sample, x0, learn);
+	_solver.set_disturbance(_observer.force_n(), _observer.torque_n_m());
+	return update == DisturbanceUpdate::updated ? nmpc_status_s::DISTURBANCE_LEARNING : nmpc_status_s::DISTURBANCE_HELD;
 }
 
 void NmpcModule::update_references(uint64_t now_us, const vehicle_odometry_s &odometry)
@@ -230,7 +291,8 @@ void NmpcModule::update_references(uint64_t now_us, const vehicle_odometry_s &od
 		}
 
 		const double yaw = failed >= 0 ? yaw_rad : flat.yaw_rad;
-		_solver.reference(k) = flat_reference(flat, _model, failed, yaw);
+		// The solver's model carries the disturbance estimate: the references hold against it.
+		_solver.reference(k) = flat_reference(flat, _solver.model(), failed, yaw);
 	}
 }
 
@@ -281,6 +343,14 @@ void NmpcModule::Run()
 	const bool armed = _vehicle_status.arming_state == vehicle_status_s::ARMING_STATE_ARMED;
 	const bool flying = armed && _vehicle_status.flight_phase != vehicle_status_s::PHASE_LANDED;
 
+	if (armed && !_was_armed) {
+		// A new flight learns its own disturbance (another payload, another battery).
+		_observer.reset();
+		_solver.set_disturbance(Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero());
+	}
+
+	_was_armed = armed;
+
 	if (!armed) {
 		_active = false;
 		publish_motors(now, now, InputVector::Zero(), false);
@@ -289,12 +359,18 @@ void NmpcModule::Run()
 
 	StateVector x0;
 	uint8_t source = nmpc_status_s::ODOMETRY_NONE;
+	bool thrust_measured = false;
 	const vehicle_odometry_s *odometry = select_odometry(now, source);
-	const bool odometry_ok = odometry != nullptr && build_state(*odometry, x0);
+	const bool odometry_ok = odometry != nullptr && build_state(*odometry, x0, thrust_measured);
 	_odometry_source.store(odometry_ok ? source : nmpc_status_s::ODOMETRY_NONE);
 
 	if (!flying) {
 		_active = false;
+
+		if (odometry_ok && source == nmpc_status_s::ODOMETRY_PRIMARY) {
+			_ground_z_m = x0[idx::p + 2];
+		}
+
 		publish_motors(now, now, InputVector::Zero(), true);
 		return;
 	}
@@ -313,6 +389,10 @@ void NmpcModule::Run()
 		} else {
 			_solver.set_failed_rotor(failed, x0);
 		}
+
+		// A new failure configuration resets the estimate (what it learnt belongs to the other one).
+		_observer.set_failed_rotor(failed);
+		_solver.set_disturbance(_observer.force_n(), _observer.torque_n_m());
 
 		_failed_rotor.store(failed);
 		_active = true;
@@ -340,6 +420,7 @@ void NmpcModule::Run()
 	}
 
 	_last_tick_us = now;
+	const uint8_t disturbance_state = update_disturbance(*odometry, source, x0, thrust_measured);
 	update_references(now, *odometry);
 	_solver.prepare();
 	const SolveStatus result = _solver.feedback(x0);
@@ -370,6 +451,16 @@ void NmpcModule::Run()
 	status.time_qp_us = static_cast<float>(result.times.qp_us);
 	status.mode = mode;
 	status.solve_ok = ok;
+	status.disturbance_state = disturbance_state;
+	_disturbance_state.store(disturbance_state, std::memory_order_relaxed);
+
+	for (int i = 0; i < 3; i++) {
+		status.disturbance_force_n[i] = static_cast<float>(_solver.model().force_disturbance_n[i]);
+		status.disturbance_torque_n_m[i] = static_cast<float>(_solver.model().torque_disturbance_n_m[i]);
+		_disturbance[i].store(status.disturbance_force_n[i], std::memory_order_relaxed);
+		_disturbance[3 + i].store(status.disturbance_torque_n_m[i], std::memory_order_relaxed);
+	}
+
 	_nmpc_status_pub.publish(status);
 }
 

@@ -21,6 +21,7 @@
 #include <uORB/topics/vehicle_status.hpp>
 #include <work_queue/ScheduledWorkItem.hpp>
 
+#include <nmpc/DisturbanceObserver.hpp>
 #include <nmpc/NmpcSolver.hpp>
 #include <trajectory/PolynomialTrajectory.hpp>
 #include <vehicle_model/VehicleModel.hpp>
@@ -45,12 +46,17 @@ public:
 private:
 	void Run() override;
 	static SolverSettings settings_from_params(const VehicleModel &vehicle);
+	static DisturbanceObserverParams observer_params_from_params();
 	/// On parameter_update: the new weights and limits from the next tick, or the old ones and a warning.
 	void apply_parameter_changes(uint64_t now_us);
 	/// The odometry to fly on at `now_us`: vehicle_odometry if fresh and valid, else the inertial
 	/// dead reckoning if fresh and valid, else none.
 	const vehicle_odometry_s *select_odometry(uint64_t now_us, uint8_t &source) const;
-	bool build_state(const vehicle_odometry_s &odometry, StateVector &x0);
+	/// `thrust_measured`: every thrust state from fresh rotor telemetry (not from the last plan).
+	bool build_state(const vehicle_odometry_s &odometry, StateVector &x0, bool &thrust_measured);
+	/// The disturbance estimate from this tick's state, into the solver's prediction; returns the
+	/// nmpc_status DISTURBANCE_* state.
+	uint8_t update_disturbance(const vehicle_odometry_s &odometry, uint8_t source, const StateVector &x0, bool thrust_measured);
 	void update_references(uint64_t now_us, const vehicle_odometry_s &odometry);
 	void publish_motors(uint64_t now_us, uint64_t sample_us, const InputVector &thrust, bool armed_idle);
 
@@ -65,6 +71,11 @@ private:
 	VehicleModel _vehicle{};
 	SettingsRejection _rejection{"nmpc"};
 	bool _active{false};
+	DisturbanceObserver _observer;
+	bool _observer_enabled{true};
+	bool _was_armed{false};
+	double _ground_z_m{0.0};  ///< odometry altitude while landed: where the ground is
+	uint8_t _last_source{nmpc_status_s::ODOMETRY_NONE};
 	uint64_t _last_tick_us{0};
 	trajectory::PolynomialTrajectory _trajectory{};
 	bool _have_trajectory{false};
@@ -76,6 +87,8 @@ private:
 	std::atomic<uint64_t> _solves{0};
 	std::array<std::atomic<uint32_t>, kTimingSamples> _solve_ns{};  ///< ring of recent solve times
 	std::atomic<size_t> _timing_count{0};
+	std::array<std::atomic<float>, 6> _disturbance{};  ///< force [N] world, torque [N m] body
+	std::atomic<uint8_t> _disturbance_state{nmpc_status_s::DISTURBANCE_OFF};
 
 	uORB::Subscription<vehicle_odometry_s> _odometry_sub{topic::vehicle_odometry};
 	uORB::Subscription<vehicle_odometry_s> _inertial_sub{topic::vehicle_odometry_inertial};

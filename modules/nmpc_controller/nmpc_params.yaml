@@ -96,3 +96,37 @@ parameters:
     max: 1000
     unit: ms
     description: Odometry older than this stops the solver and holds the last safe inputs.
+  NMPC_DOB_EN:
+    type: int32
+    default: 1
+    min: 0
+    max: 1
+    unit: ''
+    description: >-
+      Offset-free NMPC: estimate a constant force and torque disturbance from the odometry and carry
+      it in the prediction (1), or fly the model as it is (0).
+  NMPC_DOB_TAU:
+    type: float
+    default: 0.5
+    min: 0.05
+    max: 10.0
+    unit: s
+    description: >-
+      Time constant of the disturbance estimate. Shorter follows changes faster; the estimate's
+      noise grows as mass x velocity noise / tau.
+  NMPC_DOB_FMAX:
+    type: float
+    default: 3.0
+    min: 0.0
+    max: 10.0
+    unit: N
+    description: Bound on each world axis of the force disturbance estimate (3 N is about a quarter of the weight).
+  NMPC_DOB_TMAX:
+    type: float
+    default: 0.1
+    min: 0.0
+    max: 1.0
+    unit: N m
+    description: >-
+      Bound on each body axis of the torque disturbance estimate (a 5 mm CoG offset makes 0.06 N m;
+      one rotor at full thrust 0.39 N m in roll or pitch).

@@ -21,6 +21,8 @@ const char *to_string(DisturbanceUpdate update)
 	case DisturbanceUpdate::not_finite: return "not_finite";
 
 	case DisturbanceUpdate::outlier: return "outlier";
+
+	case DisturbanceUpdate::sudden_change: return "sudden_change";
 	}
 
 	return "?";
@@ -47,6 +49,11 @@ bool DisturbanceObserverParams::valid(std::string *reason) const
 
 	if (!positive(max_interval_s) || !positive(max_residual_m_s2) || !positive(max_residual_rad_s2)) {
 		return fail("the sample interval and residual limits must be positive");
+	}
+
+	if (!positive(change_time_constant_s) || !positive(change_force_n) || !positive(change_torque_n_m)
+	    || !(std::isfinite(change_hold_s) && change_hold_s >= 0.0)) {
+		return fail("the sudden-change filter and thresholds must be positive and its hold not negative");
 	}
 
 	return true;
@@ -85,6 +92,9 @@ void DisturbanceObserver::reset()
 	_torque_n_m.setZero();
 	_raw_force_n.setZero();
 	_raw_torque_n_m.setZero();
+	_change_force_n.setZero();
+	_change_torque_n_m.setZero();
+	_change_held_s = 0.0;
 }
 
 void DisturbanceObserver::set_failed_rotor(int rotor)
@@ -104,6 +114,23 @@ void DisturbanceObserver::clamp_estimate()
 	const double f = _params.force_max_n, t = _params.torque_max_n_m;
 	_force_n = _force_n.cwiseMax(-f).cwiseMin(f);
 	_torque_n_m = _torque_n_m.cwiseMax(-t).cwiseMin(t);
+}
+
+bool DisturbanceObserver::sudden_change(double dt_s, const Eigen::Vector3d &force_n, const Eigen::Vector3d &torque_n_m)
+{
+	const double beta = std::min(dt_s / _params.change_time_constant_s, 1.0);
+	_change_force_n += beta * (force_n - _change_force_n);
+	_change_torque_n_m += beta * (torque_n_m - _change_torque_n_m);
+	const bool large = _change_force_n.lpNorm<Eigen::Infinity>() > _params.change_force_n
+			   || _change_torque_n_m.lpNorm<Eigen::Infinity>() > _params.change_torque_n_m;
+
+	if (!large) {
+		_change_held_s = 0.0;
+		return false;
+	}
+
+	_change_held_s += dt_s;
+	return _change_held_s <= _params.change_hold_s;
 }
 
 DisturbanceUpdate DisturbanceObserver::update(uint64_t sample_us, const StateVector &x_measured, bool learn)
@@ -167,8 +194,15 @@ DisturbanceUpdate DisturbanceObserver::update(uint64_t sample_us, const StateVec
 		return anchor(DisturbanceUpdate::outlier);
 	}
 
-	_raw_force_n = _force_n + _model.mass_kg * accel_m_s2;
-	_raw_torque_n_m = _torque_n_m + _model.inertia_kg_m2.cwiseProduct(ang_accel_rad_s2);
+	const Eigen::Vector3d innovation_force_n = _model.mass_kg * accel_m_s2;
+	const Eigen::Vector3d innovation_torque_n_m = _model.inertia_kg_m2.cwiseProduct(ang_accel_rad_s2);
+
+	if (sudden_change(dt_s, innovation_force_n, innovation_torque_n_m)) {
+		return anchor(DisturbanceUpdate::sudden_change);
+	}
+
+	_raw_force_n = _force_n + innovation_force_n;
+	_raw_torque_n_m = _torque_n_m + innovation_torque_n_m;
 	const double alpha = std::min(dt_s / _params.time_constant_s, 1.0);
 	_force_n += alpha * (_raw_force_n - _force_n);
 	_torque_n_m += alpha * (_raw_torque_n_m - _torque_n_m);

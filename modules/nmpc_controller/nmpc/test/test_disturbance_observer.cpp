@@ -457,6 +457,37 @@ TEST(DisturbanceObserver, ConvergesOnTheModelAndStaysWithinItsBounds)
 	EXPECT_EQ(observer.force_n(), before);
 }
 
+TEST(DisturbanceObserver, HoldsThroughASuddenChangeBeyondItsBounds)
+{
+	OpenLoop plant;
+	DisturbanceObserver observer;
+	ASSERT_TRUE(observer.configure(ModelParams{}, DisturbanceObserverParams{}));
+
+	for (int i = 0; i < 1200; i++) {
+		plant.feed(observer);
+	}
+
+	const Eigen::Vector3d learnt = observer.torque_n_m();
+	// A lost propeller's roll torque, a_r 2.8 N: the failure detector's to find, and its
+	// reconfiguration resets the estimate; meanwhile the estimate holds.
+	plant.truth.torque_disturbance_n_m.x() += 0.125;
+	int held = 0;
+
+	for (int i = 0; i < 100; i++) {  // 0.5 s
+		held += plant.feed(observer) == DisturbanceUpdate::sudden_change ? 1 : 0;
+	}
+
+	EXPECT_GE(held, 90) << "held from the first few ticks on";
+	EXPECT_LT((observer.torque_n_m() - learnt).lpNorm<Eigen::Infinity>(), 0.01) << "a few ticks of dt / tau of the change";
+
+	// Still there after the hold: a real change, learnt up to the bound.
+	for (int i = 0; i < 600; i++) {
+		plant.feed(observer);
+	}
+
+	EXPECT_DOUBLE_EQ(observer.torque_n_m().x(), DisturbanceObserverParams{}.torque_max_n_m);
+}
+
 TEST(DisturbanceObserver, ResetsOnArmingAndOnAFailureConfigurationChange)
 {
 	OpenLoop plant;
