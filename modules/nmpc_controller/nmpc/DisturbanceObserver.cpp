@@ -51,7 +51,7 @@ bool DisturbanceObserverParams::valid(std::string *reason) const
 		return fail("the sample interval and residual limits must be positive");
 	}
 
-	if (!positive(change_time_constant_s) || !positive(change_force_n) || !positive(change_torque_n_m)
+	if (!positive(change_time_constant_s) || !positive(change_torque_n_m)
 	    || !(std::isfinite(change_hold_s) && change_hold_s >= 0.0)) {
 		return fail("the sudden-change filter and thresholds must be positive and its hold not negative");
 	}
@@ -92,7 +92,6 @@ void DisturbanceObserver::reset()
 	_torque_n_m.setZero();
 	_raw_force_n.setZero();
 	_raw_torque_n_m.setZero();
-	_change_force_n.setZero();
 	_change_torque_n_m.setZero();
 	_change_held_s = 0.0;
 }
@@ -116,15 +115,12 @@ void DisturbanceObserver::clamp_estimate()
 	_torque_n_m = _torque_n_m.cwiseMax(-t).cwiseMin(t);
 }
 
-bool DisturbanceObserver::sudden_change(double dt_s, const Eigen::Vector3d &force_n, const Eigen::Vector3d &torque_n_m)
+bool DisturbanceObserver::sudden_change(double dt_s, const Eigen::Vector3d &torque_n_m)
 {
 	const double beta = std::min(dt_s / _params.change_time_constant_s, 1.0);
-	_change_force_n += beta * (force_n - _change_force_n);
 	_change_torque_n_m += beta * (torque_n_m - _change_torque_n_m);
-	const bool large = _change_force_n.lpNorm<Eigen::Infinity>() > _params.change_force_n
-			   || _change_torque_n_m.lpNorm<Eigen::Infinity>() > _params.change_torque_n_m;
 
-	if (!large) {
+	if (!(_change_torque_n_m.lpNorm<Eigen::Infinity>() > _params.change_torque_n_m)) {
 		_change_held_s = 0.0;
 		return false;
 	}
@@ -197,7 +193,7 @@ DisturbanceUpdate DisturbanceObserver::update(uint64_t sample_us, const StateVec
 	const Eigen::Vector3d innovation_force_n = _model.mass_kg * accel_m_s2;
 	const Eigen::Vector3d innovation_torque_n_m = _model.inertia_kg_m2.cwiseProduct(ang_accel_rad_s2);
 
-	if (sudden_change(dt_s, innovation_force_n, innovation_torque_n_m)) {
+	if (sudden_change(dt_s, innovation_torque_n_m)) {
 		return anchor(DisturbanceUpdate::sudden_change);
 	}
 

@@ -23,13 +23,14 @@ struct DisturbanceObserverParams {
 	/// ~2 rad/s^2 per 4 ms sample; a lost rotor ~20 rad/s^2.
 	double max_residual_m_s2{50.0};
 	double max_residual_rad_s2{300.0};
-	/// A sudden change: the innovation, low-passed over `change_time_constant_s`, beyond these (a lost
-	/// propeller makes 0.125 N m and 2.8 N within a few ticks; odometry noise ~0.4 N and 0.002 N m
-	/// through this filter) holds the estimate for up to `change_hold_s`, so that it neither masks the
-	/// failure from the detector nor learns the transient before the reconfiguration resets it. A
-	/// change that persists beyond the hold is learnt as usual.
+	/// A sudden change: the torque innovation, low-passed over `change_time_constant_s`, beyond
+	/// `change_torque_n_m` (a lost propeller makes 0.125 N m within a few ticks; odometry noise
+	/// ~0.002 N m through this filter) holds the estimate for up to `change_hold_s`, so that it neither
+	/// masks the failure from the detector nor learns the transient before the reconfiguration resets
+	/// it. A change that persists beyond the hold is learnt as usual. Forces are left out: their
+	/// noise through so short a filter (~0.4 N) would hold the estimate now and then, and each such
+	/// skipped sample breaks the cancellation of successive samples' noise.
 	double change_time_constant_s{0.03};
-	double change_force_n{1.5};
 	double change_torque_n_m{0.04};
 	double change_hold_s{0.5};
 
@@ -45,7 +46,7 @@ enum class DisturbanceUpdate {
 	same_sample,   ///< no new sample: nothing changed
 	not_finite,    ///< NaN or Inf somewhere: nothing changed
 	outlier,       ///< residual beyond the plausible: the interval moved on, the estimate did not
-	sudden_change, ///< a change beyond the bounds within a few ticks: estimate held for a while
+	sudden_change, ///< a large torque change within a few ticks: the estimate held for a while
 };
 const char *to_string(DisturbanceUpdate update);
 
@@ -90,7 +91,7 @@ public:
 private:
 	void clamp_estimate();
 	/// Tracks the innovation's short low-pass; true while a sudden change holds the estimate.
-	bool sudden_change(double dt_s, const Eigen::Vector3d &force_n, const Eigen::Vector3d &torque_n_m);
+	bool sudden_change(double dt_s, const Eigen::Vector3d &torque_n_m);
 
 	ModelParams _model{};
 	DisturbanceObserverParams _params{};
@@ -102,8 +103,7 @@ private:
 	Eigen::Vector3d _torque_n_m{Eigen::Vector3d::Zero()};
 	Eigen::Vector3d _raw_force_n{Eigen::Vector3d::Zero()};
 	Eigen::Vector3d _raw_torque_n_m{Eigen::Vector3d::Zero()};
-	Eigen::Vector3d _change_force_n{Eigen::Vector3d::Zero()};     ///< innovation, short low-pass
-	Eigen::Vector3d _change_torque_n_m{Eigen::Vector3d::Zero()};
+	Eigen::Vector3d _change_torque_n_m{Eigen::Vector3d::Zero()};  ///< torque innovation, short low-pass
 	double _change_held_s{0.0};  ///< how long the current sudden change has held the estimate
 };
 
