@@ -252,6 +252,25 @@ class Report:
         ax.legend()
         self.save(fig, 'nmpc_solve_time.png', 'NMPC solve-time histogram')
         self.solve_phases(status)
+        self.disturbance(status)
+
+    def disturbance(self, status):
+        """Offset-free NMPC's disturbance estimate: what the vehicle does beyond the model."""
+        if 'disturbance_force_n[0]' not in status:
+            return  # a log from before the estimate was published
+        t = status['timestamp'] * 1e-6
+        fig, (top, bottom) = plt.subplots(2, 1, figsize=(9, 6), sharex=True)
+        for i, axis in enumerate('xyz'):
+            top.plot(t, status[f'disturbance_force_n[{i}]'], label=f'F_{axis} (world)')
+            bottom.plot(t, status[f'disturbance_torque_n_m[{i}]'], label=f'tau_{axis} (body)')
+        top.set_ylabel('force [N]')
+        top.set_title('NMPC disturbance estimate')
+        bottom.set_ylabel('torque [N m]')
+        bottom.set_xlabel('time [s]')
+        for ax in (top, bottom):
+            self.mark(ax)
+            ax.legend(loc='upper right', fontsize=7)
+        self.save(fig, 'nmpc_disturbance.png', 'NMPC disturbance estimate')
 
     def solve_phases(self, status):
         """The solve's phases over the flight (acados' time_lin / time_qp habit), stacked."""

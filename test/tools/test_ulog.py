@@ -240,7 +240,7 @@ class SitlFlight(unittest.TestCase):
                                  self.summary['log'], '-o', out], capture_output=True, text=True)
         self.assertEqual(result.returncode, 0, result.stderr)
         figures = ['top_view.png', 'trajectory_3d.png', 'position_error.png', 'rotor_rpm.png', 'rotor_thrust.png',
-                   'fdd_indices.png', 'attitude_rates.png', 'altitude.png', 'nmpc_solve_time.png']
+                   'fdd_indices.png', 'attitude_rates.png', 'altitude.png', 'nmpc_solve_time.png', 'nmpc_disturbance.png']
         index = read(os.path.join(out, 'index.html'), 'r')
         for figure in figures:
             path = os.path.join(out, figure)
