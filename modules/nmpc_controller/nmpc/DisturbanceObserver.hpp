@@ -13,12 +13,12 @@ namespace rfa::nmpc
 
 /// Gains and bounds of the disturbance observer (NMPC_DOB_*).
 struct DisturbanceObserverParams {
-	double time_constant_s{0.5};  ///< low-pass of the residual: noise std ~ m sigma_v / tau
+	double time_constant_s{0.5};  ///< low-pass of the innovation: noise std ~ m sigma_v / tau
 	double force_max_n{3.0};      ///< per world axis
 	double torque_max_n_m{0.1};   ///< per body axis
 	/// Samples further apart than this (odometry gap) start a new interval instead of an update.
 	double max_interval_s{0.05};
-	/// Residual accelerations beyond these are no disturbance a constant term should learn (a contact,
+	/// Innovation accelerations beyond these are no disturbance a constant term should learn (a contact,
 	/// an estimator jump): the sample only starts a new interval. Odometry noise makes ~4 m/s^2 and
 	/// ~2 rad/s^2 per 4 ms sample; a lost rotor ~20 rad/s^2.
 	double max_residual_m_s2{50.0};
@@ -44,8 +44,8 @@ enum class DisturbanceUpdate {
 	anchored,      ///< first sample, after a reset or a gap: the next interval starts here
 	held,          ///< not allowed to learn (on the ground, not flying): the interval moved on
 	same_sample,   ///< no new sample: nothing changed
-	not_finite,    ///< NaN or Inf somewhere: nothing changed
-	outlier,       ///< residual beyond the plausible: the interval moved on, the estimate did not
+	not_finite,    ///< NaN or Inf somewhere, or no attitude: nothing changed
+	outlier,       ///< innovation beyond the plausible: the interval moved on, the estimate did not
 	sudden_change, ///< a large torque change within a few ticks: the estimate held for a while
 };
 const char *to_string(DisturbanceUpdate update);
