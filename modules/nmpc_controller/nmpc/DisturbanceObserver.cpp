@@ -101,10 +101,16 @@ void DisturbanceObserver::set_failed_rotor(int rotor)
 	const int failed = rotor >= 0 && rotor < 4 ? rotor : -1;
 
 	if (failed != _failed_rotor) {
-		// What the estimate learnt belongs to the other configuration, and the failure transient
-		// before detection was no constant disturbance.
+		// The force and the roll and pitch torque stay: a CoG offset, a heavier vehicle or a
+		// misaligned thrust are the same airframe after the failure, and a three-rotor flight that
+		// had to learn them again would have lost height by then (a CoG a few millimetres towards
+		// the lost rotor). The yaw torque goes: it was the four rotors' kappa_t mismatch. The
+		// transient before detection was held off (sudden_change), and the next sample only anchors.
 		_failed_rotor = failed;
-		reset();
+		_torque_n_m.z() = 0.0;
+		_change_torque_n_m.setZero();
+		_change_held_s = 0.0;
+		restart_interval();
 	}
 }
 

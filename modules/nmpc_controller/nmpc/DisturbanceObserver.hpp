@@ -69,12 +69,14 @@ public:
 	bool set_params(const DisturbanceObserverParams &params);
 	const DisturbanceObserverParams &params() const { return _params; }
 
-	/// Estimate to zero and no interval (arming, a rotor-failure reconfiguration).
+	/// Estimate to zero and no interval (arming).
 	void reset();
 	/// No interval: the next sample only anchors (the state source changed, estimate kept).
 	void restart_interval() { _have_anchor = false; }
 
-	/// Rotor `rotor` failed (-1: none): it lifts nothing whatever its telemetry reads. A change resets.
+	/// Rotor `rotor` failed (-1: none): it lifts nothing whatever its telemetry reads. A change keeps
+	/// the force and the roll and pitch torque (the same airframe), drops the yaw torque, and the
+	/// next sample only anchors.
 	void set_failed_rotor(int rotor);
 	int failed_rotor() const { return _failed_rotor; }
 

@@ -488,7 +488,7 @@ TEST(DisturbanceObserver, HoldsThroughASuddenChangeBeyondItsBounds)
 	EXPECT_DOUBLE_EQ(observer.torque_n_m().x(), DisturbanceObserverParams{}.torque_max_n_m);
 }
 
-TEST(DisturbanceObserver, ResetsOnArmingAndOnAFailureConfigurationChange)
+TEST(DisturbanceObserver, ResetsOnArmingKeepsTheAirframeThroughAFailure)
 {
 	OpenLoop plant;
 	DisturbanceObserver observer;
@@ -508,12 +508,16 @@ TEST(DisturbanceObserver, ResetsOnArmingAndOnAFailureConfigurationChange)
 	EXPECT_EQ(observer.force_n(), learnt);
 	EXPECT_EQ(plant.feed(observer), DisturbanceUpdate::updated);
 
-	// A new one: zero, and the next sample only anchors.
+	// A new one: the force and the roll and pitch torque stay (the same airframe), the yaw torque
+	// goes, and the next sample only anchors.
+	const Eigen::Vector3d force_before = observer.force_n(), torque_before = observer.torque_n_m();
 	observer.set_failed_rotor(2);
 	EXPECT_EQ(observer.failed_rotor(), 2);
-	EXPECT_TRUE(observer.force_n().isZero(0.0) && observer.torque_n_m().isZero(0.0));
+	EXPECT_EQ(observer.force_n(), force_before);
+	EXPECT_EQ(observer.torque_n_m().head<2>(), torque_before.head<2>());
+	EXPECT_EQ(observer.torque_n_m().z(), 0.0);
 	EXPECT_EQ(plant.feed(observer), DisturbanceUpdate::anchored);
-	EXPECT_TRUE(observer.force_n().isZero(0.0));
+	EXPECT_EQ(observer.force_n(), force_before);
 	observer.set_failed_rotor(7);  // out of range: none, a change again
 	EXPECT_EQ(observer.failed_rotor(), -1);
 
