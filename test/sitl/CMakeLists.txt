@@ -47,6 +47,21 @@ rfa_add_fdd_scenario(sitl_fdd_takeoff_propeller fdd_takeoff.rfa propeller off 2 
 rfa_add_scenario(sitl_fdd_no_failure fdd_no_failure.rfa --seed 3)
 set_tests_properties(sitl_fdd_no_failure PROPERTIES ENVIRONMENT "RFA_SPEED=2.5")
 
+# Against a typical real airframe (SIM_UNCERTAINTY 1: a vehicle drawn per seed, the unmodelled
+# effects on), with the exact plant's assertions where they still hold: hover and the figure-eight
+# keep their RMSE goals (the NMPC's disturbance estimate takes the offsets), the detector its time
+# goals, the headline its whole script. Seeds are fixed: the FTC benchmark gives the rates over 20
+# seeds per row (three-rotor flights and the fast no-failure rows do not yet hold for every draw).
+rfa_add_scenario(sitl_hover_uncertain hover.rfa --seed 3 --set SIM_UNCERTAINTY=1)
+rfa_add_scenario(sitl_lemniscate_1ms_uncertain lemniscate.rfa --seed 3 --set SIM_UNCERTAINTY=1)
+rfa_add_scenario(sitl_headline_uncertain headline.rfa --seed 1 --set SIM_UNCERTAINTY=1)
+rfa_add_scenario(sitl_fdd_hover_motor_uncertain fdd_hover.rfa --seed 3 --set SIM_UNCERTAINTY=1)
+set_tests_properties(sitl_fdd_hover_motor_uncertain PROPERTIES ENVIRONMENT
+	"RFA_UNIT=motor;RFA_MODE=off;RFA_STATE=1;RFA_FDD_MAX_S=0.03;RFA_ROTOR=0")
+rfa_add_scenario(sitl_fdd_hover_propeller_uncertain fdd_hover.rfa --seed 3 --set SIM_UNCERTAINTY=1)
+set_tests_properties(sitl_fdd_hover_propeller_uncertain PROPERTIES ENVIRONMENT
+	"RFA_UNIT=propeller;RFA_MODE=off;RFA_STATE=2;RFA_FDD_MAX_S=0.12;RFA_ROTOR=0")
+
 add_test(NAME sitl_determinism COMMAND ${RFA_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_determinism.py $<TARGET_FILE:rfa>
 	${scenarios}/failure_hover.rfa)
 set_tests_properties(sitl_determinism PROPERTIES LABELS sitl TIMEOUT 900)
@@ -56,7 +71,8 @@ set_tests_properties(sitl_determinism PROPERTIES LABELS sitl TIMEOUT 900)
 rfa_add_scenario(sitl_fdd_yaw_manoeuvres fdd_yaw_manoeuvres.rfa --seed 2)
 
 # Long flights that repeat the code paths of shorter ones: the ASan tree leaves them out (Makefile).
-set_tests_properties(sitl_fdd_yaw_manoeuvres sitl_fdd_no_failure sitl_determinism
+set_tests_properties(sitl_fdd_yaw_manoeuvres sitl_fdd_no_failure sitl_determinism sitl_headline_uncertain
+	sitl_lemniscate_1ms_uncertain
 	sitl_failure_hover_rotor1 sitl_failure_hover_rotor2 sitl_failure_hover_rotor3
 	sitl_failure_lemniscate_rotor1 sitl_failure_lemniscate_rotor2 sitl_failure_lemniscate_rotor3
 	sitl_odometry_loss_3m sitl_odometry_loss_moving
