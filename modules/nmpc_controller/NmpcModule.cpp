@@ -252,7 +252,7 @@ bool NmpcModule::build_state(const vehicle_odometry_s &o, StateVector &x0, bool 
 }
 
 uint8_t NmpcModule::update_disturbance(const vehicle_odometry_s &odometry, uint8_t source, const StateVector &x0,
-				       bool thrust_measured)
+				       const InputVector &commanded, bool thrust_measured)
 {
 	if (!_observer_enabled) {
 		return nmpc_status_s::DISTURBANCE_OFF;
@@ -268,7 +268,7 @@ uint8_t NmpcModule::update_disturbance(const vehicle_odometry_s &odometry, uint8
 	const bool airborne = _vehicle_status.flight_phase != vehicle_status_s::PHASE_LANDED
 			      && x0[idx::p + 2] - _ground_z_m > kDisturbanceMinHeight_m;
 	const bool learn = airborne && source == nmpc_status_s::ODOMETRY_PRIMARY && thrust_measured;
-	const DisturbanceUpdate update = _observer.update(odometry.timestamp_sample, x0, learn);
+	const DisturbanceUpdate update = _observer.update(odometry.timestamp_sample, x0, commanded, learn);
 	_solver.set_disturbance(_observer.force_n(), _observer.torque_n_m());
 	return update == DisturbanceUpdate::updated ? nmpc_status_s::DISTURBANCE_LEARNING : nmpc_status_s::DISTURBANCE_HELD;
 }
@@ -414,13 +414,15 @@ void NmpcModule::Run()
 	}
 
 	const uint64_t started_ns = perf_counter_ns();
+	const InputVector flown = _solver.first_input();  // commanded since the last tick
+
 	// A plan initialised in this very tick (start-up, failure) starts now: nothing to move.
 	if (now != _last_tick_us) {
 		_solver.advance(timing::clamped_dt_s(_last_tick_us, now, kTickDt));
 	}
 
 	_last_tick_us = now;
-	const uint8_t disturbance_state = update_disturbance(*odometry, source, x0, thrust_measured);
+	const uint8_t disturbance_state = update_disturbance(*odometry, source, x0, flown, thrust_measured);
 	update_references(now, *odometry);
 	_solver.prepare();
 	const SolveStatus result = _solver.feedback(x0);

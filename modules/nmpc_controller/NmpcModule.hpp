@@ -54,9 +54,10 @@ private:
 	const vehicle_odometry_s *select_odometry(uint64_t now_us, uint8_t &source) const;
 	/// `thrust_measured`: every thrust state from fresh rotor telemetry (not from the last plan).
 	bool build_state(const vehicle_odometry_s &odometry, StateVector &x0, bool &thrust_measured);
-	/// The disturbance estimate from this tick's state, into the solver's prediction; returns the
-	/// nmpc_status DISTURBANCE_* state.
-	uint8_t update_disturbance(const vehicle_odometry_s &odometry, uint8_t source, const StateVector &x0, bool thrust_measured);
+	/// The disturbance estimate from this tick's state and the thrusts `commanded` since the last
+	/// tick, into the solver's prediction; returns the nmpc_status DISTURBANCE_* state.
+	uint8_t update_disturbance(const vehicle_odometry_s &odometry, uint8_t source, const StateVector &x0,
+				   const InputVector &commanded, bool thrust_measured);
 	void update_references(uint64_t now_us, const vehicle_odometry_s &odometry);
 	void publish_motors(uint64_t now_us, uint64_t sample_us, const InputVector &thrust, bool armed_idle);
 

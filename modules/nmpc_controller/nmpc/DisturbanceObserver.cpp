@@ -51,7 +51,7 @@ bool DisturbanceObserverParams::valid(std::string *reason) const
 		return fail("the sample interval and residual limits must be positive");
 	}
 
-	if (!positive(change_time_constant_s) || !positive(change_torque_n_m)
+	if (!positive(change_time_constant_s) || !positive(change_torque_n_m) || !positive(actuator_gap_n)
 	    || !(std::isfinite(change_hold_s) && change_hold_s >= 0.0)) {
 		return fail("the sudden-change filter and thresholds must be positive and its hold not negative");
 	}
@@ -93,6 +93,7 @@ void DisturbanceObserver::reset()
 	_raw_force_n.setZero();
 	_raw_torque_n_m.setZero();
 	_change_torque_n_m.setZero();
+	_actuator_gap_n.setZero();
 	_change_held_s = 0.0;
 }
 
@@ -115,12 +116,15 @@ void DisturbanceObserver::clamp_estimate()
 	_torque_n_m = _torque_n_m.cwiseMax(-t).cwiseMin(t);
 }
 
-bool DisturbanceObserver::sudden_change(double dt_s, const Eigen::Vector3d &torque_n_m)
+bool DisturbanceObserver::sudden_change(double dt_s, const Eigen::Vector3d &torque_n_m, const Eigen::Vector4d &actuator_gap_n)
 {
 	const double beta = std::min(dt_s / _params.change_time_constant_s, 1.0);
 	_change_torque_n_m += beta * (torque_n_m - _change_torque_n_m);
+	_actuator_gap_n += beta * (actuator_gap_n - _actuator_gap_n);
+	const bool large = _change_torque_n_m.lpNorm<Eigen::Infinity>() > _params.change_torque_n_m
+			   || _actuator_gap_n.maxCoeff() > _params.actuator_gap_n;
 
-	if (!(_change_torque_n_m.lpNorm<Eigen::Infinity>() > _params.change_torque_n_m)) {
+	if (!large) {
 		_change_held_s = 0.0;
 		return false;
 	}
@@ -129,7 +133,8 @@ bool DisturbanceObserver::sudden_change(double dt_s, const Eigen::Vector3d &torq
 	return _change_held_s <= _params.change_hold_s;
 }
 
-DisturbanceUpdate DisturbanceObserver::update(uint64_t sample_us, const StateVector &x_measured, bool learn)
+DisturbanceUpdate DisturbanceObserver::update(uint64_t sample_us, const StateVector &x_measured, const InputVector &commanded_n,
+		bool learn)
 {
 	const double norm = x_measured.segment<4>(idx::q).norm();
 
@@ -193,7 +198,16 @@ DisturbanceUpdate DisturbanceObserver::update(uint64_t sample_us, const StateVec
 	const Eigen::Vector3d innovation_force_n = _model.mass_kg * accel_m_s2;
 	const Eigen::Vector3d innovation_torque_n_m = _model.inertia_kg_m2.cwiseProduct(ang_accel_rad_s2);
 
-	if (sudden_change(dt_s, innovation_torque_n_m)) {
+	// How far each rotor's thrust is from its command (none for a failed rotor or unknown commands).
+	Eigen::Vector4d gap_n = Eigen::Vector4d::Zero();
+
+	for (int i = 0; i < 4; i++) {
+		if (i != _failed_rotor && std::isfinite(commanded_n[i])) {
+			gap_n[i] = std::abs(commanded_n[i] - x[idx::t + i]);
+		}
+	}
+
+	if (sudden_change(dt_s, innovation_torque_n_m, gap_n)) {
 		return anchor(DisturbanceUpdate::sudden_change);
 	}
 

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <cstdint>
+#include <limits>
 #include <string>
 
 #include <Eigen/Core>
@@ -32,6 +33,12 @@ struct DisturbanceObserverParams {
 	/// skipped sample breaks the cancellation of successive samples' noise.
 	double change_time_constant_s{0.03};
 	double change_torque_n_m{0.04};
+	/// A rotor whose measured thrust stays this far from its command through the same filter (a motor
+	/// that lost its drive coasts down while its command rises) holds the estimate too: the model's
+	/// yaw torque of that rotor is wrong then, and compensating it would change the other rotors'
+	/// commands, which detectors that watch the commanded thrusts read as their failure. The motor
+	/// lag makes ~1 N in brisk manoeuvres; a hold there only pauses learning.
+	double actuator_gap_n{2.0};
 	double change_hold_s{0.5};
 
 	/// Every invariant; on failure `reason` names the first one violated.
@@ -46,7 +53,7 @@ enum class DisturbanceUpdate {
 	same_sample,   ///< no new sample: nothing changed
 	not_finite,    ///< NaN or Inf somewhere, or no attitude: nothing changed
 	outlier,       ///< innovation beyond the plausible: the interval moved on, the estimate did not
-	sudden_change, ///< a large torque change within a few ticks: the estimate held for a while
+	sudden_change, ///< a large torque change or a rotor off its command: the estimate held for a while
 };
 const char *to_string(DisturbanceUpdate update);
 
@@ -78,9 +85,15 @@ public:
 	void set_failed_rotor(int rotor);
 	int failed_rotor() const { return _failed_rotor; }
 
-	/// One measured state (thrust states: measured rotor thrusts [N]) at `sample_us`; the estimate
-	/// learns only if `learn` (flying, clear of the ground).
-	DisturbanceUpdate update(uint64_t sample_us, const StateVector &x, bool learn);
+	/// One measured state (thrust states: measured rotor thrusts [N]) at `sample_us` with the rotor
+	/// thrusts commanded over the interval before it [N]; the estimate learns only if `learn`
+	/// (flying, clear of the ground). A non-finite command skips the actuator check only.
+	DisturbanceUpdate update(uint64_t sample_us, const StateVector &x, const InputVector &commanded_n, bool learn);
+	/// The same without commands (no actuator check).
+	DisturbanceUpdate update(uint64_t sample_us, const StateVector &x, bool learn)
+	{
+		return update(sample_us, x, InputVector::Constant(std::numeric_limits<double>::quiet_NaN()), learn);
+	}
 
 	const Eigen::Vector3d &force_n() const { return _force_n; }        ///< world frame
 	const Eigen::Vector3d &torque_n_m() const { return _torque_n_m; }  ///< body frame
@@ -91,7 +104,7 @@ public:
 private:
 	void clamp_estimate();
 	/// Tracks the innovation's short low-pass; true while a sudden change holds the estimate.
-	bool sudden_change(double dt_s, const Eigen::Vector3d &torque_n_m);
+	bool sudden_change(double dt_s, const Eigen::Vector3d &torque_n_m, const Eigen::Vector4d &actuator_gap_n);
 
 	ModelParams _model{};
 	DisturbanceObserverParams _params{};
@@ -104,6 +117,7 @@ private:
 	Eigen::Vector3d _raw_force_n{Eigen::Vector3d::Zero()};
 	Eigen::Vector3d _raw_torque_n_m{Eigen::Vector3d::Zero()};
 	Eigen::Vector3d _change_torque_n_m{Eigen::Vector3d::Zero()};  ///< torque innovation, short low-pass
+	Eigen::Vector4d _actuator_gap_n{Eigen::Vector4d::Zero()};     ///< |command - thrust|, short low-pass
 	double _change_held_s{0.0};  ///< how long the current sudden change has held the estimate
 };
 

@@ -488,6 +488,47 @@ TEST(DisturbanceObserver, HoldsThroughASuddenChangeBeyondItsBounds)
 	EXPECT_DOUBLE_EQ(observer.torque_n_m().x(), DisturbanceObserverParams{}.torque_max_n_m);
 }
 
+TEST(DisturbanceObserver, HoldsWhileARotorIsOffItsCommand)
+{
+	OpenLoop plant;
+	DisturbanceObserver observer;
+	ASSERT_TRUE(observer.configure(ModelParams{}, DisturbanceObserverParams{}));
+
+	for (int i = 0; i < 200; i++) {
+		plant.next();
+		ASSERT_NE(observer.update(plant.time_us, plant.x, plant.x.segment<4>(idx::t), true), DisturbanceUpdate::sudden_change);
+	}
+
+	// Rotor 1 lost its drive: its command rises while its thrust does not follow. The motion is
+	// unchanged here, so only the command gap can hold the estimate.
+	const Eigen::Vector3d learnt = observer.force_n();
+	int held = 0;
+
+	for (int i = 0; i < 60; i++) {
+		plant.next();
+		InputVector commanded = plant.x.segment<4>(idx::t);
+		commanded[1] += 3.0;
+		held += observer.update(plant.time_us, plant.x, commanded, true) == DisturbanceUpdate::sudden_change ? 1 : 0;
+	}
+
+	EXPECT_GE(held, 50) << "held once the gap is through the 30 ms filter";
+	EXPECT_LT((observer.force_n() - learnt).norm(), 0.05);
+
+	// The failed rotor's command is not checked once the failure is known (the vehicle, with that
+	// rotor's thrust gone, tumbles as the model predicts).
+	observer.set_failed_rotor(1);
+	plant.x[idx::t + 1] = 0.0;
+	plant.next();
+	observer.update(plant.time_us, plant.x, true);
+
+	for (int i = 0; i < 20; i++) {
+		plant.next();
+		InputVector commanded = plant.x.segment<4>(idx::t);
+		commanded[1] += 3.0;
+		EXPECT_NE(observer.update(plant.time_us, plant.x, commanded, true), DisturbanceUpdate::sudden_change);
+	}
+}
+
 TEST(DisturbanceObserver, ResetsOnArmingAndOnAFailureConfigurationChange)
 {
 	OpenLoop plant;
