@@ -37,8 +37,8 @@ struct DisturbanceObserverParams {
 	/// that lost its drive coasts down while its command rises) holds the estimate too: the model's
 	/// yaw torque of that rotor is wrong then, and compensating it would change the other rotors'
 	/// commands, which detectors that watch the commanded thrusts read as their failure. The motor
-	/// lag makes ~1 N in brisk manoeuvres; a hold there only pauses learning.
-	double actuator_gap_n{2.0};
+	/// lag makes up to ~1 N in brisk manoeuvres; a hold there only pauses learning.
+	double actuator_gap_n{1.0};
 	double change_hold_s{0.5};
 
 	/// Every invariant; on failure `reason` names the first one violated.
