@@ -72,7 +72,7 @@ rfa_add_scenario(sitl_fdd_yaw_manoeuvres fdd_yaw_manoeuvres.rfa --seed 2)
 
 # Long flights that repeat the code paths of shorter ones: the ASan tree leaves them out (Makefile).
 set_tests_properties(sitl_fdd_yaw_manoeuvres sitl_fdd_no_failure sitl_determinism sitl_headline_uncertain
-	sitl_lemniscate_1ms_uncertain
+	sitl_lemniscate_1ms_uncertain sitl_hover_uncertain sitl_fdd_hover_motor_uncertain sitl_fdd_hover_propeller_uncertain
 	sitl_failure_hover_rotor1 sitl_failure_hover_rotor2 sitl_failure_hover_rotor3
 	sitl_failure_lemniscate_rotor1 sitl_failure_lemniscate_rotor2 sitl_failure_lemniscate_rotor3
 	sitl_odometry_loss_3m sitl_odometry_loss_moving
