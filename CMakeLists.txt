@@ -37,6 +37,8 @@ endif()
 add_compile_options(-Wall -Wextra -Werror)
 
 include(CTest)
+# The sanitizer trees run the tests, never the benchmarks: they leave them out.
+option(RFA_BENCHMARKS "build the benchmarks (make bench)" ON)
 
 add_subdirectory(msg)
 add_subdirectory(platforms/common)

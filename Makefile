@@ -49,13 +49,13 @@ test: deps
 # load measurement (label load: timing, which a sanitizer distorts).
 test_asan: deps
 	@mkdir -p build
-	$(call configure_and_build,build/rfa_sitl_asan,rfa/sitl/default,-DRFA_SANITIZER=address,)
+	$(call configure_and_build,build/rfa_sitl_asan,rfa/sitl/default,-DRFA_SANITIZER=address -DRFA_BENCHMARKS=OFF,)
 	@cd build/rfa_sitl_asan && ctest --output-on-failure -j $(JOBS) --timeout 600 -LE "long|load"
 
 # Bus and scheduler stress tests and the daemon end to end (simulator thread running) under ThreadSanitizer.
 test_tsan: deps
 	@mkdir -p build
-	$(call configure_and_build,build/rfa_sitl_tsan,rfa/sitl/default,-DRFA_SANITIZER=thread,test_uorb_stress test_work_queue_threaded rfa romfs)
+	$(call configure_and_build,build/rfa_sitl_tsan,rfa/sitl/default,-DRFA_SANITIZER=thread -DRFA_BENCHMARKS=OFF,test_uorb_stress test_work_queue_threaded rfa romfs)
 	@cd build/rfa_sitl_tsan && TSAN_OPTIONS="halt_on_error=1 second_deadlock_stack=1" \
 		ctest --output-on-failure -L "stress|shell" --timeout 600
 

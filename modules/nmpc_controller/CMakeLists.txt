@@ -20,7 +20,7 @@ target_link_libraries(nmpc_solver PUBLIC trajectory)
 rfa_add_module(NAME nmpc_controller COMMAND nmpc REGISTER rfa_register_nmpc
 	SRCS NmpcModule.cpp DEPENDS nmpc_solver vehicle_model_params trajectory_message timing)
 
-if(BUILD_TESTING AND NOT CMAKE_CROSSCOMPILING)
+if(BUILD_TESTING AND NOT CMAKE_CROSSCOMPILING AND RFA_BENCHMARKS)
 	add_executable(bench_nmpc bench/bench_nmpc.cpp)
 	target_link_libraries(bench_nmpc PRIVATE nmpc_solver rfa_test_plant rfa_time)
 	set_target_properties(bench_nmpc PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bench)

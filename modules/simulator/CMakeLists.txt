@@ -49,7 +49,7 @@ if(BUILD_TESTING AND NOT CMAKE_CROSSCOMPILING)
 	set_tests_properties(test_plant_replay PROPERTIES LABELS unit TIMEOUT 120)
 endif()
 
-if(BUILD_TESTING AND NOT CMAKE_CROSSCOMPILING)
+if(BUILD_TESTING AND NOT CMAKE_CROSSCOMPILING AND RFA_BENCHMARKS)
 	find_package(benchmark REQUIRED)
 	add_executable(bench_simulator bench/bench_simulator.cpp)
 	target_link_libraries(bench_simulator PRIVATE sim_plant benchmark::benchmark)
