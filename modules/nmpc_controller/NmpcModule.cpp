@@ -390,7 +390,7 @@ void NmpcModule::Run()
 			_solver.set_failed_rotor(failed, x0);
 		}
 
-		// A new failure configuration resets the estimate (what it learnt belongs to the other one).
+		// A new failure configuration keeps the airframe part of the estimate and drops the yaw torque.
 		_observer.set_failed_rotor(failed);
 		_solver.set_disturbance(_observer.force_n(), _observer.torque_n_m());
 
