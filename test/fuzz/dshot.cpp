@@ -68,8 +68,12 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 
 		if (kind == "config") {
 			uint32_t poles = 0;
+			// A failed extraction still writes its target (0, or the maximum on overflow): the
+			// harness keeps its timeout unless the decoder was configured with the new one.
+			uint64_t requested_timeout_us = 0;
 
-			if (words >> poles >> timeout_us) {
+			if (words >> poles >> requested_timeout_us) {
+				timeout_us = requested_timeout_us;
 				decoder.configure(poles, timeout_us);
 			}
 
