@@ -2,11 +2,15 @@
 # RFA_SANITIZER=address: AddressSanitizer + UndefinedBehaviorSanitizer; thread: ThreadSanitizer.
 set(RFA_SANITIZER "" CACHE STRING "address | thread | empty")
 
+# A sanitizer's report needs file:line, not variables: line tables only (-g1) compile a third faster
+# than full debug information.
+set(RFA_SANITIZER_DEBUG_INFO -g1)
+
 if(RFA_SANITIZER STREQUAL "address")
-	add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+	add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer ${RFA_SANITIZER_DEBUG_INFO})
 	add_link_options(-fsanitize=address,undefined)
 elseif(RFA_SANITIZER STREQUAL "thread")
-	add_compile_options(-fsanitize=thread -fno-omit-frame-pointer)
+	add_compile_options(-fsanitize=thread -fno-omit-frame-pointer ${RFA_SANITIZER_DEBUG_INFO})
 	add_link_options(-fsanitize=thread)
 elseif(NOT RFA_SANITIZER STREQUAL "")
 	message(FATAL_ERROR "RFA_SANITIZER must be address, thread or empty, not '${RFA_SANITIZER}'")
@@ -19,6 +23,6 @@ if(RFA_FUZZ)
 	if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang" OR NOT RFA_SANITIZER STREQUAL "")
 		message(FATAL_ERROR "RFA_FUZZ needs -DCMAKE_CXX_COMPILER=clang++ and no RFA_SANITIZER")
 	endif()
-	add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+	add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer ${RFA_SANITIZER_DEBUG_INFO})
 	add_link_options(-fsanitize=address,undefined)
 endif()
