@@ -74,11 +74,13 @@ DetectorSettings FddModule::detector_settings_from_params(const VehicleModel &ve
 	settings.response_confirm_s = param_get<ParamId::FDD_RESP_CONF>();
 	settings.motor_time_constant_tolerance = param_get<ParamId::FDD_MOT_TAU_TOL>();
 	settings.propeller_threshold = param_get<ParamId::FDD_GAMMA_P>();
+	settings.propeller_isolation = param_get<ParamId::FDD_PROP_ISO>();
 	settings.propeller_confirm_s = param_get<ParamId::FDD_PROP_CONF>();
 	settings.degraded_threshold = param_get<ParamId::FDD_DEGR_GAMMA>();
 	settings.degraded_confirm_s = param_get<ParamId::FDD_DEGR_CONF>();
 	settings.observer_cutoff_hz = param_get<ParamId::FDD_OBS_CUTOFF>();
 	settings.takeoff_angular_threshold_rad_s2 = param_get<ParamId::FDD_TKO_ALPHA>();
+	settings.takeoff_relative_threshold = param_get<ParamId::FDD_TKO_REL>();
 	settings.takeoff_acceleration_threshold_m_s2 = param_get<ParamId::FDD_TKO_ACC>();
 	settings.takeoff_confirm_s = param_get<ParamId::FDD_TKO_CONF>();
 	settings.motor_time_constant_s = vehicle.motor_time_constant_s;

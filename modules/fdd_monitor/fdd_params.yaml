@@ -51,6 +51,13 @@ parameters:
     max: 1.0
     unit: ''
     description: Propeller index threshold gamma_P; P_i is the lost fraction of the thrust rotor i should make at its measured speed.
+  FDD_PROP_ISO:
+    type: float
+    default: 0.5
+    min: 0.05
+    max: 1.0
+    unit: ''
+    description: "Propeller isolation: a propeller loss (or partial loss) of rotor i is declared only while every other rotor's estimated thrust loss stays within this fraction of rotor i's. A model error in the yaw torque spreads over all four rotors alike (1: no isolation test)."
   FDD_PROP_CONF:
     type: float
     default: 0.02
@@ -86,7 +93,14 @@ parameters:
     min: 0.5
     max: 500.0
     unit: rad/s^2
-    description: Takeoff index threshold on the roll and pitch angular accelerations the measured rotor speeds do not explain.
+    description: Takeoff index threshold on the roll and pitch angular accelerations the measured rotor speeds do not explain (at least; see FDD_TKO_REL).
+  FDD_TKO_REL:
+    type: float
+    default: 0.65
+    min: 0.0
+    max: 1.0
+    unit: ''
+    description: "The takeoff index threshold on the angular accelerations is also at least this fraction of what a lost rotor at the rotors' mean measured thrust would cause: a centre-of-gravity offset tips the airframe in proportion to the thrust too, 5 mm by 45 % of a lost rotor on the reference airframe (0: FDD_TKO_ALPHA alone)."
   FDD_TKO_ACC:
     type: float
     default: 3.0

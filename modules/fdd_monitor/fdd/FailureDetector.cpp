@@ -87,6 +87,10 @@ bool DetectorSettings::valid(std::string *reason) const
 		return fail("propeller thresholds (gamma_P, degraded) must be in (0, 1]");
 	}
 
+	if (!(propeller_isolation > 0.0 && propeller_isolation <= 1.0)) {
+		return fail("the propeller isolation ratio must be in (0, 1]");
+	}
+
 	if (!(degraded_threshold < propeller_threshold)) {
 		return fail("the degraded threshold must stay below gamma_P");
 	}
@@ -102,6 +106,10 @@ bool DetectorSettings::valid(std::string *reason) const
 
 	if (!(takeoff_angular_threshold_rad_s2 > 0.0 && takeoff_acceleration_threshold_m_s2 > 0.0)) {
 		return fail("takeoff thresholds must be positive");
+	}
+
+	if (!(takeoff_relative_threshold >= 0.0 && takeoff_relative_threshold <= 1.0)) {
+		return fail("the relative takeoff threshold must be in [0, 1]");
 	}
 
 	if (!(motor_time_constant_tolerance >= 1.0 && motor_time_constant_tolerance <= 10.0)) {
@@ -145,6 +153,8 @@ bool FailureDetector::configure(const DetectorSettings &settings, const Observer
 
 	_settings = settings;
 	_dt_s = 1.0 / sample_hz;
+	const double arm_m = model.rotor_distance_m * 0.70710678118654752;
+	_arm_over_inertia = {arm_m / model.inertia_kg_m2.x(), arm_m / model.inertia_kg_m2.y()};
 	reset();
 	return true;
 }
@@ -294,14 +304,28 @@ bool FailureDetector::detect_motor_coasting(int i, const DetectorInput &in)
 	return false;
 }
 
+bool FailureDetector::isolated_loss(int i) const
+{
+	const Eigen::Vector4d &loss_n = _observer.thrust_loss_n();
+
+	for (int k = 0; k < 4; k++) {
+		if (k != i && std::abs(loss_n[k]) > _settings.propeller_isolation * loss_n[i]) {
+			return false;
+		}
+	}
+
+	return true;
+}
+
 bool FailureDetector::detect_propeller_loss(int i, const DetectorInput &in, bool airborne)
 {
 	const DetectorSettings &s = _settings;
 	const RotorReport &r = _rotors[i];
-	// A rotor that turns as commanded but lifts (almost) nothing.
+	// A rotor that turns as commanded but lifts (almost) nothing, alone.
 	const bool turning = r.motor_index > s.response_threshold;
+	const bool lost = turning && r.propeller_index > s.propeller_threshold && isolated_loss(i);
 
-	if (airborne && confirmed(_propeller_timer_s[i], turning && r.propeller_index > s.propeller_threshold, s.propeller_confirm_s)) {
+	if (airborne && confirmed(_propeller_timer_s[i], lost, s.propeller_confirm_s)) {
 		latch(i, RotorState::propeller_failed, Detector::propeller_observer, in.time_us);
 		return true;
 	}
@@ -316,7 +340,8 @@ void FailureDetector::detect_partial_loss(int i, const DetectorInput &in, bool a
 	const bool turning = r.motor_index > s.response_threshold;
 
 	if (airborne && r.state == RotorState::ok
-	    && confirmed(_degraded_timer_s[i], turning && r.propeller_index > s.degraded_threshold, s.degraded_confirm_s)) {
+	    && confirmed(_degraded_timer_s[i], turning && r.propeller_index > s.degraded_threshold && isolated_loss(i),
+			 s.degraded_confirm_s)) {
 		latch(i, RotorState::degraded, Detector::propeller_observer, in.time_us);
 	}
 
@@ -355,8 +380,10 @@ bool FailureDetector::detect_takeoff_failure(const DetectorInput &in, const Eige
 	// The angular acceleration the rotor speeds do not explain: the controller's own roll and
 	// pitch commands (gusts at liftoff) are explained, a lost rotor's torque is not.
 	const Eigen::Vector2d unexplained = _observer.unexplained_angular_acceleration().head<2>();
-	const int rotor = takeoff_rotor(unexplained, horizontal, s.takeoff_angular_threshold_rad_s2,
-					s.takeoff_acceleration_threshold_m_s2);
+	const Eigen::Vector2d lost_rotor_rad_s2 = _observer.expected_thrust_n().mean() * _arm_over_inertia;
+	const Eigen::Vector2d threshold_rad_s2 =
+		(s.takeoff_relative_threshold * lost_rotor_rad_s2).cwiseMax(s.takeoff_angular_threshold_rad_s2);
+	const int rotor = takeoff_rotor(unexplained, horizontal, threshold_rad_s2, s.takeoff_acceleration_threshold_m_s2);
 
 	for (int i = 0; i < 4; i++) {
 		if (confirmed(_takeoff_timer_s[i], rotor == i, s.takeoff_confirm_s)) {

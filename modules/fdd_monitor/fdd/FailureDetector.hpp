@@ -26,8 +26,17 @@ struct DetectorSettings {
 	double propeller_confirm_s{0.02};
 	double degraded_threshold{0.25};       ///< a partial loss: P_i above this for degraded_confirm_s
 	double degraded_confirm_s{0.3};
+	/// A propeller loss is one rotor's: every other rotor's estimated thrust loss stays within this
+	/// fraction of it (1: no such test). A model error in the yaw torque (kappa_t, I_zz, rotor
+	/// inertia) maps onto all four rotors alike, and on a rotor turning slowly in a yaw step it
+	/// reads as a lost propeller.
+	double propeller_isolation{0.5};
 	double observer_cutoff_hz{15.0};
-	double takeoff_angular_threshold_rad_s2{9.0};  ///< gamma_Q for alpha_x, alpha_y
+	double takeoff_angular_threshold_rad_s2{9.0};  ///< gamma_Q for alpha_x, alpha_y (at least)
+	/// gamma_Q is also at least this fraction of the angular acceleration a rotor lost at the
+	/// rotors' mean thrust would cause: a CoG offset tips the airframe with the thrust too (5 mm
+	/// makes 45 % of a lost rotor on the reference airframe), and is no failure (0: absolute only).
+	double takeoff_relative_threshold{0.65};
 	double takeoff_acceleration_threshold_m_s2{3.0}; ///< gamma_Q for the horizontal acceleration
 	double takeoff_confirm_s{0.004};
 	double motor_time_constant_s{0.030};
@@ -72,6 +81,7 @@ private:
 	bool detect_motor_coasting(int rotor, const DetectorInput &in);                 ///< M_i <= response threshold
 	bool detect_propeller_loss(int rotor, const DetectorInput &in, bool airborne);  ///< P_i > gamma_P
 	void detect_partial_loss(int rotor, const DetectorInput &in, bool airborne);    ///< P_i > degraded threshold
+	bool isolated_loss(int i) const;  ///< rotor i's estimated loss is the only large one
 	bool detect_takeoff_failure(const DetectorInput &in, const Eigen::Matrix3d &R); ///< the takeoff index Q_i
 
 	void latch(int rotor, RotorState state, Detector detector, uint64_t time_us);
@@ -79,6 +89,7 @@ private:
 
 	DetectorSettings _settings;
 	ThrustLossObserver _observer;
+	Eigen::Vector2d _arm_over_inertia{Eigen::Vector2d::Zero()};  ///< a / I_xx, a / I_yy [1/(kg m)]
 	double _dt_s{0.005};
 	std::array<RotorReport, 4> _rotors{};
 	Eigen::Vector4d _modelled_rpm{Eigen::Vector4d::Zero()};

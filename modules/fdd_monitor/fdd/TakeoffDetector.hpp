@@ -31,14 +31,14 @@ constexpr LossPattern loss_pattern(int rotor)
 /// acceleration both beyond gamma_alpha with rotor i's signs, or filtered horizontal acceleration
 /// both beyond gamma_a with its signs. Returns the rotor, -1 for none.
 inline int takeoff_rotor(const Eigen::Vector2d &angular_acceleration_rad_s2, const Eigen::Vector2d &acceleration_m_s2,
-			 double angular_threshold_rad_s2, double acceleration_threshold_m_s2)
+			 const Eigen::Vector2d &angular_threshold_rad_s2, double acceleration_threshold_m_s2)
 {
 	for (int rotor = 0; rotor < 4; rotor++) {
 		const LossPattern p = loss_pattern(rotor);
 		bool angular = true, linear = true;
 
 		for (int axis = 0; axis < 2; axis++) {
-			angular = angular && p.angular_acceleration[axis] * angular_acceleration_rad_s2[axis] >= angular_threshold_rad_s2;
+			angular = angular && p.angular_acceleration[axis] * angular_acceleration_rad_s2[axis] >= angular_threshold_rad_s2[axis];
 			linear = linear && p.acceleration[axis] * acceleration_m_s2[axis] >= acceleration_threshold_m_s2;
 		}
 

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <memory>
 #include <string>
 
 #include <fdd/FailureDetector.hpp>
@@ -386,12 +387,12 @@ TEST(TakeoffDetector, SignPatternsFollowTheGeometry)
 	for (int rotor = 0; rotor < 4; rotor++) {
 		const LossPattern p = loss_pattern(rotor);
 		const Eigen::Vector2d alpha(20.0 * p.angular_acceleration[0], 20.0 * p.angular_acceleration[1]);
-		EXPECT_EQ(takeoff_rotor(alpha, Eigen::Vector2d::Zero(), 12.0, 2.0), rotor);
+		EXPECT_EQ(takeoff_rotor(alpha, Eigen::Vector2d::Zero(), Eigen::Vector2d::Constant(12.0), 2.0), rotor);
 		const Eigen::Vector2d accel(3.0 * p.acceleration[0], 3.0 * p.acceleration[1]);
-		EXPECT_EQ(takeoff_rotor(Eigen::Vector2d::Zero(), accel, 12.0, 2.0), rotor);
+		EXPECT_EQ(takeoff_rotor(Eigen::Vector2d::Zero(), accel, Eigen::Vector2d::Constant(12.0), 2.0), rotor);
 	}
 
-	EXPECT_EQ(takeoff_rotor(Eigen::Vector2d(20.0, 5.0), Eigen::Vector2d::Zero(), 12.0, 2.0), -1) << "one axis is not enough";
+	EXPECT_EQ(takeoff_rotor(Eigen::Vector2d(20.0, 5.0), Eigen::Vector2d::Zero(), Eigen::Vector2d::Constant(12.0), 2.0), -1) << "one axis is not enough";
 }
 
 TEST(FailureDetector, TakeoffIndexNamesEachRotorWithin20ms)
@@ -424,6 +425,38 @@ TEST(FailureDetector, TakeoffIndexWaitsUntilClearOfTheGround)
 	feed.run_until_detection(0.1);
 	feed.plant().motor(0).remove_propeller();
 	EXPECT_LT(feed.run_until_detection(0.05), 0.0);
+}
+
+TEST(FailureDetector, TakeoffIndexTakesACentreOfGravityOffsetForNoFailure)
+{
+	// A CoG 5.5 mm off on both axes, towards rotor 0's corner, climbing out level: the rotors on
+	// that side push more, as the controller makes them, so the measured rotor speeds explain a
+	// torque the body does not feel, half of what a lost rotor makes (rotor 0's pattern). The
+	// exact airframe's losses are found as fast as before (TakeoffIndexNamesEachRotorWithin20ms).
+	rfa::sim::VehicleDeviation deviation;
+	deviation.cog_offset_m = {0.0055, -0.0055, 0.0};
+	const double arm_m = rfa::RigidBodyParams{}.rotor_distance_m * std::sqrt(0.5);
+	std::array<double, 4> level_climb_rpm{};
+
+	for (int i = 0; i < 4; i++) {
+		const auto &sign = rfa::RotorGeometry::kPositionSign[i];
+		const double share = 1.0 + (sign[0] * deviation.cog_offset_m.x() + sign[1] * deviation.cog_offset_m.y()) / arm_m;
+		level_climb_rpm[i] = 15500.0 * std::sqrt(share);
+	}
+
+	auto climb = [&](double relative_threshold) {
+		DetectorSettings settings;
+		settings.takeoff_relative_threshold = relative_threshold;
+		auto feed = std::make_unique<PlantFeed>(FlightPhase::takeoff, false, deviation, settings);
+		feed->command() = level_climb_rpm;
+		return feed;
+	};
+
+	EXPECT_GE(climb(0.0)->run_until_detection(0.25), 0.0) << "FDD_TKO_ALPHA alone takes the offset for a lost rotor";
+	auto feed = climb(DetectorSettings{}.takeoff_relative_threshold);
+	EXPECT_LT(feed->run_until_detection(0.25), 0.0);
+	const Eigen::Vector3d body_z = feed->plant().state().attitude * Eigen::Vector3d::UnitZ();
+	EXPECT_GT(body_z.z(), std::cos(0.1)) << "the climb is level";
 }
 
 TEST(FailureDetector, NotFiniteInputIsIgnoredAndCounted)
@@ -522,6 +555,59 @@ TEST(FailureDetector, YawStepsOfEverySizeDetectNothing)
 			EXPECT_LT(largest_index, DetectorSettings{}.degraded_threshold)
 				<< "yaw step " << sign * step << ": P_i stays below even the partial-loss threshold";
 		}
+	}
+}
+
+TEST(FailureDetector, YawStepsOnAnAirframeOffItsModelDetectNothing)
+{
+	// The yaw torque is what a real airframe gets least right: kappa_t 20 % off per rotor, I_zz
+	// 15 %, rotor inertia 20 %, and thrust coefficients 5 % off by spin direction (the total thrust
+	// is off, the roll and pitch torques are not). The residual spreads over all four rotors alike
+	// and reads as a lost propeller on the rotors turning slowly, unless a loss must be one rotor's.
+	rfa::sim::VehicleDeviation deviation;
+	deviation.yaw_torque_scale = {1.2, 1.2, 0.8, 0.8};
+	deviation.inertia_scale = {1.0, 1.0, 1.15};
+	deviation.rotor_inertia_scale = 1.2;
+	deviation.thrust_coefficient_scale = {0.95, 0.95, 1.05, 1.05};
+
+	auto yaw_steps_detect = [&](double isolation) {
+		DetectorSettings settings;
+		settings.propeller_isolation = isolation;
+
+		for (const double step : {0.5, 0.7, 0.9}) {
+			for (const double sign : {1.0, -1.0}) {
+				PlantFeed feed(FlightPhase::flying, true, deviation, settings);
+
+				for (int k = 0; k < 200; k++) {
+					const double s = k >= 20 && k < 80 ? sign * step : (k >= 80 && k < 140 ? -sign * step : 0.0);
+					const double down = std::sqrt(1.0 - s), up = std::sqrt(1.0 + s);
+					feed.command() = {kHoverRpm * down, kHoverRpm * down, kHoverRpm * up, kHoverRpm * up};
+					feed.tick();
+				}
+
+				if (feed.detector.failed_rotor() >= 0 || feed.detector.rotors()[0].state != RotorState::ok
+				    || feed.detector.rotors()[1].state != RotorState::ok || feed.detector.rotors()[2].state != RotorState::ok
+				    || feed.detector.rotors()[3].state != RotorState::ok) {
+					return true;
+				}
+			}
+		}
+
+		return false;
+	};
+
+	EXPECT_TRUE(yaw_steps_detect(1.0)) << "without the isolation test the yaw model error reads as a loss";
+	EXPECT_FALSE(yaw_steps_detect(DetectorSettings{}.propeller_isolation));
+
+	// The isolation test leaves a real loss on the same airframe found as fast as the exact one.
+	for (int rotor = 0; rotor < 4; rotor++) {
+		PlantFeed feed(FlightPhase::flying, true, deviation);
+		feed.run_until_detection(0.2);
+		feed.plant().motor(rotor).remove_propeller();
+		const double t = feed.run_until_detection(0.3);
+		EXPECT_GT(t, 0.0) << "rotor " << rotor;
+		EXPECT_LE(t, 0.12) << "rotor " << rotor;
+		EXPECT_EQ(feed.detector.failed_rotor(), rotor);
 	}
 }
 
