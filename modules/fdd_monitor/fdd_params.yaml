@@ -96,18 +96,18 @@ parameters:
     description: Takeoff index threshold on the roll and pitch angular accelerations the measured rotor speeds do not explain (at least; see FDD_TKO_REL).
   FDD_TKO_REL:
     type: float
-    default: 0.65
+    default: 0.5
     min: 0.0
     max: 1.0
     unit: ''
     description: "The takeoff index threshold on the angular accelerations is also at least this fraction of what a lost rotor at the rotors' mean measured thrust would cause: a centre-of-gravity offset tips the airframe in proportion to the thrust too, 5 mm by 45 % of a lost rotor on the reference airframe (0: FDD_TKO_ALPHA alone)."
   FDD_TKO_ACC:
     type: float
-    default: 3.0
+    default: 6.0
     min: 0.1
     max: 50.0
     unit: m/s^2
-    description: Takeoff index threshold on the horizontal accelerations (heading frame).
+    description: "Takeoff index threshold on the horizontal accelerations (heading frame): 6 m/s^2 is a 31 deg tilt, beyond a healthy liftoff in gusts with a centre-of-gravity offset and the rotors' vibration in the accelerometer (3 raised false alarms there)."
   FDD_TKO_CONF:
     type: float
     default: 0.004

@@ -36,8 +36,10 @@ struct DetectorSettings {
 	/// gamma_Q is also at least this fraction of the angular acceleration a rotor lost at the
 	/// rotors' mean thrust would cause: a CoG offset tips the airframe with the thrust too (5 mm
 	/// makes 45 % of a lost rotor on the reference airframe), and is no failure (0: absolute only).
-	double takeoff_relative_threshold{0.65};
-	double takeoff_acceleration_threshold_m_s2{3.0}; ///< gamma_Q for the horizontal acceleration
+	double takeoff_relative_threshold{0.5};
+	/// gamma_Q for the horizontal acceleration: 6 m/s^2 is a 31 deg tilt, beyond a healthy
+	/// liftoff in gusts with a CoG offset and the rotors' vibration in the accelerometer.
+	double takeoff_acceleration_threshold_m_s2{6.0};
 	double takeoff_confirm_s{0.004};
 	double motor_time_constant_s{0.030};
 	/// A healthy motor's time constant lies within [sigma / k, sigma * k]: the expected speed is the

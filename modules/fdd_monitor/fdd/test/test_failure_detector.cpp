@@ -429,12 +429,13 @@ TEST(FailureDetector, TakeoffIndexWaitsUntilClearOfTheGround)
 
 TEST(FailureDetector, TakeoffIndexTakesACentreOfGravityOffsetForNoFailure)
 {
-	// A CoG 5.5 mm off on both axes, towards rotor 0's corner, climbing out level: the rotors on
+	// A CoG 5 mm off on both axes (SIM_UNCERTAINTY 1's largest), towards rotor 0's corner, climbing
+	// out level: the rotors on
 	// that side push more, as the controller makes them, so the measured rotor speeds explain a
-	// torque the body does not feel, half of what a lost rotor makes (rotor 0's pattern). The
+	// torque the body does not feel, 45 % of what a lost rotor makes (rotor 0's pattern). The
 	// exact airframe's losses are found as fast as before (TakeoffIndexNamesEachRotorWithin20ms).
 	rfa::sim::VehicleDeviation deviation;
-	deviation.cog_offset_m = {0.0055, -0.0055, 0.0};
+	deviation.cog_offset_m = {0.005, -0.005, 0.0};
 	const double arm_m = rfa::RigidBodyParams{}.rotor_distance_m * std::sqrt(0.5);
 	std::array<double, 4> level_climb_rpm{};
 
