@@ -6,6 +6,7 @@ set(RFA_LOCKSTEP OFF)            # real-time threads on the monotonic clock
 set(RFA_MODULES
 	sensors
 	inertial_odometry
+	lio_estimator
 	fdd_monitor
 	nmpc_controller
 	commander

@@ -6,6 +6,7 @@ set(RFA_LOCKSTEP ON)             # the simulator owns time
 set(RFA_MODULES
 	sensors
 	inertial_odometry
+	lio_estimator
 	simulator
 	fdd_monitor
 	nmpc_controller

@@ -1,0 +1,12 @@
+# SPDX-License-Identifier: MIT
+# LiDAR-inertial odometry: the estimator library (iterated error-state Kalman filter, de-skew,
+# point-to-plane update, incremental voxel map).
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+
+add_library(lio STATIC lio/VoxelMap.cpp)
+target_include_directories(lio PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(lio PUBLIC Eigen3::Eigen)
+
+if(BUILD_TESTING AND NOT CMAKE_CROSSCOMPILING)
+	rfa_add_test(NAME test_lio SRCS lio/test/test_voxel_map.cpp LIBS lio)
+endif()
