@@ -3,10 +3,18 @@
 # point-to-plane update, incremental voxel map).
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 
-add_library(lio STATIC lio/VoxelMap.cpp)
+add_library(lio STATIC
+	lio/ErrorStateKalmanFilter.cpp
+	lio/ImuPoseTrack.cpp
+	lio/LidarInertialOdometry.cpp
+	lio/LioState.cpp
+	lio/PointDownsampler.cpp
+	lio/VoxelMap.cpp
+)
 target_include_directories(lio PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(lio PUBLIC Eigen3::Eigen)
 
 if(BUILD_TESTING AND NOT CMAKE_CROSSCOMPILING)
-	rfa_add_test(NAME test_lio SRCS lio/test/test_voxel_map.cpp LIBS lio)
+	rfa_add_test(NAME test_lio SRCS lio/test/test_error_state_filter.cpp lio/test/test_lidar_inertial_odometry.cpp lio/test/test_voxel_map.cpp
+		LIBS lio rfa_test_plant)
 endif()
