@@ -4,6 +4,7 @@ rfa_add_msgs(FILES
 	EscStatus.msg
 	EscTelemetry.msg
 	LogMessage.msg
+	LioStatus.msg
 	LoggerStatus.msg
 	NmpcStatus.msg
 	OrbTest.msg

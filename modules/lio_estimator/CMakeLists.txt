@@ -18,3 +18,6 @@ if(BUILD_TESTING AND NOT CMAKE_CROSSCOMPILING)
 	rfa_add_test(NAME test_lio SRCS lio/test/test_error_state_filter.cpp lio/test/test_lidar_inertial_odometry.cpp lio/test/test_voxel_map.cpp
 		LIBS lio rfa_test_plant)
 endif()
+
+rfa_add_params(lio_params.yaml)
+rfa_add_module(NAME lio_estimator COMMAND lio REGISTER rfa_register_lio SRCS LioModule.cpp DEPENDS lio)

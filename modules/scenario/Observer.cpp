@@ -84,11 +84,37 @@ void Observer::step()
 
 	while (_truth_sub.update(truth)) {
 		_truth = truth;
+		_truth_history[_truth_next++ % _truth_history.size()] = truth;
 		const Eigen::Vector3d position(truth.position_m[0], truth.position_m[1], truth.position_m[2]);
 		const Eigen::Vector3d reference = _have_trajectory ? _trajectory.evaluate(truth.timestamp).position : position;
 		const bool landing = _vehicle_status.flight_phase == vehicle_status_s::PHASE_LANDING
 				     || _vehicle_status.flight_phase == vehicle_status_s::PHASE_LANDED;
 		metrics.sample(truth.timestamp * 1e-6, position, reference, truth.angular_velocity_rad_s[2], landing);
+	}
+
+	vehicle_odometry_s estimate{};
+	auto yaw_of = [](const vehicle_odometry_s &o) {
+		return std::atan2(2.0 * (o.q[0] * o.q[3] + o.q[1] * o.q[2]), 1.0 - 2.0 * (o.q[2] * o.q[2] + o.q[3] * o.q[3]));
+	};
+	auto position_of = [](const vehicle_odometry_s &o) { return Eigen::Vector3d(o.position_m[0], o.position_m[1], o.position_m[2]); };
+
+	while (_estimate_sub.update(estimate)) {
+		// The truth sample nearest the estimate's instant.
+		const vehicle_odometry_s *nearest = nullptr;
+
+		for (const vehicle_odometry_s &t : _truth_history) {
+			const auto distance = [&](const vehicle_odometry_s &o) {
+				return o.timestamp > estimate.timestamp_sample ? o.timestamp - estimate.timestamp_sample : estimate.timestamp_sample - o.timestamp;
+			};
+
+			if (t.timestamp != 0 && (nearest == nullptr || distance(t) < distance(*nearest))) {
+				nearest = &t;
+			}
+		}
+
+		if (nearest != nullptr) {
+			metrics.estimate(position_of(estimate), yaw_of(estimate), position_of(*nearest), yaw_of(*nearest), estimate.valid);
+		}
 	}
 }
 

@@ -42,6 +42,7 @@ private:
 	uORB::Subscription<vehicle_status_s> _vehicle_status_sub{topic::vehicle_status};
 	uORB::Subscription<simulator_status_s> _simulator_sub{topic::simulator_status};
 	uORB::Subscription<vehicle_odometry_s> _truth_sub{topic::vehicle_odometry_groundtruth};
+	uORB::Subscription<vehicle_odometry_s> _estimate_sub{topic::vehicle_odometry};
 	uORB::Subscription<rotor_failure_status_s> _failure_sub{topic::rotor_failure_status};
 	uORB::Subscription<logger_status_s> _logger_sub{topic::logger_status};
 	std::array<uint8_t, 4> _detected_state{};
@@ -50,6 +51,9 @@ private:
 	vehicle_status_s _vehicle_status{};
 	simulator_status_s _simulator{};
 	vehicle_odometry_s _truth{};
+	/// The recent truth, to compare an estimate with the truth at its own instant.
+	std::array<vehicle_odometry_s, 128> _truth_history{};
+	size_t _truth_next{0};
 	uint32_t _failures_seen{0};
 };
 

@@ -465,7 +465,7 @@ void SimulatorModule::publish_sensors(const SensorOutputs &out)
 	}
 
 	// Read live: switching the odometry stand-in off in flight is how tests lose odometry.
-	if (out.odometry_due && param_get<params::ParamId::SIM_ODOM_EN>() != 0) {
+	if (out.odometry_due && param_get<params::ParamId::SIM_ODOM_EN>() != 0 && param_get<params::ParamId::LIO_EN>() == 0) {
 		vehicle_odometry_s odometry{};
 		to_odometry(out.odometry, out.time_us, out.odometry_measured_us, odometry);
 		const OdometryNoiseParams &noise = _simulation->config().odometry;

@@ -112,7 +112,7 @@ parameters:
     min: 0
     max: 1
     unit: ''
-    description: Publish vehicle_odometry from noisy, delayed ground truth (stand-in for the LiDAR odometry).
+    description: Publish vehicle_odometry from noisy, delayed ground truth, the stand-in for the LiDAR odometry (never while LIO_EN is 1, when lio publishes it).
   SIM_ODOM_P_STD:
     type: float
     default: 0.003

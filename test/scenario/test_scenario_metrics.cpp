@@ -27,6 +27,25 @@ TEST(ScenarioMetrics, RmseIsTheStandardOneOverTheWindowOnly)
 	EXPECT_NEAR(m.windows()[0].rmse_m, m.rmse_m(), 1e-12);
 }
 
+TEST(ScenarioMetrics, EstimateRmseYawAndDriftCountValidEstimatesOnly)
+{
+	ScenarioMetrics m;
+
+	// 10 m flown along x; the estimate 3 cm off in y and 1 deg off in heading, one invalid sample.
+	for (int k = 0; k <= 100; k++) {
+		const Eigen::Vector3d truth(0.1 * k, 0, 1);
+		m.sample(0.01 * k, truth, truth, 0.0);
+		m.estimate(truth + Eigen::Vector3d(0, 0.03, 0), M_PI - 0.5 * M_PI / 180.0, truth, -M_PI + 0.5 * M_PI / 180.0, true);
+	}
+
+	m.estimate({50, 50, 50}, 0.0, {0, 0, 1}, 0.0, false);
+	EXPECT_EQ(m.estimate_invalid_samples(), 1u);
+	EXPECT_NEAR(m.estimate_rmse_m(), 0.03, 1e-12);
+	EXPECT_NEAR(m.estimate_yaw_rmse_deg(), 1.0, 1e-9) << "across +-180 deg";
+	EXPECT_NEAR(m.distance_flown_m(), 10.0, 1e-9);
+	EXPECT_NEAR(m.drift_percent(), 0.3, 1e-9);
+}
+
 TEST(ScenarioMetrics, AfterTheFailureAltitudeSpinAndSuccess)
 {
 	ScenarioMetrics m;

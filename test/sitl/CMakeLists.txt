@@ -82,3 +82,11 @@ set_tests_properties(sitl_fdd_yaw_manoeuvres sitl_fdd_no_failure sitl_determinis
 rfa_add_scenario(sitl_fdd_hover_propeller_fast_filters fdd_hover.rfa --set SENS_ACC_CUTOFF=150 --set SENS_AACC_CUTOFF=120)
 set_tests_properties(sitl_fdd_hover_propeller_fast_filters PROPERTIES ENVIRONMENT
 	"RFA_UNIT=propeller;RFA_MODE=off;RFA_STATE=2;RFA_FDD_MAX_S=0.12;RFA_ROTOR=1")
+
+# The LiDAR-inertial odometry in the loop (LIO_EN 1, no stand-in odometry) in the room: a hover and
+# the figure-eight, and a propeller loss followed by 25 s of spinning flight. Long: the LiDAR is
+# cast and matched 200 000 points a second; the ASan tree has the estimator's code from test_lio.
+rfa_add_scenario(sitl_lio_room lio_room.rfa --seed 1)
+rfa_add_scenario(sitl_lio_room_failure_rotor2 lio_room_failure.rfa --seed 2)
+set_tests_properties(sitl_lio_room_failure_rotor2 PROPERTIES ENVIRONMENT "RFA_ROTOR=2")
+set_tests_properties(sitl_lio_room sitl_lio_room_failure_rotor2 PROPERTIES LABELS "sitl;long")

@@ -36,7 +36,7 @@ bool LioSettings::valid() const
 {
 	const bool rotation_ok = (lidar_rotation.transpose() * lidar_rotation - Eigen::Matrix3d::Identity()).norm() < 1e-6
 				 && lidar_rotation.determinant() > 0.0;
-	return rotation_ok && lidar_position_m.allFinite() && map.valid() && min_range_m >= 0.0 && scan_leaf_m > 0.0
+	return rotation_ok && lidar_position_m.allFinite() && imu_position_m.allFinite() && start_position_m.allFinite() && map.valid() && min_range_m >= 0.0 && scan_leaf_m > 0.0
 	       && max_update_points >= 10 && neighbours >= 3 && neighbours <= VoxelMap::kMaxNeighbours && neighbour_distance_m > 0.0
 	       && neighbour_distance_m <= map.voxel_size_m && plane_thickness_m > 0.0 && point_sigma_m > 0.0 && max_iterations >= 1
 	       && max_iterations <= 20 && converged_position_m > 0.0 && converged_attitude_rad > 0.0 && min_residuals >= 6
@@ -149,6 +149,7 @@ void LidarInertialOdometry::initialise_from_rest()
 	x.gravity_m_s2 = {0.0, 0.0, -kGravity_m_s2};
 	x.gyro_bias_rad_s = gyro;
 	x.accel_bias_m_s2 = force - kGravity_m_s2 * force.normalized();
+	x.position_m = _settings.start_position_m + x.attitude * _settings.imu_position_m;
 
 	Covariance P = Covariance::Zero();
 	P.diagonal().segment<3>(index::kPosition).setConstant(1e-6);
@@ -354,7 +355,8 @@ LidarInertialOdometry::ScanResult LidarInertialOdometry::process_scan(std::span<
 			continue;
 		}
 
-		const Eigen::Vector3d body = _settings.lidar_rotation * p.point_m.cast<double>() + _settings.lidar_position_m;
+		const Eigen::Vector3d body =
+			_settings.lidar_rotation * p.point_m.cast<double>() + _settings.lidar_position_m - _settings.imu_position_m;
 		_body_points.push_back(_track.to_end_frame(body, std::min(p.time_us, end_us)).cast<float>());
 	}
 
@@ -461,12 +463,14 @@ OdometryEstimate LidarInertialOdometry::odometry() const
 	}
 
 	const Covariance &P = _filter.covariance();
+	// The filter's frame is the IMU's: the body origin sits at -imu_position_m from it.
+	const Eigen::Vector3d rate = _imu_count > 0 ? Eigen::Vector3d(imu_at(_imu_count - 1).gyro_rad_s - _output.gyro_bias_rad_s)
+						    : Eigen::Vector3d::Zero();
 	e.time_us = _output_time_us;
-	e.position_m = _output.position_m;
+	e.position_m = _output.position_m - _output.attitude * _settings.imu_position_m;
 	e.attitude = Eigen::Quaterniond(_output.attitude).normalized();
-	e.velocity_m_s = _output.velocity_m_s;
-	e.body_rate_rad_s = _imu_count > 0 ? Eigen::Vector3d(imu_at(_imu_count - 1).gyro_rad_s - _output.gyro_bias_rad_s)
-					   : Eigen::Vector3d::Zero();
+	e.velocity_m_s = _output.velocity_m_s - _output.attitude * rate.cross(_settings.imu_position_m);
+	e.body_rate_rad_s = rate;
 	e.position_variance_m2 = P.diagonal().segment<3>(index::kPosition);
 	e.attitude_variance_rad2 = P.diagonal().segment<3>(index::kAttitude);
 	e.velocity_variance_m2_s2 = P.diagonal().segment<3>(index::kVelocity);

@@ -25,9 +25,14 @@ struct LidarPoint {
 };
 
 struct LioSettings {
-	/// LiDAR frame in the IMU (body) frame: rotation LiDAR -> IMU and the LiDAR origin [m].
+	/// LiDAR frame in the body frame: rotation LiDAR -> body and the LiDAR origin [m].
 	Eigen::Matrix3d lidar_rotation{Eigen::Matrix3d::Identity()};
 	Eigen::Vector3d lidar_position_m{0.0, 0.0, 0.08};
+	/// The IMU's origin in the body frame (axes aligned): the filter runs in the IMU frame, the
+	/// estimate is given for the body origin.
+	Eigen::Vector3d imu_position_m{0.0, 0.0, 0.0};
+	/// Where the body origin is at initialisation, in the world frame (heading: the world's x).
+	Eigen::Vector3d start_position_m{0.0, 0.0, 0.0};
 	ImuNoise imu_noise;
 	VoxelMapSettings map;
 	double min_range_m{0.3};               ///< nearer returns hit the airframe
@@ -72,7 +77,7 @@ struct ScanReport {
 	std::array<uint32_t, 5> phase_us{};  ///< de-skew, downsample, search, update, map (with a clock)
 };
 
-/// The estimate at the newest IMU sample.
+/// The estimate of the body origin at the newest IMU sample.
 struct OdometryEstimate {
 	uint64_t time_us{0};
 	Eigen::Vector3d position_m{Eigen::Vector3d::Zero()};

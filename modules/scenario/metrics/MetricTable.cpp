@@ -58,6 +58,22 @@ constexpr Metric kMetrics[] = {
 		[](const ScenarioMetrics & m) { return m.altitude_drop_m(); }, SummaryFormat::kFixed, 4
 	},
 	{
+		"estimate_rmse_m", "m", "RMSE of the valid state estimate (vehicle_odometry) against the truth at its instant, the whole flight",
+		[](const ScenarioMetrics & m) { return m.estimate_rmse_m(); }, SummaryFormat::kFixed, 4
+	},
+	{
+		"estimate_yaw_rmse_deg", "deg", "RMSE of the valid state estimate's heading against the truth, the whole flight",
+		[](const ScenarioMetrics & m) { return m.estimate_yaw_rmse_deg(); }, SummaryFormat::kFixed, 3
+	},
+	{
+		"estimate_invalid", "", "state estimates published invalid after the first valid one (the estimator lost track)",
+		[](const ScenarioMetrics & m) { return static_cast<double>(m.estimate_invalid_samples()); }, SummaryFormat::kInteger, 0
+	},
+	{
+		"drift_percent", "%", "the last valid estimate's position error over the distance flown; 0 below 1 m flown",
+		[](const ScenarioMetrics & m) { return m.drift_percent(); }, SummaryFormat::kFixed, 3
+	},
+	{
 		"failures", "", "number of injected failures",
 		[](const ScenarioMetrics & m) { return static_cast<double>(m.failures().size()); }, SummaryFormat::kRecords, 0
 	},

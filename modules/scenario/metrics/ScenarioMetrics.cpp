@@ -56,6 +56,12 @@ void ScenarioMetrics::sample(double time_s, const Eigen::Vector3d &position, con
 {
 	const double error = (position - reference).norm();
 	_current_error_m = error;
+
+	if (_last_position.allFinite()) {
+		_distance_m += (position - _last_position).norm();
+	}
+
+	_last_position = position;
 	_min_altitude_all_m = std::min(_min_altitude_all_m, position.z());
 
 	if (_measuring) {
@@ -78,6 +84,32 @@ void ScenarioMetrics::sample(double time_s, const Eigen::Vector3d &position, con
 			_max_error_after_settle_m = std::max(_max_error_after_settle_m, error);
 		}
 	}
+}
+
+void ScenarioMetrics::estimate(const Eigen::Vector3d &estimated_position, double estimated_yaw_rad, const Eigen::Vector3d &true_position,
+			       double true_yaw_rad, bool valid)
+{
+	if (!valid || !estimated_position.allFinite() || !std::isfinite(estimated_yaw_rad)) {
+		_estimate_invalid += _estimate_count > 0 ? 1 : 0;
+		return;
+	}
+
+	const double error = (estimated_position - true_position).norm();
+	const double yaw_error = std::remainder(estimated_yaw_rad - true_yaw_rad, 2.0 * M_PI);
+	_estimate_sum_squared += error * error;
+	_estimate_yaw_sum_squared += yaw_error * yaw_error;
+	_estimate_count++;
+	_last_estimate_error_m = error;
+}
+
+double ScenarioMetrics::estimate_yaw_rmse_deg() const
+{
+	return _estimate_count > 0 ? std::sqrt(_estimate_yaw_sum_squared / _estimate_count) * 180.0 / M_PI : 0.0;
+}
+
+double ScenarioMetrics::drift_percent() const
+{
+	return _distance_m >= 1.0 ? 100.0 * _last_estimate_error_m / _distance_m : 0.0;
 }
 
 void ScenarioMetrics::detection(const DetectionRecord &record, bool first)

@@ -62,7 +62,21 @@ public:
 	void sample(double time_s, const Eigen::Vector3d &position, const Eigen::Vector3d &reference, double yaw_rate_rad_s,
 		    bool landing = false);
 
+	/// One sample of the state estimate (vehicle_odometry) with the truth at its instant; only
+	/// valid estimates count.
+	void estimate(const Eigen::Vector3d &estimated_position, double estimated_yaw_rad, const Eigen::Vector3d &true_position,
+		      double true_yaw_rad, bool valid);
+
 	double rmse_m() const { return _count > 0 ? std::sqrt(_sum_squared / _count) : 0.0; }
+	/// Position and yaw RMSE of the valid estimates over the flight.
+	double estimate_rmse_m() const { return _estimate_count > 0 ? std::sqrt(_estimate_sum_squared / _estimate_count) : 0.0; }
+	double estimate_yaw_rmse_deg() const;
+	/// The last valid estimate's position error over the distance flown (truth), in percent; 0
+	/// below 1 m flown.
+	double drift_percent() const;
+	double distance_flown_m() const { return _distance_m; }
+	/// Estimates published invalid after the first valid one (the estimator lost track).
+	size_t estimate_invalid_samples() const { return _estimate_invalid; }
 	double max_error_m() const { return _max_error_m; }
 	double min_altitude_m() const { return _failures.empty() ? _min_altitude_all_m : _min_altitude_after_m; }
 	double max_spin_rad_s() const { return _max_spin_rad_s; }
@@ -104,6 +118,12 @@ private:
 	bool _collided{false};
 	std::vector<FailureRecord> _failures;
 	std::vector<DetectionRecord> _detections;
+	double _estimate_sum_squared{0.0}, _estimate_yaw_sum_squared{0.0};
+	size_t _estimate_count{0};
+	size_t _estimate_invalid{0};
+	double _last_estimate_error_m{0.0};
+	double _distance_m{0.0};
+	Eigen::Vector3d _last_position{Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN())};
 };
 
 }  // namespace rfa::scenario
