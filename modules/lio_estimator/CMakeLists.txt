@@ -19,5 +19,11 @@ if(BUILD_TESTING AND NOT CMAKE_CROSSCOMPILING)
 		LIBS lio rfa_test_plant)
 endif()
 
+if(BUILD_TESTING AND NOT CMAKE_CROSSCOMPILING AND RFA_BENCHMARKS)
+	add_executable(bench_lio bench/bench_lio.cpp)
+	target_link_libraries(bench_lio PRIVATE lio rfa_test_plant rfa_time)
+	set_target_properties(bench_lio PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bench)
+endif()
+
 rfa_add_params(lio_params.yaml)
 rfa_add_module(NAME lio_estimator COMMAND lio REGISTER rfa_register_lio SRCS LioModule.cpp DEPENDS lio)

@@ -203,7 +203,9 @@ class SitlFlight(unittest.TestCase):
         names = {name for name, _ in self.log.topic_names()}
         with open(os.path.join(ROOT, 'ROMFS', 'logging', 'default.txt')) as f:
             profile = {line.split()[0] for line in f if line.strip() and not line.startswith('#')}
-        self.assertLessEqual(profile, names, 'every topic of the profile is in the log')
+        # lio_status comes only from a flight on the LiDAR-inertial odometry (LIO_EN 1); this one is not.
+        idle = {'lio_status'}
+        self.assertLessEqual(profile - idle, names, 'every topic of the profile this flight publishes is in the log')
         for key in ('sys_name', 'ver_sw', 'ver_hw', 'sys_os_name'):
             self.assertIn(key, self.log.info)
         self.assertEqual(self.log.info['ver_hw'], 'rfa_sitl_default')

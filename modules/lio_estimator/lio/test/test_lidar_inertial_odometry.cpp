@@ -10,81 +10,25 @@
 
 #include <lio/LidarInertialOdometry.hpp>
 #include <lio/So3.hpp>
+#include <lio/test/simulated_flight.hpp>
 #include <test_helpers/SimulatedLidar.hpp>
 
 namespace
 {
 
 using namespace rfa::lio;
+using namespace rfa::lio::test;
 using rfa::sim::LidarModel;
 using rfa::sim::LidarParams;
 using rfa::sim::LidarReturn;
 using rfa::sim::RigidBodyState;
 
-constexpr double kGravity = 9.80665;
-constexpr uint64_t kStepUs = 1000;   ///< the motion and the LiDAR advance 1 ms at a time
-constexpr uint64_t kImuPeriodUs = 5000;
-
 rfa::sim::World load(const char *name)
 {
-	rfa::sim::World world;
-	const auto result = rfa::sim::load_world_file(std::string(RFA_TEST_WORLDS_DIR) + "/" + name, world);
-	EXPECT_TRUE(result.ok) << result.error;
-	world.build();
+	const rfa::sim::World world = load_world(name);
+	EXPECT_GT(world.obstacle_count(), 0u) << name;
 	return world;
 }
-
-/// A flight made of a rest, then a position that moves as A (1 - cos(w t)) per axis, roll and
-/// pitch rates, and a yaw rate ramping to `spin_rad_s`: the motion is integrated at 1 ms,
-/// the IMU sampled from it exactly (plus noise and bias), the LiDAR cast along it.
-struct Motion {
-	double rest_s{1.5};
-	Eigen::Vector3d start_m{0.0, 0.0, 1.0};
-	Eigen::Vector3d amplitude_m{0.0, 0.0, 0.0};
-	Eigen::Vector3d omega_rad_s{0.8, 1.6, 0.5};
-	double tilt_rate_rad_s{0.0};        ///< amplitude of the roll and pitch rates
-	double spin_rad_s{0.0};             ///< yaw rate reached one second after the rest
-	double yaw_rate_rad_s{0.0};         ///< a constant yaw rate after the rest
-
-	Eigen::Vector3d rate(double t) const
-	{
-		const double m = std::max(0.0, t - rest_s);
-
-		if (m <= 0.0) {
-			return Eigen::Vector3d::Zero();
-		}
-
-		const double ramp = std::min(1.0, m);
-		return {tilt_rate_rad_s * std::sin(2.0 * m), tilt_rate_rad_s * std::cos(1.7 * m) - tilt_rate_rad_s,
-			yaw_rate_rad_s + spin_rad_s * ramp * ramp * (3.0 - 2.0 * ramp)};
-	}
-
-	Eigen::Vector3d position(double t) const
-	{
-		const double m = std::max(0.0, t - rest_s);
-		return start_m + amplitude_m.cwiseProduct(Eigen::Vector3d(1 - std::cos(omega_rad_s.x() * m), 1 - std::cos(omega_rad_s.y() * m),
-								      1 - std::cos(omega_rad_s.z() * m)));
-	}
-
-	Eigen::Vector3d velocity(double t) const
-	{
-		const double m = std::max(0.0, t - rest_s);
-		const Eigen::Vector3d w = omega_rad_s;
-		return amplitude_m.cwiseProduct(w).cwiseProduct(Eigen::Vector3d(std::sin(w.x() * m), std::sin(w.y() * m), std::sin(w.z() * m)));
-	}
-
-	Eigen::Vector3d acceleration(double t) const
-	{
-		const double m = std::max(0.0, t - rest_s);
-
-		if (m <= 0.0) {
-			return Eigen::Vector3d::Zero();
-		}
-
-		const Eigen::Vector3d w = omega_rad_s;
-		return amplitude_m.cwiseProduct(w).cwiseProduct(w).cwiseProduct(Eigen::Vector3d(std::cos(w.x() * m), std::cos(w.y() * m), std::cos(w.z() * m)));
-	}
-};
 
 struct FlightResult {
 	double position_rmse_m{0.0};
@@ -96,94 +40,44 @@ struct FlightResult {
 	double first_invalid_s{-1.0};
 };
 
-struct FlightOptions {
-	double duration_s{8.0};
-	double gyro_noise_rad_s{0.003};
-	double accel_noise_m_s2{0.03};
-	Eigen::Vector3d gyro_bias_rad_s{0.004, -0.003, 0.002};
-	Eigen::Vector3d accel_bias_m_s2{0.05, -0.04, 0.08};
-	double blackout_from_s{1e9};       ///< no LiDAR returns in [from, to)
-	double blackout_to_s{1e9};
-	bool lidar_noise{true};
-};
-
 /// Flies `motion` in `world` and compares the estimate with the truth at every IMU sample
 /// once the filter has seen its first LiDAR update.
 FlightResult fly(const Motion &motion, const rfa::sim::World &world, const FlightOptions &options, LidarInertialOdometry &lio)
 {
-	LidarParams lidar_params;
-	lidar_params.noise = options.lidar_noise;
-	LidarModel lidar(lidar_params, 7);
-	std::mt19937 rng(11);
-	std::normal_distribution<double> gauss(0.0, 1.0);
-
-	RigidBodyState state;
-	state.position_m = motion.start_m;
-	Eigen::Matrix3d attitude = Eigen::Matrix3d::Identity();
-	std::vector<LidarPoint> frame;
-	uint32_t frame_index = 0;
 	FlightResult result;
 	double sum_p2 = 0.0, sum_yaw2 = 0.0;
 	int compared = 0;
 	bool tracking = false;
-	const uint64_t end_us = static_cast<uint64_t>(options.duration_s * 1e6);
 
-	for (uint64_t t_us = 0; t_us < end_us; t_us += kStepUs) {
-		const double t = t_us * 1e-6;
+	auto on_imu = [&](const ImuSample &sample, const Eigen::Matrix3d &attitude, double t) {
+		lio.add_imu(sample);
 
-		if (t_us % kImuPeriodUs == 0) {
-			const Eigen::Vector3d gyro = motion.rate(t) + options.gyro_bias_rad_s
-						     + options.gyro_noise_rad_s * Eigen::Vector3d(gauss(rng), gauss(rng), gauss(rng));
-			const Eigen::Vector3d force = attitude.transpose() * (motion.acceleration(t) + Eigen::Vector3d(0, 0, kGravity))
-						      + options.accel_bias_m_s2
-						      + options.accel_noise_m_s2 * Eigen::Vector3d(gauss(rng), gauss(rng), gauss(rng));
-			lio.add_imu({t_us, gyro, force});
-
-			if (tracking) {
-				const OdometryEstimate e = lio.odometry();
-				const Eigen::Vector3d error = e.position_m - (motion.position(t) - motion.start_m);
-				const Eigen::Matrix3d R_error = attitude.transpose() * e.attitude.toRotationMatrix();
-				const double yaw_error = std::atan2(R_error(1, 0), R_error(0, 0));
-				sum_p2 += error.squaredNorm();
-				sum_yaw2 += yaw_error * yaw_error;
-				result.max_position_error_m = std::max(result.max_position_error_m, error.norm());
-				result.invalid_samples += e.valid ? 0 : 1;
-
-				if (!e.valid && result.first_invalid_s < 0.0) {
-					result.first_invalid_s = t;
-				}
-
-				compared++;
-			}
+		if (!tracking) {
+			return;
 		}
 
-		// Advance the motion by 1 ms (midpoint rate) and cast the LiDAR along it.
-		RigidBodyState before = state;
-		before.attitude = Eigen::Quaterniond(attitude);
-		attitude = attitude * so3_exp(motion.rate(t + 0.5e-3) * 1e-3);
-		state.position_m = motion.position(t + 1e-3);
-		state.velocity_m_s = motion.velocity(t + 1e-3);
-		state.attitude = Eigen::Quaterniond(attitude);
-		lidar.scan(t_us * 1000, (t_us + kStepUs) * 1000, before, state, world);
-		const bool dark = t >= options.blackout_from_s && t < options.blackout_to_s;
+		const OdometryEstimate e = lio.odometry();
+		const Eigen::Vector3d error = e.position_m - (motion.position(t) - motion.start_m);
+		const Eigen::Matrix3d R_error = attitude.transpose() * e.attitude.toRotationMatrix();
+		const double yaw_error = std::atan2(R_error(1, 0), R_error(0, 0));
+		sum_p2 += error.squaredNorm();
+		sum_yaw2 += yaw_error * yaw_error;
+		result.max_position_error_m = std::max(result.max_position_error_m, error.norm());
+		result.invalid_samples += e.valid ? 0 : 1;
 
-		for (const LidarReturn &r : lidar.returns()) {
-			if (r.frame_index != frame_index) {
-				const uint64_t frame_end_us = static_cast<uint64_t>(frame_index + 1) * 100000;
-				const auto outcome = lio.process_scan(frame, frame_end_us);
-				result.scans++;
-				result.updates += outcome == LidarInertialOdometry::ScanResult::updated ? 1 : 0;
-				tracking = tracking || outcome == LidarInertialOdometry::ScanResult::updated;
-				frame.clear();
-				frame_index = r.frame_index;
-			}
-
-			if (!dark) {
-				frame.push_back({r.point_m, r.time_ns / 1000});
-			}
+		if (!e.valid && result.first_invalid_s < 0.0) {
+			result.first_invalid_s = t;
 		}
-	}
 
+		compared++;
+	};
+	auto on_sweep = [&](const std::vector<LidarPoint> &points, uint64_t end_us) {
+		const auto outcome = lio.process_scan(points, end_us);
+		result.scans++;
+		result.updates += outcome == LidarInertialOdometry::ScanResult::updated ? 1 : 0;
+		tracking = tracking || outcome == LidarInertialOdometry::ScanResult::updated;
+	};
+	simulate_flight(motion, world, options, on_imu, on_sweep);
 	result.position_rmse_m = compared > 0 ? std::sqrt(sum_p2 / compared) : INFINITY;
 	result.yaw_rmse_deg = compared > 0 ? std::sqrt(sum_yaw2 / compared) * 180.0 / M_PI : INFINITY;
 	return result;
