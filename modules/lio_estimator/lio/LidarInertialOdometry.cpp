@@ -39,7 +39,7 @@ bool LioSettings::valid() const
 	return rotation_ok && lidar_position_m.allFinite() && imu_position_m.allFinite() && start_position_m.allFinite() && map.valid() && min_range_m >= 0.0 && scan_leaf_m > 0.0
 	       && max_update_points >= 10 && neighbours >= 3 && neighbours <= VoxelMap::kMaxNeighbours && neighbour_distance_m > 0.0
 	       && neighbour_distance_m <= map.voxel_size_m && plane_thickness_m > 0.0 && point_sigma_m > 0.0 && max_iterations >= 1
-	       && max_iterations <= 20 && converged_position_m > 0.0 && converged_attitude_rad > 0.0 && min_residuals >= 6
+	       && max_iterations <= 20 && converged_position_m > 0.0 && converged_attitude_rad > 0.0 && research_position_m >= 0.0 && research_attitude_rad >= 0.0 && min_residuals >= 6
 	       && degenerate_eigenvalue >= 0.0 && max_failed_scans >= 1 && init_duration_s > 0.0 && init_max_gyro_rad_s > 0.0
 	       && max_imu_gap_s > 0.0 && max_position_variance_m2 > 0.0 && max_update_age_s > 0.0 && imu_noise.gyro_rad_s_sqrt_hz > 0.0
 	       && imu_noise.accel_m_s2_sqrt_hz > 0.0 && imu_noise.gyro_bias_rad_s2_sqrt_hz >= 0.0 && imu_noise.accel_bias_m_s3_sqrt_hz >= 0.0;
@@ -49,6 +49,7 @@ LidarInertialOdometry::LidarInertialOdometry(const LioSettings &settings) : _dow
 {
 	_body_points.reserve(kMaxScanPoints);
 	_update_points.reserve(kMaxScanPoints);
+	_planes.reserve(kMaxScanPoints);
 	_world_points.reserve(kMaxScanPoints);
 
 	if (!configure(settings)) {
@@ -239,24 +240,16 @@ void LidarInertialOdometry::repropagate_output()
 	}
 }
 
-size_t LidarInertialOdometry::build_normal_equations(ErrorStateKalmanFilter::Matrix6d &information,
-						     ErrorStateKalmanFilter::Vector6d &vector, double &sum_squared,
-						     Eigen::Matrix3d &normals)
+void LidarInertialOdometry::find_planes()
 {
 	const LioState &x = _filter.state();
-	const double weight = 1.0 / (_settings.point_sigma_m * _settings.point_sigma_m);
 	const int k = _settings.neighbours;
-	information.setZero();
-	vector.setZero();
-	normals.setZero();
-	sum_squared = 0.0;
-	size_t residuals = 0;
 	std::array<Eigen::Vector3f, VoxelMap::kMaxNeighbours> near;
 	std::array<float, VoxelMap::kMaxNeighbours> near_d2;
+	_planes.clear();
 
-	for (const Eigen::Vector3f &body_f : _update_points) {
-		const Eigen::Vector3d body = body_f.cast<double>();
-		const Eigen::Vector3d world = x.attitude * body + x.position_m;
+	for (uint32_t index = 0; index < _update_points.size(); index++) {
+		const Eigen::Vector3d world = x.attitude * _update_points[index].cast<double>() + x.position_m;
 
 		if (_map.nearest(world.cast<float>(), k, static_cast<float>(_settings.neighbour_distance_m), near, near_d2) < k) {
 			continue;
@@ -287,11 +280,28 @@ size_t LidarInertialOdometry::build_normal_equations(ErrorStateKalmanFilter::Mat
 			planar = std::abs(n.dot(near[i].cast<double>()) + d) <= _settings.plane_thickness_m;
 		}
 
-		if (!planar) {
-			continue;
+		if (planar) {
+			_planes.push_back({index, n, d});
 		}
+	}
+}
 
-		const double r = n.dot(world) + d;
+size_t LidarInertialOdometry::build_normal_equations(ErrorStateKalmanFilter::Matrix6d &information,
+						     ErrorStateKalmanFilter::Vector6d &vector, double &sum_squared,
+						     Eigen::Matrix3d &normals) const
+{
+	const LioState &x = _filter.state();
+	const double weight = 1.0 / (_settings.point_sigma_m * _settings.point_sigma_m);
+	information.setZero();
+	vector.setZero();
+	normals.setZero();
+	sum_squared = 0.0;
+	size_t residuals = 0;
+
+	for (const Plane &plane : _planes) {
+		const Eigen::Vector3d body = _update_points[plane.point].cast<double>();
+		const Eigen::Vector3d world = x.attitude * body + x.position_m;
+		const double r = plane.normal.dot(world) + plane.offset_m;
 
 		// FAST-LIO2's gate: far points may lie farther from the plane (their beam is wider).
 		if (std::abs(r) * 9.0 > std::sqrt(body.norm())) {
@@ -299,11 +309,11 @@ size_t LidarInertialOdometry::build_normal_equations(ErrorStateKalmanFilter::Mat
 		}
 
 		Eigen::Matrix<double, 1, 6> h;
-		h.head<3>() = n.transpose();
-		h.tail<3>() = -n.transpose() * x.attitude * hat(body);
+		h.head<3>() = plane.normal.transpose();
+		h.tail<3>() = -plane.normal.transpose() * x.attitude * hat(body);
 		information += weight * h.transpose() * h;
 		vector -= weight * h.transpose() * r;
-		normals += n * n.transpose();
+		normals += plane.normal * plane.normal.transpose();
 		sum_squared += r * r;
 		residuals++;
 	}
@@ -386,7 +396,15 @@ LidarInertialOdometry::ScanResult LidarInertialOdometry::process_scan(std::span<
 		bool stepped = false;
 		uint32_t search_us = 0, update_us = 0;
 
+		bool search = true;
+
 		for (int it = 0; it < _settings.max_iterations; it++) {
+			// The planes are searched again only after a large step: a small one keeps every
+			// point by the same map points (FAST-LIO2 searches each iteration; this is the cost).
+			if (search) {
+				find_planes();
+			}
+
 			const size_t residuals = build_normal_equations(information, vector, sum_squared, normals);
 			search_us += elapsed_us(clock, since_us);
 			_report.residuals = static_cast<uint32_t>(residuals);
@@ -409,6 +427,9 @@ LidarInertialOdometry::ScanResult LidarInertialOdometry::process_scan(std::span<
 			    && step.segment<3>(index::kAttitude).norm() < _settings.converged_attitude_rad) {
 				break;
 			}
+
+			search = step.segment<3>(index::kPosition).norm() > _settings.research_position_m
+				 || step.segment<3>(index::kAttitude).norm() > _settings.research_attitude_rad;
 		}
 
 		if (stepped) {

@@ -45,6 +45,9 @@ struct LioSettings {
 	int max_iterations{4};
 	double converged_position_m{1e-3};     ///< an iteration that moves less has converged
 	double converged_attitude_rad{1e-3};
+	/// An iteration that moves more than this searches the planes again (0: every iteration).
+	double research_position_m{0.05};
+	double research_attitude_rad{0.02};
 	size_t min_residuals{60};              ///< fewer planes than this: the scan is not used
 	/// Smallest eigenvalue of sum(n n') over the planes (points' worth along the weakest direction)
 	/// below which the scan is degenerate (a long bare wall, a corridor).
@@ -138,9 +141,11 @@ private:
 	void propagate_filter_to(uint64_t end_us, bool record);
 	void repropagate_output();
 	void fail_scan();  ///< a sweep without an update; enough in a row lose the track
+	/// A plane of the map for each update point that has one, at the filter's iterate.
+	void find_planes();
 	/// Normal equations of the point-to-plane residuals at the filter's iterate.
 	size_t build_normal_equations(ErrorStateKalmanFilter::Matrix6d &information, ErrorStateKalmanFilter::Vector6d &vector,
-				      double &sum_squared, Eigen::Matrix3d &normals);
+				      double &sum_squared, Eigen::Matrix3d &normals) const;
 
 	LioSettings _settings;
 	ErrorStateKalmanFilter _filter;
@@ -165,6 +170,12 @@ private:
 	std::vector<Eigen::Vector3f> _body_points;   ///< de-skewed sweep, body frame at its end
 	std::vector<Eigen::Vector3f> _update_points; ///< the downsampled ones the update uses
 	std::vector<Eigen::Vector3f> _world_points;
+	struct Plane {
+		uint32_t point;          ///< into _update_points
+		Eigen::Vector3d normal;  ///< n'q + offset = 0, |n| = 1
+		double offset_m;
+	};
+	std::vector<Plane> _planes;
 	int _failed_scans{0};
 	bool _mapped{false};  ///< a sweep is in the map: the estimate is anchored
 	uint64_t _last_update_us{0};

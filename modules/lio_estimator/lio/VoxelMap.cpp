@@ -233,36 +233,62 @@ int VoxelMap::nearest(const Eigen::Vector3f &query_m, int k, float max_distance_
 	const float max_distance = std::min(max_distance_m, static_cast<float>(_settings.voxel_size_m));
 	const float max_squared = max_distance * max_distance;
 	const Key centre = key_of(query_m);
+	const float voxel_size = static_cast<float>(_settings.voxel_size_m);
+	// Where the query lies inside its voxel: the distance to a neighbour voxel is the distance to
+	// the faces it shares, so that voxels beyond the kth best (or the radius) are never read.
+	const Eigen::Vector3f inside = query_m - Eigen::Vector3f(static_cast<float>(centre.x), static_cast<float>(centre.y),
+							       static_cast<float>(centre.z)) * voxel_size;
 	int found = 0;
 
-	for (int dx = -1; dx <= 1; dx++) {
-		for (int dy = -1; dy <= 1; dy++) {
-			for (int dz = -1; dz <= 1; dz++) {
-				const uint32_t v = find({centre.x + dx, centre.y + dy, centre.z + dz});
-
-				if (v == kNone) {
-					continue;
-				}
-
-				const Voxel &voxel = _voxels[v];
-
-				for (int i = 0; i < voxel.points_used; i++) {
-					const float d2 = (voxel.points[i] - query_m).squaredNorm();
-
-					if (d2 > max_squared || (found == k && d2 >= squared_distances[k - 1])) {
+	// The centre first, then faces, edges and corners: the near voxels tighten the bound early.
+	for (int ring = 0; ring <= 3; ring++) {
+		for (int dx = -1; dx <= 1; dx++) {
+			for (int dy = -1; dy <= 1; dy++) {
+				for (int dz = -1; dz <= 1; dz++) {
+					if (std::abs(dx) + std::abs(dy) + std::abs(dz) != ring) {
 						continue;
 					}
 
-					// Insertion into the sorted list of the k best.
-					int j = found < k ? found++ : k - 1;
+					float box2 = 0.0f;
+					const int offset[3] = {dx, dy, dz};
 
-					for (; j > 0 && squared_distances[j - 1] > d2; j--) {
-						squared_distances[j] = squared_distances[j - 1];
-						points[j] = points[j - 1];
+					for (int axis = 0; axis < 3; axis++) {
+						const float gap = offset[axis] < 0 ? inside[axis] : (offset[axis] > 0 ? voxel_size - inside[axis] : 0.0f);
+						box2 += gap * gap;
 					}
 
-					squared_distances[j] = d2;
-					points[j] = voxel.points[i];
+					const float bound = found == k ? std::min(max_squared, squared_distances[k - 1]) : max_squared;
+
+					if (box2 > bound) {
+						continue;
+					}
+
+					const uint32_t v = find({centre.x + dx, centre.y + dy, centre.z + dz});
+
+					if (v == kNone) {
+						continue;
+					}
+
+					const Voxel &voxel = _voxels[v];
+
+					for (int i = 0; i < voxel.points_used; i++) {
+						const float d2 = (voxel.points[i] - query_m).squaredNorm();
+
+						if (d2 > max_squared || (found == k && d2 >= squared_distances[k - 1])) {
+							continue;
+						}
+
+						// Insertion into the sorted list of the k best.
+						int j = found < k ? found++ : k - 1;
+
+						for (; j > 0 && squared_distances[j - 1] > d2; j--) {
+							squared_distances[j] = squared_distances[j - 1];
+							points[j] = points[j - 1];
+						}
+
+						squared_distances[j] = d2;
+						points[j] = voxel.points[i];
+					}
 				}
 			}
 		}
