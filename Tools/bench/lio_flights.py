@@ -17,7 +17,9 @@ SCENARIOS = os.path.join(os.path.dirname(os.path.abspath(__file__)), '..', '..',
 
 # name, scenario file, environment, seed
 FLIGHTS = [('room: hover and 1 m/s figure-eight', 'lio_room.rfa', {}, 1)]
-FLIGHTS += [(f'room: propeller {r} lost, 25 s spinning', 'lio_room_failure.rfa', {'ROTOR': r}, 10 + r) for r in range(4)]
+FLIGHTS += [(f'room: propeller {r} lost hovering, 25 s spinning', 'lio_room_failure.rfa', {'ROTOR': r}, 10 + r) for r in range(4)]
+FLIGHTS += [(f'room: propeller {r} lost in the figure-eight, 25 s spinning', 'lio_room_failure_eight.rfa', {'ROTOR': r}, 30 + r)
+            for r in range(4)]
 FLIGHTS += [(f'forest edge: 25 m at 1 m/s, propeller {r} lost half way', 'lio_forest.rfa', {'ROTOR': r}, 20 + r)
             for r in (0, 3)]
 

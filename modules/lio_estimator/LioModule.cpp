@@ -83,9 +83,12 @@ int LioModule::start(const CommandArgs &args, Console &console)
 
 	_odometry_pub.advertise();
 	_status_pub.advertise();
+	const bool lidar_imu = param_get<params::ParamId::LIO_IMU_SRC>() == 1;
+	_imu_sub = lidar_imu ? &_lidar_imu_sub : &_fc_imu_sub;
+	_imu_clock_offset_us = param_get<params::ParamId::LIO_IMU_DT>();
 
-	if (!_imu_sub.register_callback()) {
-		console.error("[lio] cannot subscribe to sensor_imu");
+	if (!_imu_sub->register_callback()) {
+		console.error("[lio] cannot subscribe to %s", lidar_imu ? "sensor_imu_lidar" : "sensor_imu");
 		return kCommandFailed;
 	}
 
@@ -94,7 +97,8 @@ int LioModule::start(const CommandArgs &args, Console &console)
 
 void LioModule::stop()
 {
-	_imu_sub.unregister_callback();
+	_lidar_imu_sub.unregister_callback();
+	_fc_imu_sub.unregister_callback();
 	deinit();
 }
 
@@ -105,7 +109,8 @@ int LioModule::status(Console &console)
 		return kCommandOk;
 	}
 
-	console.print("%s\n", state_name(_shown_state.load()));
+	console.print("%s, on %s\n", state_name(_shown_state.load()),
+		      _imu_sub == &_lidar_imu_sub ? "the LiDAR's IMU (sensor_imu_lidar)" : "the flight controller's IMU (sensor_imu)");
 	console.print("sweeps %llu, updated %llu, dropped %llu (IMU behind); odometry published %llu\n",
 		      static_cast<unsigned long long>(_sweeps.load()), static_cast<unsigned long long>(_updates.load()),
 		      static_cast<unsigned long long>(_dropped_sweeps.load()), static_cast<unsigned long long>(_published.load()));
@@ -248,10 +253,11 @@ void LioModule::Run()
 	sensor_imu_s imu{};
 	bool new_imu = false;
 
-	while (_imu_sub.update(imu)) {
+	while (_imu_sub->update(imu)) {
 		const Eigen::Vector3d gyro(imu.gyro_rad_s[0], imu.gyro_rad_s[1], imu.gyro_rad_s[2]);
 		const Eigen::Vector3d accel(imu.accel_m_s2[0], imu.accel_m_s2[1], imu.accel_m_s2[2]);
-		new_imu = _lio.add_imu({imu.timestamp_sample, gyro, accel}) || new_imu;
+		const int64_t stamp = static_cast<int64_t>(imu.timestamp_sample) - _imu_clock_offset_us;
+		new_imu = (stamp > 0 && _lio.add_imu({static_cast<uint64_t>(stamp), gyro, accel})) || new_imu;
 	}
 
 	take_lidar();

@@ -55,7 +55,11 @@ private:
 	std::atomic<uint32_t> _shown_map_points{0}, _shown_residuals{0};
 	std::atomic<float> _shown_rms_m{0.0f}, _shown_eigenvalue{0.0f}, _shown_scan_ms{0.0f};
 
-	uORB::SubscriptionCallbackWorkItem<sensor_imu_s> _imu_sub{this, topic::sensor_imu};
+	/// The IMU the estimator runs on (LIO_IMU_SRC): only one of the two wakes the module.
+	uORB::SubscriptionCallbackWorkItem<sensor_imu_s> _lidar_imu_sub{this, topic::sensor_imu_lidar};
+	uORB::SubscriptionCallbackWorkItem<sensor_imu_s> _fc_imu_sub{this, topic::sensor_imu};
+	uORB::SubscriptionCallbackWorkItem<sensor_imu_s> *_imu_sub{&_lidar_imu_sub};
+	int64_t _imu_clock_offset_us{0};
 	uORB::Subscription<sensor_lidar_points_s> _lidar_sub{topic::sensor_lidar_points};
 	uORB::Publication<vehicle_odometry_s> _odometry_pub{topic::vehicle_odometry};
 	uORB::Publication<lio_status_s> _status_pub{topic::lio_status};

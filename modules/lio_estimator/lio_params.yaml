@@ -10,29 +10,45 @@ parameters:
     unit: ''
     description: "1: lio publishes vehicle_odometry from the LiDAR and the IMU (in SITL the simulator's stand-in odometry, SIM_ODOM_EN, is then off); 0: lio stays idle."
     reboot_required: true
+  LIO_IMU_SRC:
+    type: int32
+    default: 1
+    min: 0
+    max: 1
+    unit: ''
+    description: "The IMU the estimator runs on: 1 the LiDAR's own (sensor_imu_lidar, the MID-360's ICM-40609, as FAST-LIO2 on the paper's vehicle), 0 the flight controller's (sensor_imu). LIO_IMU_POS_* is where it sits."
+    reboot_required: true
   LIO_IMU_POS_X:
     type: float
-    default: 0.01
+    default: 0.011
     min: -0.5
     max: 0.5
     unit: m
-    description: IMU position in the body frame, x (forward).
+    description: "Position of the estimator's IMU in the body frame, x (forward): the MID-360's IMU by default (SIM_LIMU_X); the flight controller's is at (0.01, 0, 0.02)."
     reboot_required: true
   LIO_IMU_POS_Y:
     type: float
-    default: 0.0
+    default: 0.0233
     min: -0.5
     max: 0.5
     unit: m
-    description: IMU position in the body frame, y (left).
+    description: Position of the estimator's IMU in the body frame, y (left).
     reboot_required: true
   LIO_IMU_POS_Z:
     type: float
-    default: 0.02
+    default: 0.0559
     min: -0.5
     max: 0.5
     unit: m
-    description: IMU position in the body frame, z (up).
+    description: Position of the estimator's IMU in the body frame, z (up).
+    reboot_required: true
+  LIO_IMU_DT:
+    type: int32
+    default: 0
+    min: -5000
+    max: 5000
+    unit: us
+    description: "Calibrated clock offset of the estimator's IMU to the LiDAR, taken off its time stamps (the inverse of SIM_LIMU_DT)."
     reboot_required: true
   LIO_LID_POS_X:
     type: float
@@ -52,11 +68,11 @@ parameters:
     reboot_required: true
   LIO_LID_POS_Z:
     type: float
-    default: 0.08
+    default: 0.10
     min: -0.5
     max: 0.5
     unit: m
-    description: LiDAR origin in the body frame, z (the paper's layout, LiDAR on top).
+    description: LiDAR origin in the body frame, z (the paper's layout, LiDAR on top; SIM_LID_POS_Z).
     reboot_required: true
   LIO_LID_ROLL:
     type: float

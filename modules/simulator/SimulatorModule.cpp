@@ -179,6 +179,7 @@ int SimulatorModule::start(const CommandArgs &args, Console &console)
 	}
 
 	_imu_pub.advertise();
+	_lidar_imu_pub.advertise();
 	_esc_pub.advertise();
 	_status_pub.advertise();
 	_vehicle_pub.publish(to_sim_vehicle(*_simulation));
@@ -352,6 +353,8 @@ void SimulatorModule::step_once()
 	_last_failures_applied = _simulation->failures_applied();
 	scheduler.run_pending();
 
+	// Read live, as SIM_ODOM_EN: a blackout starts and ends in flight.
+	_simulation->set_lidar_blocked(param_get<params::ParamId::SIM_LIDAR_BLOCK>() != 0);
 	_simulation->step(rotor_setpoints());
 	scheduler.advance_to(_simulation->time_us());
 }
@@ -443,6 +446,21 @@ void SimulatorModule::publish_sensors(const SensorOutputs &out)
 
 		imu.temperature_degc = 35.f;
 		_imu_pub.publish(imu);
+	}
+
+	if (out.lidar_imu_due) {
+		sensor_imu_s imu{};
+		imu.timestamp = out.time_us;
+		imu.timestamp_sample = out.lidar_imu_stamp_us;
+		imu.device_id = 2;
+
+		for (int i = 0; i < 3; i++) {
+			imu.accel_m_s2[i] = static_cast<float>(out.lidar_imu.accel_m_s2[i]);
+			imu.gyro_rad_s[i] = static_cast<float>(out.lidar_imu.gyro_rad_s[i]);
+		}
+
+		imu.temperature_degc = 40.f;
+		_lidar_imu_pub.publish(imu);
 	}
 
 	if (out.esc_due) {

@@ -70,6 +70,7 @@ private:
 	uORB::Subscription<actuator_motors_s> _actuator_sub{topic::actuator_motors};
 	uORB::Subscription<vehicle_command_s> _command_sub{topic::vehicle_command};
 	uORB::Publication<sensor_imu_s> _imu_pub{topic::sensor_imu};
+	uORB::Publication<sensor_imu_s> _lidar_imu_pub{topic::sensor_imu_lidar};
 	uORB::Publication<esc_telemetry_s> _esc_pub{topic::esc_telemetry};
 	uORB::Publication<vehicle_odometry_s> _groundtruth_pub{topic::vehicle_odometry_groundtruth};
 	uORB::Publication<vehicle_odometry_s> _odometry_pub{topic::vehicle_odometry};

@@ -28,6 +28,13 @@ SimulatorConfig simulator_config_from_params()
 			     param_get<ParamId::SIM_IMU_LEVER_Z>()};
 	c.imu.vibration_gain = param_get<ParamId::SIM_VIB_GAIN>();
 
+	// The LiDAR's IMU: its own noise, the same vibration (it sits on the same frame).
+	c.lidar_imu = c.imu;
+	c.lidar_imu.accel_noise_m_s2 = param_get<ParamId::SIM_LIMU_ACC_STD>();
+	c.lidar_imu.gyro_noise_rad_s = param_get<ParamId::SIM_LIMU_GYR_STD>();
+	c.lidar_imu.lever_arm_m = {param_get<ParamId::SIM_LIMU_X>(), param_get<ParamId::SIM_LIMU_Y>(), param_get<ParamId::SIM_LIMU_Z>()};
+	c.lidar_imu_clock_offset_us = param_get<ParamId::SIM_LIMU_DT>();
+
 	c.odometry.noise = noise;
 	c.odometry.position_std_m = param_get<ParamId::SIM_ODOM_P_STD>();
 	c.odometry.velocity_std_m_s = param_get<ParamId::SIM_ODOM_V_STD>();
@@ -41,6 +48,13 @@ SimulatorConfig simulator_config_from_params()
 	c.lidar_enabled = param_get<ParamId::SIM_LIDAR_EN>() != 0;
 	c.lidar.noise = noise;
 	c.lidar.range_noise_m = param_get<ParamId::SIM_LIDAR_STD>();
+	c.lidar.dropout = noise ? param_get<ParamId::SIM_LIDAR_DROP>() : 0.0;
+	c.lidar.mount_position_m = {param_get<ParamId::SIM_LID_POS_X>(), param_get<ParamId::SIM_LID_POS_Y>(), param_get<ParamId::SIM_LID_POS_Z>()};
+	constexpr double kDegToRad = 3.14159265358979323846 / 180.0;
+	c.lidar.mount_rotation = (Eigen::AngleAxisd(param_get<ParamId::SIM_LID_YAW>() * kDegToRad, Eigen::Vector3d::UnitZ())
+				  * Eigen::AngleAxisd(param_get<ParamId::SIM_LID_PITCH>() * kDegToRad, Eigen::Vector3d::UnitY())
+				  * Eigen::AngleAxisd(param_get<ParamId::SIM_LID_ROLL>() * kDegToRad, Eigen::Vector3d::UnitX()))
+					 .toRotationMatrix();
 
 	// The flown airframe's own deviations from the model; the per-seed draw comes on top.
 	VehicleDeviation &d = c.plant.deviation;

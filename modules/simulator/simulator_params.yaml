@@ -113,6 +113,13 @@ parameters:
     max: 1
     unit: ''
     description: Publish vehicle_odometry from noisy, delayed ground truth, the stand-in for the LiDAR odometry (never while LIO_EN is 1, when lio publishes it).
+  SIM_LIDAR_BLOCK:
+    type: int32
+    default: 0
+    min: 0
+    max: 1
+    unit: ''
+    description: "1: the LiDAR returns nothing (a blackout, as PX4's SIM_GPS_BLOCK), from the next step on; 0: it sees again."
   SIM_ODOM_P_STD:
     type: float
     default: 0.003
@@ -495,6 +502,110 @@ parameters:
     max: 1
     unit: ''
     description: Simulate the MID-360-like LiDAR (200 000 points/s).
+    reboot_required: true
+  SIM_LID_POS_X:
+    type: float
+    default: 0.0
+    min: -0.5
+    max: 0.5
+    unit: m
+    description: "The LiDAR's origin in the body frame, x (forward)."
+    reboot_required: true
+  SIM_LID_POS_Y:
+    type: float
+    default: 0.0
+    min: -0.5
+    max: 0.5
+    unit: m
+    description: "The LiDAR's origin in the body frame, y (left)."
+    reboot_required: true
+  SIM_LID_POS_Z:
+    type: float
+    default: 0.10
+    min: -0.5
+    max: 0.5
+    unit: m
+    description: "The LiDAR's origin in the body frame, z (up): on top, as in the paper's layout."
+    reboot_required: true
+  SIM_LID_ROLL:
+    type: float
+    default: 0.0
+    min: -180.0
+    max: 180.0
+    unit: deg
+    description: "The LiDAR's mounting roll (LiDAR axes to body axes: roll, then pitch, then yaw)."
+    reboot_required: true
+  SIM_LID_PITCH:
+    type: float
+    default: 0.0
+    min: -90.0
+    max: 90.0
+    unit: deg
+    description: "The LiDAR's mounting pitch."
+    reboot_required: true
+  SIM_LID_YAW:
+    type: float
+    default: 0.0
+    min: -180.0
+    max: 180.0
+    unit: deg
+    description: "The LiDAR's mounting yaw."
+    reboot_required: true
+  SIM_LIDAR_DROP:
+    type: float
+    default: 0.03
+    min: 0.0
+    max: 0.9
+    unit: ''
+    description: Fraction of the LiDAR's returns lost at random (dark or grazing surfaces, a MID-360 loses a few per cent).
+    reboot_required: true
+  SIM_LIMU_X:
+    type: float
+    default: 0.011
+    min: -0.5
+    max: 0.5
+    unit: m
+    description: "The LiDAR's own IMU (MID-360: ICM-40609) in the body frame, x: Livox's published offset (11.0, 23.29, -44.12) mm from the LiDAR origin, the LiDAR on top."
+    reboot_required: true
+  SIM_LIMU_Y:
+    type: float
+    default: 0.0233
+    min: -0.5
+    max: 0.5
+    unit: m
+    description: The LiDAR's IMU in the body frame, y.
+    reboot_required: true
+  SIM_LIMU_Z:
+    type: float
+    default: 0.0559
+    min: -0.5
+    max: 0.5
+    unit: m
+    description: The LiDAR's IMU in the body frame, z.
+    reboot_required: true
+  SIM_LIMU_ACC_STD:
+    type: float
+    default: 0.03
+    min: 0.0
+    max: 2.0
+    unit: m/s^2
+    description: White noise per sample of the LiDAR's IMU accelerometer (200 Hz).
+    reboot_required: true
+  SIM_LIMU_GYR_STD:
+    type: float
+    default: 0.003
+    min: 0.0
+    max: 0.5
+    unit: rad/s
+    description: White noise per sample of the LiDAR's IMU gyro (200 Hz).
+    reboot_required: true
+  SIM_LIMU_DT:
+    type: int32
+    default: 0
+    min: -5000
+    max: 5000
+    unit: us
+    description: "Clock offset of the LiDAR's IMU to the LiDAR: added to its time stamps (a real MID-360's is within about +-1 ms; at 12 rad/s 1 ms is 12 mrad)."
     reboot_required: true
   SIM_LIDAR_STD:
     type: float

@@ -32,6 +32,20 @@ uint32_t elapsed_us(LidarInertialOdometry::Clock clock, uint64_t &since_us)
 
 }  // namespace
 
+double point_to_plane_residual(const LioState &x, const Eigen::Vector3d &body, const Eigen::Vector3d &normal, double offset_m)
+{
+	return normal.dot(x.attitude * body + x.position_m) + offset_m;
+}
+
+Eigen::Matrix<double, 1, 6> point_to_plane_jacobian(const LioState &x, const Eigen::Vector3d &body, const Eigen::Vector3d &normal)
+{
+	// R Exp(dtheta) b ~ R b - R [b]x dtheta.
+	Eigen::Matrix<double, 1, 6> h;
+	h.head<3>() = normal.transpose();
+	h.tail<3>() = -normal.transpose() * x.attitude * hat(body);
+	return h;
+}
+
 bool LioSettings::valid() const
 {
 	const bool rotation_ok = (lidar_rotation.transpose() * lidar_rotation - Eigen::Matrix3d::Identity()).norm() < 1e-6
@@ -300,17 +314,14 @@ size_t LidarInertialOdometry::build_normal_equations(ErrorStateKalmanFilter::Mat
 
 	for (const Plane &plane : _planes) {
 		const Eigen::Vector3d body = _update_points[plane.point].cast<double>();
-		const Eigen::Vector3d world = x.attitude * body + x.position_m;
-		const double r = plane.normal.dot(world) + plane.offset_m;
+		const double r = point_to_plane_residual(x, body, plane.normal, plane.offset_m);
 
 		// FAST-LIO2's gate: far points may lie farther from the plane (their beam is wider).
 		if (std::abs(r) * 9.0 > std::sqrt(body.norm())) {
 			continue;
 		}
 
-		Eigen::Matrix<double, 1, 6> h;
-		h.head<3>() = plane.normal.transpose();
-		h.tail<3>() = -plane.normal.transpose() * x.attitude * hat(body);
+		const Eigen::Matrix<double, 1, 6> h = point_to_plane_jacobian(x, body, plane.normal);
 		information += weight * h.transpose() * h;
 		vector -= weight * h.transpose() * r;
 		normals += plane.normal * plane.normal.transpose();

@@ -18,6 +18,11 @@
 namespace rfa::lio
 {
 
+/// The residual h = n'(R b + p) + d of body point b against the plane (n, d), and its Jacobian in
+/// the error state's position and attitude (the residuals touch nothing else).
+double point_to_plane_residual(const LioState &x, const Eigen::Vector3d &body, const Eigen::Vector3d &normal, double offset_m);
+Eigen::Matrix<double, 1, 6> point_to_plane_jacobian(const LioState &x, const Eigen::Vector3d &body, const Eigen::Vector3d &normal);
+
 /// One LiDAR return: sensor-frame point and its instant.
 struct LidarPoint {
 	Eigen::Vector3f point_m;
@@ -27,7 +32,7 @@ struct LidarPoint {
 struct LioSettings {
 	/// LiDAR frame in the body frame: rotation LiDAR -> body and the LiDAR origin [m].
 	Eigen::Matrix3d lidar_rotation{Eigen::Matrix3d::Identity()};
-	Eigen::Vector3d lidar_position_m{0.0, 0.0, 0.08};
+	Eigen::Vector3d lidar_position_m{0.0, 0.0, 0.10};
 	/// The IMU's origin in the body frame (axes aligned): the filter runs in the IMU frame, the
 	/// estimate is given for the body origin.
 	Eigen::Vector3d imu_position_m{0.0, 0.0, 0.0};

@@ -77,11 +77,15 @@ void LidarModel::scan(uint64_t t0_ns, uint64_t t1_ns, const RigidBodyState &befo
 		const Eigen::Vector3d position = before.position_m + alpha * (after.position_m - before.position_m);
 		const Eigen::Vector3d direction_sensor = direction(_next_point);
 		const Eigen::Vector3d origin = position + attitude * _params.mount_position_m;
-		const Eigen::Vector3d direction_world = attitude * direction_sensor;
+		const Eigen::Vector3d direction_world = attitude * (_params.mount_rotation * direction_sensor);
 		RayHit hit{};
 
 		if (!world.raycast(origin, direction_world, _params.range_max_m, time_ns * 1e-9, hit)
 		    || hit.distance_m < _params.range_min_m) {
+			continue;
+		}
+
+		if (_params.noise && _params.dropout > 0.0 && _random.uniform() < _params.dropout) {
 			continue;
 		}
 

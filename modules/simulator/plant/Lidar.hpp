@@ -32,7 +32,9 @@ struct LidarParams {
 	double range_min_m{0.1};
 	double range_max_m{40.0};
 	double range_noise_m{0.02};
-	Eigen::Vector3d mount_position_m{0.0, 0.0, 0.08};  ///< sensor origin in the body frame, axes aligned
+	Eigen::Vector3d mount_position_m{0.0, 0.0, 0.10};  ///< sensor origin in the body frame: on top
+	Eigen::Matrix3d mount_rotation{Eigen::Matrix3d::Identity()};  ///< sensor axes to body axes
+	double dropout{0.0};  ///< fraction of the returns lost at random (with noise on)
 	bool noise{true};
 };
 

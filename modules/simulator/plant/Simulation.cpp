@@ -29,7 +29,8 @@ Simulation::Simulation(const SimulatorConfig &config) :
 	_plant(_config.plant),
 	_imu(config.imu, stream_seed(config.seed, 1)),
 	_odometry_noise(config.odometry, stream_seed(config.seed, 2)),
-	_lidar(config.lidar, stream_seed(config.seed, 4))
+	_lidar(config.lidar, stream_seed(config.seed, 4)),
+	_lidar_imu(config.lidar_imu, stream_seed(config.seed, 6))
 {
 	_plant.set_wind(config.wind, stream_seed(config.seed, 3));
 	_world.build();
@@ -50,6 +51,7 @@ void Simulation::reset(const RigidBodyState &state, bool on_ground, uint64_t sta
 	_plant.reset(state, on_ground);
 	_time_us = (start_time_us + _config.dt_us - 1) / _config.dt_us * _config.dt_us;
 	_imu_started = false;
+	_lidar_imu_started = false;
 }
 
 const SensorOutputs &Simulation::sensors()
@@ -66,6 +68,18 @@ const SensorOutputs &Simulation::sensors()
 		out.imu = _imu.sample(_plant, dt_s);
 		_last_imu_us = _time_us;
 		_imu_started = true;
+	}
+
+	out.lidar_imu_due = _config.lidar_enabled
+			    && (!_lidar_imu_started || _time_us - _last_lidar_imu_us >= _config.lidar_imu_interval_us);
+
+	if (out.lidar_imu_due) {
+		const double dt_s = _lidar_imu_started ? (_time_us - _last_lidar_imu_us) * 1e-6 : _config.lidar_imu_interval_us * 1e-6;
+		out.lidar_imu = _lidar_imu.sample(_plant, dt_s);
+		const int64_t stamp = static_cast<int64_t>(_time_us) + _config.lidar_imu_clock_offset_us;
+		out.lidar_imu_stamp_us = stamp > 0 ? static_cast<uint64_t>(stamp) : 0;
+		_last_lidar_imu_us = _time_us;
+		_lidar_imu_started = true;
 	}
 
 	// The ESC measures every step; the frame reaches the flight controller esc_delay_us later.
@@ -90,7 +104,7 @@ const SensorOutputs &Simulation::sensors()
 	out.odometry_due = out.groundtruth_due && _time_us >= _config.odometry_latency_us
 			   && _odometry_line.newest_before(_time_us - _config.odometry_latency_us, out.odometry,
 					   out.odometry_measured_us);
-	out.lidar = _lidar.returns();
+	out.lidar = _lidar_blocked ? std::span<const LidarReturn>{} : _lidar.returns();
 	return out;
 }
 

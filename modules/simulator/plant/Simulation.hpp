@@ -22,6 +22,11 @@ namespace rfa::sim
 struct SimulatorConfig {
 	PlantParams plant{};
 	ImuParams imu{};
+	/// The LiDAR's own IMU (a MID-360's ICM-40609), at its place in the body frame.
+	ImuParams lidar_imu{};
+	uint32_t lidar_imu_interval_us{5000};   ///< 200 Hz
+	/// Its clock minus the simulation's (the LiDAR's): what its time stamps are off by [us].
+	int32_t lidar_imu_clock_offset_us{0};
 	OdometryNoiseParams odometry{};
 	WindParams wind{};
 	LidarParams lidar{};
@@ -43,6 +48,10 @@ struct SensorOutputs {
 
 	bool imu_due{false};
 	ImuSample imu{};
+
+	bool lidar_imu_due{false};      ///< with the LiDAR on
+	ImuSample lidar_imu{};
+	uint64_t lidar_imu_stamp_us{0};  ///< its time stamp, on its own clock
 
 	bool esc_due{false};
 	std::array<uint16_t, 4> esc_words{};  ///< bidirectional-DShot telemetry words
@@ -86,6 +95,8 @@ public:
 
 	/// A checked request; applied at the step reaching `at_time_s` (or the next step if negative).
 	void schedule_failure(const FailureRequest &request);
+	/// A LiDAR blackout: the sweeps go on, but no return reaches the outputs.
+	void set_lidar_blocked(bool blocked) { _lidar_blocked = blocked; }
 	size_t pending_failure_count() const { return _pending.size(); }
 	/// Drops every scheduled failure that has not acted yet (injection switched off).
 	void cancel_pending_failures() { _pending.clear(); }
@@ -114,6 +125,10 @@ private:
 	DelayLine<RigidBodyState, 128> _odometry_line;
 	std::vector<FailureRequest> _pending;
 	uint32_t _failures_applied{0};
+	bool _lidar_blocked{false};
+	ImuModel _lidar_imu;
+	uint64_t _last_lidar_imu_us{0};
+	bool _lidar_imu_started{false};
 	double _last_failure_time_s{-1.0};
 	FailureRequest _last_failure{};
 	uint64_t _time_us{0};

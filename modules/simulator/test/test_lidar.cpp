@@ -121,13 +121,70 @@ TEST(Lidar, RangeLimitsAndNoise)
 		const double range = p.point_m.cast<double>().norm();
 		EXPECT_LE(range, 40.2);
 		const Eigen::Vector3d d = p.point_m.cast<double>().normalized();
-		const double exact = (1.0 + 0.08) / -d.z();  // sensor 8 cm above the body
+		const double exact = (1.0 + LidarParams{}.mount_position_m.z()) / -d.z();  // the sensor on top
 		sum_sq += (range - exact) * (range - exact);
 		n++;
 	}
 
 	ASSERT_GT(n, 1000);
 	EXPECT_NEAR(std::sqrt(sum_sq / n), 0.02, 0.003) << "2 cm range noise";
+}
+
+}  // namespace
+
+namespace
+{
+
+TEST(Lidar, ItsOwnImuSamplesAt200HzOnItsClockAtItsMount)
+{
+	// At rest on the ground, then spinning in the air: the LiDAR's IMU, 2.3 cm off the yaw axis,
+	// feels the centripetal acceleration w^2 r that the flight controller's IMU, nearer, feels less of.
+	SimulatorConfig config;
+	config.imu.noise = false;
+	config.lidar_imu.noise = false;
+	config.lidar_imu.lever_arm_m = {0.0, 0.0233, 0.05};
+	config.lidar_imu_clock_offset_us = -800;
+	Simulation sim(config);
+	sim.set_world(room());
+	RigidBodyState spinning;
+	spinning.position_m = {0.0, 0.0, 1.0};
+	spinning.angular_velocity_rad_s = {0.0, 0.0, 10.0};
+	sim.reset(spinning, false, 1000000);
+	int samples = 0;
+	Eigen::Vector3d accel = Eigen::Vector3d::Zero();
+
+	while (sim.time_us() < 2000000) {
+		const SensorOutputs &out = sim.sensors();
+
+		if (out.lidar_imu_due) {
+			samples++;
+			EXPECT_EQ(out.lidar_imu_stamp_us, out.time_us - 800);
+
+			if (samples == 1) {
+				accel = out.lidar_imu.accel_m_s2;
+			}
+		}
+
+		sim.step({0, 0, 0, 0});
+	}
+
+	EXPECT_EQ(samples, 200);
+	EXPECT_NEAR(accel.y(), -100.0 * 0.0233, 0.05) << "w^2 r towards the axis";
+}
+
+TEST(Lidar, DropoutLosesItsFractionOfTheReturns)
+{
+	const World world = room();
+	RigidBodyState at_1m;
+	at_1m.position_m = {0.0, 0.0, 1.0};
+	LidarParams params;
+	LidarModel full(params, 5);
+	full.scan(0, 100000000, at_1m, at_1m, world);
+	params.dropout = 0.1;
+	LidarModel lossy(params, 5);
+	lossy.scan(0, 100000000, at_1m, at_1m, world);
+	const double kept = static_cast<double>(lossy.returns().size()) / static_cast<double>(full.returns().size());
+	EXPECT_NEAR(kept, 0.9, 0.01);
 }
 
 }  // namespace

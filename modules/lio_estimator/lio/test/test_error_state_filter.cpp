@@ -6,6 +6,7 @@
 #include <random>
 
 #include <lio/ErrorStateKalmanFilter.hpp>
+#include <lio/LidarInertialOdometry.hpp>
 #include <lio/So3.hpp>
 
 namespace
@@ -83,6 +84,24 @@ TEST(ErrorStateKalmanFilter, PropagationJacobiansMatchFiniteDifferences)
 		const ErrorVector minus = next.minus_from(ErrorStateKalmanFilter::propagate(x, gyro - dg, accel - da, dt));
 		const ErrorVector numeric = (plus - minus) / (2 * eps);
 		EXPECT_LT((numeric - G.col(k)).norm(), 1e-6) << "noise column " << k;
+	}
+}
+
+TEST(ErrorStateKalmanFilter, PointToPlaneJacobianMatchesFiniteDifferences)
+{
+	const LioState x = some_state();
+	const Eigen::Vector3d body(3.0, -1.5, 0.7);
+	const Eigen::Vector3d normal = Eigen::Vector3d(0.3, -0.8, 0.5).normalized();
+	const double offset = -1.2;
+	const auto H = point_to_plane_jacobian(x, body, normal);
+	const double eps = 1e-6;
+
+	for (int k = 0; k < 6; k++) {
+		ErrorVector d = ErrorVector::Zero();
+		d[k] = eps;
+		const double numeric = (point_to_plane_residual(x.plus(d), body, normal, offset)
+					- point_to_plane_residual(x.plus(-d), body, normal, offset)) / (2 * eps);
+		EXPECT_NEAR(numeric, H(0, k), 1e-7) << "column " << k;
 	}
 }
 
