@@ -3,6 +3,8 @@
 
 #include <cmath>
 
+#include <Eigen/Geometry>
+
 #include <time/hrt.hpp>
 #include <trajectory/TrajectoryMessage.hpp>
 
@@ -113,7 +115,15 @@ void Observer::step()
 		}
 
 		if (nearest != nullptr) {
-			metrics.estimate(position_of(estimate), yaw_of(estimate), position_of(*nearest), yaw_of(*nearest), estimate.valid);
+			// The truth carried to the estimate's instant by its own velocity and yaw rate (the truth
+			// comes at 250 Hz: 2 ms apart at 11 rad/s would be 1.3 deg of yaw).
+			const double dt_s = (static_cast<double>(estimate.timestamp_sample) - static_cast<double>(nearest->timestamp)) * 1e-6;
+			const Eigen::Vector3d velocity(nearest->velocity_m_s[0], nearest->velocity_m_s[1], nearest->velocity_m_s[2]);
+			const Eigen::Quaterniond q(nearest->q[0], nearest->q[1], nearest->q[2], nearest->q[3]);
+			const Eigen::Vector3d rate_world =
+				q * Eigen::Vector3d(nearest->angular_velocity_rad_s[0], nearest->angular_velocity_rad_s[1], nearest->angular_velocity_rad_s[2]);
+			metrics.estimate(position_of(estimate), yaw_of(estimate), position_of(*nearest) + velocity * dt_s,
+					 yaw_of(*nearest) + rate_world.z() * dt_s, estimate.valid);
 		}
 	}
 }

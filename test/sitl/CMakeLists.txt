@@ -89,4 +89,9 @@ set_tests_properties(sitl_fdd_hover_propeller_fast_filters PROPERTIES ENVIRONMEN
 rfa_add_scenario(sitl_lio_room lio_room.rfa --seed 1)
 rfa_add_scenario(sitl_lio_room_failure_rotor2 lio_room_failure.rfa --seed 2)
 set_tests_properties(sitl_lio_room_failure_rotor2 PROPERTIES ENVIRONMENT "RFA_ROTOR=2")
-set_tests_properties(sitl_lio_room sitl_lio_room_failure_rotor2 PROPERTIES LABELS "sitl;long")
+rfa_add_scenario(sitl_lio_room_failure_eight_rotor1 lio_room_failure_eight.rfa --seed 4)
+set_tests_properties(sitl_lio_room_failure_eight_rotor1 PROPERTIES ENVIRONMENT "RFA_ROTOR=1")
+# The LiDAR dark for 2 s: the estimate says invalid and the vehicle lands on the IMU.
+rfa_add_scenario(sitl_lio_blackout lio_blackout.rfa --seed 3)
+set_tests_properties(sitl_lio_room sitl_lio_room_failure_rotor2 sitl_lio_room_failure_eight_rotor1 sitl_lio_blackout
+	PROPERTIES LABELS "sitl;long")
