@@ -74,13 +74,14 @@ function(rfa_add_module)
 	endif()
 endfunction()
 
-# rfa_add_test(NAME n SRCS ... LIBS ... [LABELS unit|stress|shell]): one GoogleTest binary, one ctest.
+# rfa_add_test(NAME n SRCS ... LIBS ... [LABELS unit|stress|shell] [ARGS ...]): one GoogleTest binary, one
+# ctest (ARGS: its command-line arguments, e.g. a --gtest_filter).
 function(rfa_add_test)
-	cmake_parse_arguments(ARG "" "NAME" "SRCS;LIBS;LABELS" ${ARGN})
+	cmake_parse_arguments(ARG "" "NAME" "SRCS;LIBS;LABELS;ARGS" ${ARGN})
 	find_package(GTest REQUIRED)
 	add_executable(${ARG_NAME} ${ARG_SRCS})
 	target_link_libraries(${ARG_NAME} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main)
-	add_test(NAME ${ARG_NAME} COMMAND ${ARG_NAME})
+	add_test(NAME ${ARG_NAME} COMMAND ${ARG_NAME} ${ARG_ARGS})
 	if(NOT ARG_LABELS)
 		set(ARG_LABELS unit)
 	endif()

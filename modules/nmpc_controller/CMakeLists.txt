@@ -11,7 +11,11 @@ target_compile_options(nmpc_solver PRIVATE -O3)
 if(BUILD_TESTING AND NOT CMAKE_CROSSCOMPILING)
 	rfa_add_test(NAME test_nmpc SRCS nmpc/test/test_model.cpp nmpc/test/test_box_qp.cpp nmpc/test/test_closed_loop.cpp nmpc/test/test_solver_settings.cpp
 		nmpc/test/test_disturbance_observer.cpp
-		LIBS nmpc_solver rfa_test_plant)
+		LIBS nmpc_solver rfa_test_plant ARGS --gtest_filter=-*HoversOnThreeRotors*)
+	# The two three-rotor flights of the solver with the plant are most of the binary's time, and
+	# forty times that under ASan, whose tree has their code paths from the SITL failure flights.
+	add_test(NAME test_nmpc_three_rotor_flights COMMAND test_nmpc --gtest_filter=*HoversOnThreeRotors*)
+	set_tests_properties(test_nmpc_three_rotor_flights PROPERTIES LABELS "unit;long" TIMEOUT 600)
 endif()
 
 rfa_add_params(nmpc_params.yaml)
