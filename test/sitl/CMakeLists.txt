@@ -76,11 +76,12 @@ set_tests_properties(sitl_fdd_yaw_manoeuvres sitl_fdd_no_failure sitl_determinis
 	sitl_failure_hover_rotor1 sitl_failure_hover_rotor2 sitl_failure_hover_rotor3
 	sitl_failure_lemniscate_rotor1 sitl_failure_lemniscate_rotor2 sitl_failure_lemniscate_rotor3
 	sitl_odometry_loss_3m sitl_odometry_loss_moving
+	sitl_lemniscate_2ms sitl_fdd_tracking_motor sitl_fdd_tracking_freewheel sitl_fdd_takeoff_freewheel
 	PROPERTIES LABELS "sitl;long")
 
 # Sensor filters cut above the failure detector's Nyquist frequency: fdd still starts and detects.
 rfa_add_scenario(sitl_fdd_hover_propeller_fast_filters fdd_hover.rfa --set SENS_ACC_CUTOFF=150 --set SENS_AACC_CUTOFF=120)
-set_tests_properties(sitl_fdd_hover_propeller_fast_filters PROPERTIES ENVIRONMENT
+set_tests_properties(sitl_fdd_hover_propeller_fast_filters PROPERTIES LABELS "sitl;long" ENVIRONMENT
 	"RFA_UNIT=propeller;RFA_MODE=off;RFA_STATE=2;RFA_FDD_MAX_S=0.12;RFA_ROTOR=1")
 
 # The LiDAR-inertial odometry in the loop (LIO_EN 1, no stand-in odometry) in the room: a hover and
