@@ -190,11 +190,9 @@ void LidarInertialOdometry::drop_imu_before(uint64_t time_us)
 	}
 }
 
-void LidarInertialOdometry::propagate_filter_to(uint64_t end_us, bool record)
+void LidarInertialOdometry::propagate_filter_to(uint64_t end_us, uint64_t record_from_us)
 {
-	if (record) {
-		_track.clear();
-	}
+	_track.clear();
 
 	uint64_t t = _filter_time_us;
 	size_t hold = 0;
@@ -207,7 +205,8 @@ void LidarInertialOdometry::propagate_filter_to(uint64_t end_us, bool record)
 		const ImuSample &s = imu_at(hold);
 		const LioState &x = _filter.state();
 
-		if (record) {
+		// The step that holds the sweep's first point, and every later one.
+		if (next_us > record_from_us) {
 			_track.add({t, x.attitude, x.position_m, x.velocity_m_s, s.gyro_rad_s - x.gyro_bias_rad_s,
 				    x.attitude * (s.accel_m_s2 - x.accel_bias_m_s2) + x.gravity_m_s2});
 		}
@@ -228,10 +227,7 @@ void LidarInertialOdometry::propagate_filter_to(uint64_t end_us, bool record)
 		step_to(end_us);
 	}
 
-	if (record) {
-		_track.set_end(end_us, _filter.state().attitude, _filter.state().position_m);
-	}
-
+	_track.set_end(end_us, _filter.state().attitude, _filter.state().position_m);
 	_filter_time_us = end_us;
 }
 
@@ -367,7 +363,13 @@ LidarInertialOdometry::ScanResult LidarInertialOdometry::process_scan(std::span<
 	_report.points_in = static_cast<uint32_t>(points.size());
 
 	// De-skew: every point to the body frame at the end of the sweep.
-	propagate_filter_to(end_us, true);
+	uint64_t first_point_us = end_us;
+
+	for (const LidarPoint &p : points) {
+		first_point_us = usable(p) ? std::min(first_point_us, p.time_us) : first_point_us;
+	}
+
+	propagate_filter_to(end_us, first_point_us);
 	_body_points.clear();
 
 	for (const LidarPoint &p : points) {

@@ -142,8 +142,10 @@ private:
 	const ImuSample &imu_at(size_t i) const { return _imu[(_imu_first + i) % kImuCapacity]; }
 	void drop_imu_before(uint64_t time_us);
 	void initialise_from_rest();
-	/// Propagates the filter from its time to `end_us` over the buffered IMU, recording the sweep.
-	void propagate_filter_to(uint64_t end_us, bool record);
+	/// Propagates the filter from its time to `end_us` over the buffered IMU, recording the poses
+	/// from `record_from_us` on (the sweep's first point: after a LiDAR gap the propagation is
+	/// longer than the sweep, and the track holds only what de-skew needs).
+	void propagate_filter_to(uint64_t end_us, uint64_t record_from_us);
 	void repropagate_output();
 	void fail_scan();  ///< a sweep without an update; enough in a row lose the track
 	/// A plane of the map for each update point that has one, at the filter's iterate.
