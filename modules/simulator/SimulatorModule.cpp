@@ -87,6 +87,23 @@ std::string relative(double flown, double model)
 	return text;
 }
 
+/// One IMU sample as its driver would publish it; `stamp_us` on the sensor's own clock.
+sensor_imu_s to_sensor_imu(const ImuSample &sample, uint64_t now_us, uint64_t stamp_us, uint32_t device_id, float temperature_degc)
+{
+	sensor_imu_s imu{};
+	imu.timestamp = now_us;
+	imu.timestamp_sample = stamp_us;
+	imu.device_id = device_id;
+
+	for (int i = 0; i < 3; i++) {
+		imu.accel_m_s2[i] = static_cast<float>(sample.accel_m_s2[i]);
+		imu.gyro_rad_s[i] = static_cast<float>(sample.gyro_rad_s[i]);
+	}
+
+	imu.temperature_degc = temperature_degc;
+	return imu;
+}
+
 FailureRequest request_from_command(const vehicle_command_s &command)
 {
 	FailureRequest request;
@@ -434,33 +451,11 @@ void SimulatorModule::handle_commands()
 void SimulatorModule::publish_sensors(const SensorOutputs &out)
 {
 	if (out.imu_due) {
-		sensor_imu_s imu{};
-		imu.timestamp = out.time_us;
-		imu.timestamp_sample = out.time_us;
-		imu.device_id = 1;
-
-		for (int i = 0; i < 3; i++) {
-			imu.accel_m_s2[i] = static_cast<float>(out.imu.accel_m_s2[i]);
-			imu.gyro_rad_s[i] = static_cast<float>(out.imu.gyro_rad_s[i]);
-		}
-
-		imu.temperature_degc = 35.f;
-		_imu_pub.publish(imu);
+		_imu_pub.publish(to_sensor_imu(out.imu, out.time_us, out.time_us, 1, 35.f));
 	}
 
 	if (out.lidar_imu_due) {
-		sensor_imu_s imu{};
-		imu.timestamp = out.time_us;
-		imu.timestamp_sample = out.lidar_imu_stamp_us;
-		imu.device_id = 2;
-
-		for (int i = 0; i < 3; i++) {
-			imu.accel_m_s2[i] = static_cast<float>(out.lidar_imu.accel_m_s2[i]);
-			imu.gyro_rad_s[i] = static_cast<float>(out.lidar_imu.gyro_rad_s[i]);
-		}
-
-		imu.temperature_degc = 40.f;
-		_lidar_imu_pub.publish(imu);
+		_lidar_imu_pub.publish(to_sensor_imu(out.lidar_imu, out.time_us, out.lidar_imu_stamp_us, 2, 40.f));
 	}
 
 	if (out.esc_due) {
