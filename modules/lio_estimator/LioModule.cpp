@@ -109,6 +109,10 @@ int LioModule::status(Console &console)
 		return kCommandOk;
 	}
 
+	if (!_lidar_seen.load()) {
+		console.print("waiting for the first LiDAR sweep (sensor_lidar_points); until then vehicle_odometry comes from elsewhere\n");
+	}
+
 	console.print("%s, on %s\n", state_name(_shown_state.load()),
 		      _imu_sub == &_lidar_imu_sub ? "the LiDAR's IMU (sensor_imu_lidar)" : "the flight controller's IMU (sensor_imu)");
 	console.print("sweeps %llu, updated %llu, dropped %llu (IMU behind); odometry published %llu\n",
@@ -150,6 +154,7 @@ void LioModule::take_lidar()
 
 		_sweep_index = packet.frame_index;
 		_sweep_started = true;
+		_lidar_seen = true;
 		const int count = std::min<int>(packet.point_count, static_cast<int>(sizeof(packet.x_m) / sizeof(packet.x_m[0])));
 
 		for (int i = 0; i < count && _sweep.size() < kMaxSweepPoints; i++) {
@@ -263,7 +268,7 @@ void LioModule::Run()
 	take_lidar();
 	process_pending_sweep();
 
-	if (new_imu) {
+	if (new_imu && _lidar_seen) {
 		publish_odometry(hrt_absolute_time());
 	}
 

@@ -46,6 +46,7 @@ private:
 	uint64_t _pending_end_us{0};
 	uint32_t _sweep_index{0};
 	bool _sweep_started{false};
+	std::atomic<bool> _lidar_seen{false};  // no LiDAR, no odometry from here: another source may publish it
 	bool _enabled{false};
 	std::atomic<bool> _reset_requested{false};
 

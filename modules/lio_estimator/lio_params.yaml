@@ -4,11 +4,11 @@ group: LiDAR-inertial odometry
 parameters:
   LIO_EN:
     type: int32
-    default: 0
+    default: 1
     min: 0
     max: 1
     unit: ''
-    description: "1: lio publishes vehicle_odometry from the LiDAR and the IMU (in SITL the simulator's stand-in odometry, SIM_ODOM_EN, is then off); 0: lio stays idle."
+    description: "1: lio publishes vehicle_odometry from the LiDAR and the IMU once the first sweep arrives (in SITL with SIM_LIDAR_EN 1 the simulator's stand-in odometry is then off); 0: lio stays idle."
     reboot_required: true
   LIO_IMU_SRC:
     type: int32

@@ -477,8 +477,11 @@ void SimulatorModule::publish_sensors(const SensorOutputs &out)
 		_groundtruth_pub.publish(odometry);
 	}
 
-	// Read live: switching the odometry stand-in off in flight is how tests lose odometry.
-	if (out.odometry_due && param_get<params::ParamId::SIM_ODOM_EN>() != 0 && param_get<params::ParamId::LIO_EN>() == 0) {
+	// Read live: switching the odometry stand-in off in flight is how tests lose odometry. With the
+	// LiDAR on and lio enabled, lio's estimate is the only vehicle_odometry.
+	const bool lio_in_charge = _simulation->config().lidar_enabled && param_get<params::ParamId::LIO_EN>() != 0;
+
+	if (out.odometry_due && param_get<params::ParamId::SIM_ODOM_EN>() != 0 && !lio_in_charge) {
 		vehicle_odometry_s odometry{};
 		to_odometry(out.odometry, out.time_us, out.odometry_measured_us, odometry);
 		const OdometryNoiseParams &noise = _simulation->config().odometry;

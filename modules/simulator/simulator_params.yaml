@@ -112,7 +112,7 @@ parameters:
     min: 0
     max: 1
     unit: ''
-    description: Publish vehicle_odometry from noisy, delayed ground truth, the stand-in for the LiDAR odometry (never while LIO_EN is 1, when lio publishes it).
+    description: Publish vehicle_odometry from noisy, delayed ground truth, the stand-in for the LiDAR odometry (never while SIM_LIDAR_EN and LIO_EN are both 1, when lio publishes it).
   SIM_LIDAR_BLOCK:
     type: int32
     default: 0
@@ -497,11 +497,11 @@ parameters:
     description: "Allow the failure command to inject failures into the simulator (SITL only)."
   SIM_LIDAR_EN:
     type: int32
-    default: 1
+    default: 0
     min: 0
     max: 1
     unit: ''
-    description: Simulate the MID-360-like LiDAR (200 000 points/s).
+    description: "Simulate the MID-360-like LiDAR (200 000 points/s). With LIO_EN 1 (the default) lio's estimate from it replaces the stand-in odometry: on in a world with something to see (room, forest), off in the empty one, where a LiDAR sees only the ground."
     reboot_required: true
   SIM_LID_POS_X:
     type: float

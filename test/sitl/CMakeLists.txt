@@ -94,5 +94,8 @@ rfa_add_scenario(sitl_lio_room_failure_eight_rotor1 lio_room_failure_eight.rfa -
 set_tests_properties(sitl_lio_room_failure_eight_rotor1 PROPERTIES ENVIRONMENT "RFA_ROTOR=1")
 # The LiDAR dark for 2 s: the estimate says invalid and the vehicle lands on the IMU.
 rfa_add_scenario(sitl_lio_blackout lio_blackout.rfa --seed 3)
+# 25 m along the forest's edge with a propeller lost half way: drift per distance flown.
+rfa_add_scenario(sitl_lio_forest_rotor3 lio_forest.rfa --seed 23)
+set_tests_properties(sitl_lio_forest_rotor3 PROPERTIES ENVIRONMENT "RFA_ROTOR=3")
 set_tests_properties(sitl_lio_room sitl_lio_room_failure_rotor2 sitl_lio_room_failure_eight_rotor1 sitl_lio_blackout
-	PROPERTIES LABELS "sitl;long")
+	sitl_lio_forest_rotor3 PROPERTIES LABELS "sitl;long")

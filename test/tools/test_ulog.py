@@ -305,7 +305,9 @@ class LoggerFailures(unittest.TestCase):
             signal.signal(signal.SIGXFSZ, signal.SIG_IGN)
             resource.setrlimit(resource.RLIMIT_FSIZE, (limit, limit))
 
-        result, summary = run_scenario('boot\nsleep 5\nlogger status\n', self.tmp, limit_file_size)
+        # Closed before the status is read: the writer drains on its own thread, the file's end is certain.
+        result, summary = run_scenario('boot\nsleep 5\nlogger off\nsleep 0.5\nlogger status\n', self.tmp,
+                                       limit_file_size)
         self.assertEqual(result.returncode, 0, result.stderr)
         self.assertIsNotNone(summary['log'])
         self.assertIn('logger: writing ' + summary['log'] + ' failed: File too large', summary['log_error'])
