@@ -7,6 +7,7 @@ set(RFA_MODULES
 	sensors
 	inertial_odometry
 	lio_estimator
+	failure_aware_planner
 	simulator
 	fdd_monitor
 	nmpc_controller
