@@ -11,6 +11,8 @@ rfa_add_msgs(FILES
 	OrbTestLarge.msg
 	OrbTestQueue.msg
 	ParameterUpdate.msg
+	PlannerMission.msg
+	PlannerStatus.msg
 	RotorFailureStatus.msg
 	SensorImu.msg
 	SensorLidarPoints.msg

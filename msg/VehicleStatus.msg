@@ -14,6 +14,7 @@ uint8 NAV_STATE_HOLD = 2
 uint8 NAV_STATE_GOTO = 3
 uint8 NAV_STATE_TRAJECTORY = 4
 uint8 NAV_STATE_LAND = 5
+uint8 NAV_STATE_MISSION = 6  # following the planner's trajectories
 uint8 PHASE_LANDED = 0
 uint8 PHASE_TAKEOFF = 1
 uint8 PHASE_FLYING = 2

@@ -2,6 +2,7 @@
 #include "CommanderModule.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -14,7 +15,12 @@
 #include <time/hrt.hpp>
 #include <timing/SampleTiming.hpp>
 
+#include <file/RegularFile.hpp>
 #include <trajectory/TrajectoryMessage.hpp>
+#include <uORB/Publication.hpp>
+#include <uORB/topics/planner_mission.hpp>
+
+#include "flight/MissionFile.hpp"
 
 namespace rfa::commander
 {
@@ -42,6 +48,7 @@ static_assert(static_cast<uint8_t>(NavState::hold) == vehicle_status_s::NAV_STAT
 static_assert(static_cast<uint8_t>(NavState::goto_position) == vehicle_status_s::NAV_STATE_GOTO);
 static_assert(static_cast<uint8_t>(NavState::trajectory) == vehicle_status_s::NAV_STATE_TRAJECTORY);
 static_assert(static_cast<uint8_t>(NavState::land) == vehicle_status_s::NAV_STATE_LAND);
+static_assert(static_cast<uint8_t>(NavState::mission) == vehicle_status_s::NAV_STATE_MISSION);
 static_assert(static_cast<uint8_t>(Refusal::none) == Ack::REASON_NONE);
 static_assert(static_cast<uint8_t>(Refusal::no_odometry) == Ack::REASON_NO_ODOMETRY);
 static_assert(static_cast<uint8_t>(Refusal::no_imu) == Ack::REASON_NO_IMU);
@@ -54,6 +61,7 @@ static_assert(static_cast<uint8_t>(Refusal::not_flying) == Ack::REASON_NOT_FLYIN
 static_assert(static_cast<uint8_t>(Refusal::no_controller) == Ack::REASON_NO_CONTROLLER);
 static_assert(static_cast<uint8_t>(Refusal::no_failure_detector) == Ack::REASON_NO_FAILURE_DETECTOR);
 static_assert(static_cast<uint8_t>(Refusal::no_inertial_odometry) == Ack::REASON_NO_INERTIAL_ODOMETRY);
+static_assert(static_cast<uint8_t>(Refusal::no_planner) == Ack::REASON_NO_PLANNER);
 
 /// The COM_* parameters as settings (milliseconds and seconds to microseconds).
 CommanderSettings settings_from_params()
@@ -87,6 +95,7 @@ CommanderSettings settings_from_params()
 	s.max_distance_m = param_get<ParamId::COM_MAX_DIST>();
 	s.prearm_max_age_us = ms_to_us(param_get<ParamId::COM_ARM_MAXAGE>());
 	s.odometry_timeout_us = ms_to_us(param_get<ParamId::COM_ODOM_TOUT>());
+	s.planner_timeout_us = ms_to_us(param_get<ParamId::COM_PLAN_TOUT>());
 	return s;
 }
 
@@ -116,6 +125,10 @@ bool decode(const Command &command, FlightCommand &out)
 
 	case Command::VEHICLE_CMD_NAV_LEMNISCATE:
 		out = FlightCommand::lemniscate(command.param1, command.param2, command.param3, command.param4, command.param5);
+		return true;
+
+	case Command::VEHICLE_CMD_NAV_MISSION:
+		out = FlightCommand::mission();
 		return true;
 	}
 
@@ -228,6 +241,7 @@ VehicleInputs CommanderModule::vehicle_inputs(uint64_t now_us) const
 	v.controller_us = _motors.timestamp;
 	v.failure_detector_us = _failure.timestamp;
 	v.inertial_us = _inertial.timestamp;
+	v.planner_us = _planner.timestamp;
 	return v;
 }
 
@@ -278,7 +292,8 @@ void CommanderModule::publish_trajectory(uint64_t now)
 	const trajectory::ReferenceCurve *curve = _machine.curve();
 	const bool changed = _machine.curve_generation() != _published_curve_generation;
 
-	if (curve == nullptr || (!changed && now < _last_trajectory_us + kWindowRenewal_us)) {
+	// In a mission the planner publishes the trajectory.
+	if (curve == nullptr || _machine.status().nav == NavState::mission || (!changed && now < _last_trajectory_us + kWindowRenewal_us)) {
 		return;
 	}
 
@@ -318,6 +333,7 @@ void CommanderModule::Run()
 	_motors_sub.copy(_motors);
 	_failure_sub.copy(_failure);
 	_esc_sub.copy(_esc);
+	_planner_sub.copy(_planner);
 
 	if (_parameter_update_sub.updated()) {
 		parameter_update_s update{};
@@ -459,6 +475,27 @@ int CommanderModule::custom_command(const CommandArgs &args, Console &console)
 		command.param4 = static_cast<float>(speed);
 		command.param5 = laps;
 
+	} else if (verb == "goal" && args.size() == 4) {
+		double x, y, z;
+
+		if (!number(1, 0, x) || !number(2, 0, y) || !number(3, 0, z)) {
+			console.error("[commander] goal X Y Z (metres)");
+			return kCommandUsage;
+		}
+
+		return fly_mission({Eigen::Vector3d(x, y, z)}, console);
+
+	} else if (verb == "mission" && args.size() == 2) {
+		std::string text, error;
+		std::vector<Eigen::Vector3d> waypoints;
+
+		if (!read_regular_file(args[1], kMaxShellFileBytes, text, error) || !parse_mission(text, waypoints, error)) {
+			console.error("[commander] mission %s: %s", args[1].c_str(), error.c_str());
+			return kCommandUsage;
+		}
+
+		return fly_mission(waypoints, console);
+
 	} else {
 		console.error("[commander] unknown or malformed command '%s' (try 'commander help')", verb.c_str());
 		return kCommandUsage;
@@ -479,6 +516,73 @@ int CommanderModule::custom_command(const CommandArgs &args, Console &console)
 	return kCommandOk;
 }
 
+int CommanderModule::fly_mission(const std::vector<Eigen::Vector3d> &waypoints, Console &console)
+{
+	for (size_t i = 0; i < waypoints.size(); i++) {
+		if (!arguments_valid(FlightCommand::go_to(waypoints[i]), console)) {
+			console.error("[commander] waypoint %zu refused", i + 1);
+			return kCommandUsage;
+		}
+	}
+
+	// Shell clients run concurrently: the id is atomic, the publication advertised once.
+	static std::atomic<uint32_t> next_id{0};
+	static uORB::Publication<planner_mission_s> mission_pub{topic::planner_mission};
+	[[maybe_unused]] static const bool advertised = mission_pub.advertise();
+	planner_mission_s mission{};
+	mission.timestamp = hrt_absolute_time();
+	mission.mission_id = next_id.fetch_add(1, std::memory_order_relaxed) + 1;
+	mission.waypoint_count = static_cast<uint8_t>(waypoints.size());
+
+	for (size_t i = 0; i < waypoints.size(); i++) {
+		mission.x_m[i] = static_cast<float>(waypoints[i].x());
+		mission.y_m[i] = static_cast<float>(waypoints[i].y());
+		mission.z_m[i] = static_cast<float>(waypoints[i].z());
+	}
+
+	mission_pub.publish(mission);
+
+	// The planner checks the waypoints against its map first, then the commander switches mode.
+	Command check{};
+	check.command = Command::VEHICLE_CMD_MISSION_CHECK;
+	check.param1 = static_cast<float>(mission.mission_id);
+	Ack ack{};
+
+	if (!send_vehicle_command(check, ack)) {
+		console.error("[commander] the planner does not answer (is failure_aware_planner running?)");
+		return kCommandFailed;
+	}
+
+	if (ack.result != Ack::RESULT_ACCEPTED) {
+		if (ack.reason == Ack::REASON_WAYPOINT_BLOCKED && ack.result_param1 >= 0 && static_cast<size_t>(ack.result_param1) < waypoints.size()) {
+			const Eigen::Vector3d &w = waypoints[static_cast<size_t>(ack.result_param1)];
+			console.error("[commander] waypoint %d (%.2f, %.2f, %.2f) refused by the planner: inside an obstacle or within its clearance",
+				      ack.result_param1 + 1, w.x(), w.y(), w.z());
+		} else {
+			console.error("[commander] the planner refused the mission (reason %u)", ack.reason);
+		}
+
+		return kCommandFailed;
+	}
+
+	Command start{};
+	start.command = Command::VEHICLE_CMD_NAV_MISSION;
+	start.param1 = static_cast<float>(mission.mission_id);
+
+	if (!send_vehicle_command(start, ack)) {
+		console.error("[commander] no answer (is time running?)");
+		return kCommandFailed;
+	}
+
+	if (ack.result != Ack::RESULT_ACCEPTED) {
+		console.error("[commander] mission refused: %s", to_string(static_cast<Refusal>(ack.reason)));
+		return kCommandFailed;
+	}
+
+	console.print("mission %u: %zu waypoint%s, flown by the planner\n", mission.mission_id, waypoints.size(), waypoints.size() == 1 ? "" : "s");
+	return kCommandOk;
+}
+
 }  // namespace rfa::commander
 
 namespace rfa
@@ -494,6 +598,8 @@ void rfa_register_commander(ModuleRegistry &registry)
 		{"hold", "", "stay where the reference is"},
 		{"goto", "X Y Z [YAW_DEG]", "fly to a point (COM_MAX_VEL)"},
 		{"lemniscate", "[--ax 3] [--ay 1.5] [--az 0.5] [--v 1.0] [--laps N]", "the paper's figure-eight around here"},
+		{"goal", "X Y Z", "fly to a point by the planner, around the obstacles it sees"},
+		{"mission", "FILE", "fly FILE's waypoints (one X Y Z per line) by the planner"},
 	};
 	registry.add(ModuleDescriptor{.command = "commander",
 		.description = "arming, flight phases, modes and failsafes",

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <mutex>
+#include <vector>
 
 #include <module/ModuleBase.hpp>
 #include <uORB/Publication.hpp>
@@ -9,6 +10,7 @@
 #include <uORB/topics/esc_status.hpp>
 #include <uORB/topics/log_message.hpp>
 #include <uORB/topics/parameter_update.hpp>
+#include <uORB/topics/planner_status.hpp>
 #include <uORB/topics/trajectory.hpp>
 #include <uORB/topics/vehicle_command.hpp>
 #include <uORB/topics/vehicle_command_ack.hpp>
@@ -43,6 +45,9 @@ public:
 private:
 	/// The shell's check before sending: a refused argument is printed with its range.
 	static bool arguments_valid(const FlightCommand &command, Console &console);
+	/// `goal` and `mission`: uploads the waypoints, has the planner check them, then switches to
+	/// the mission mode. Runs on the shell's thread.
+	static int fly_mission(const std::vector<Eigen::Vector3d> &waypoints, Console &console);
 	void Run() override;
 	void apply_parameter_change(uint64_t now);
 	VehicleInputs vehicle_inputs(uint64_t now_us) const;
@@ -71,6 +76,7 @@ private:
 	esc_status_s _esc{};
 	actuator_motors_s _motors{};
 	rotor_failure_status_s _failure{};
+	planner_status_s _planner{};
 	uORB::Subscription<vehicle_command_s> _command_sub{topic::vehicle_command};
 	uORB::Subscription<vehicle_odometry_s> _odometry_sub{topic::vehicle_odometry};
 	uORB::Subscription<vehicle_odometry_s> _inertial_sub{topic::vehicle_odometry_inertial};
@@ -78,6 +84,7 @@ private:
 	uORB::Subscription<esc_status_s> _esc_sub{topic::esc_status};
 	uORB::Subscription<actuator_motors_s> _motors_sub{topic::actuator_motors};
 	uORB::Subscription<rotor_failure_status_s> _failure_sub{topic::rotor_failure_status};
+	uORB::Subscription<planner_status_s> _planner_sub{topic::planner_status};
 	uORB::Subscription<parameter_update_s> _parameter_update_sub{topic::parameter_update};
 	uORB::Subscription<vehicle_status_s> _status_sub{topic::vehicle_status};  ///< for `commander status`
 	uORB::Publication<vehicle_command_ack_s> _ack_pub{topic::vehicle_command_ack};

@@ -169,3 +169,10 @@ parameters:
     max: 5000
     unit: ms
     description: Odometry older than this while flying triggers the land failsafe.
+  COM_PLAN_TOUT:
+    type: int32
+    default: 500
+    min: 50
+    max: 5000
+    unit: ms
+    description: In a mission, a planner_status older than this makes the commander hold where the vehicle is (the planner stopped).

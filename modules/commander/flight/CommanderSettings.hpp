@@ -38,6 +38,7 @@ struct CommanderSettings {
 	double max_distance_m{100.0};            ///< COM_MAX_DIST: geofence radius about the origin (horizontal)
 	uint64_t prearm_max_age_us{100000};      ///< COM_ARM_MAXAGE: pre-arm data younger than this
 	uint64_t odometry_timeout_us{500000};    ///< COM_ODOM_TOUT: in flight, older odometry lands
+	uint64_t planner_timeout_us{500000};     ///< COM_PLAN_TOUT: in a mission, an older planner_status holds
 
 	/// False at the first failed check, with its text ("COM_LAND_SPEED must be > 0") in `reason`.
 	bool valid(std::string *reason = nullptr) const;

@@ -37,6 +37,8 @@ const char *to_string(NavState state)
 	case NavState::trajectory: return "trajectory";
 
 	case NavState::land: return "land";
+
+	case NavState::mission: return "mission";
 	}
 
 	return "?";
@@ -91,6 +93,8 @@ const char *to_string(Refusal refusal)
 
 	case Refusal::no_inertial_odometry: return "no inertial odometry running (nothing to land on if the odometry is lost)";
 
+	case Refusal::no_planner: return "no planner running (failure_aware_planner publishes no planner_status)";
+
 	case Refusal::not_armed: return "not armed";
 
 	case Refusal::not_landed: return "not landed";
@@ -130,7 +134,8 @@ const trajectory::ReferenceCurve *FlightStateMachine::curve() const
 Eigen::Vector3d FlightStateMachine::reference_position(const VehicleInputs &vehicle, uint64_t now_us) const
 {
 	const trajectory::ReferenceCurve *c = curve();
-	return c == nullptr ? vehicle.position_m : c->at(curve_time_s(now_us)).position;
+	// In a mission the planner's trajectory is flown, not the commander's curve.
+	return c == nullptr || _status.nav == NavState::mission ? vehicle.position_m : c->at(curve_time_s(now_us)).position;
 }
 
 Refusal FlightStateMachine::prearm_failure(const VehicleInputs &vehicle, uint64_t now_us) const
@@ -184,6 +189,7 @@ Refusal FlightStateMachine::handle(const FlightCommand &command, const VehicleIn
 	case FlightCommand::Type::hold:
 	case FlightCommand::Type::goto_position:
 	case FlightCommand::Type::lemniscate:
+	case FlightCommand::Type::mission:
 		return fly(command, vehicle, now_us);
 	}
 
@@ -342,6 +348,14 @@ Refusal FlightStateMachine::fly(const FlightCommand &command, const VehicleInput
 	if (command.type == FlightCommand::Type::hold) {
 		follow<trajectory::HoldCurve>(NavState::hold, now_us, from, _yaw_rad);
 
+	} else if (command.type == FlightCommand::Type::mission) {
+		if (!timing::fresh(vehicle.planner_us, now_us, _settings.planner_timeout_us)) {
+			return Refusal::no_planner;
+		}
+
+		// The planner's trajectories are flown; this hold is where the vehicle stops if it goes.
+		follow<trajectory::HoldCurve>(NavState::mission, now_us, from, _yaw_rad);
+
 	} else if (command.type == FlightCommand::Type::goto_position) {
 		if (!arguments_valid(command, _settings)) {
 			return Refusal::bad_argument;
@@ -470,6 +484,11 @@ void FlightStateMachine::update(const VehicleInputs &vehicle, uint64_t now_us)
 
 	if (_status.phase != FlightPhase::landed && crashed(vehicle, now_us)) {
 		return;
+	}
+
+	if (_status.nav == NavState::mission && !timing::fresh(vehicle.planner_us, now_us, _settings.planner_timeout_us)) {
+		// The planner went quiet: hold where the vehicle is, on the commander's own reference.
+		follow<trajectory::HoldCurve>(NavState::hold, now_us, vehicle.position_m, _yaw_rad);
 	}
 
 	if (_status.phase == FlightPhase::takeoff) {

@@ -25,7 +25,7 @@ namespace rfa::commander
 // The values equal the vehicle_status and vehicle_command_ack constants, so that the module maps
 // them one to one.
 enum class ArmingState : uint8_t { disarmed = 0, armed = 1 };
-enum class NavState : uint8_t { idle = 0, takeoff = 1, hold = 2, goto_position = 3, trajectory = 4, land = 5 };
+enum class NavState : uint8_t { idle = 0, takeoff = 1, hold = 2, goto_position = 3, trajectory = 4, land = 5, mission = 6 };
 enum class FlightPhase : uint8_t { landed = 0, takeoff = 1, flying = 2, landing = 3 };
 /// Why the vehicle last disarmed; the values equal vehicle_status DISARM_REASON_*.
 enum class DisarmReason : uint8_t { none = 0, command = 1, landed = 2, crash_tilt = 3, crash_ground = 4 };
@@ -42,6 +42,7 @@ enum class Refusal : uint8_t {
 	no_controller = 9,
 	no_failure_detector = 10,
 	no_inertial_odometry = 11,
+	no_planner = 12,
 };
 
 const char *to_string(ArmingState state);
@@ -70,12 +71,14 @@ struct VehicleInputs {
 	uint64_t controller_us{0};        ///< latest actuator_motors (nmpc or passive_ftc)
 	uint64_t failure_detector_us{0};  ///< latest rotor_failure_status (fdd)
 	uint64_t inertial_us{0};          ///< latest vehicle_odometry_inertial (inertial_odometry)
+	uint64_t planner_us{0};           ///< latest planner_status (failure_aware_planner), 0: none
 };
 
 /// One operator command. Build with the named constructors.
 struct FlightCommand {
 	static constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-	enum class Type : uint8_t { arm, disarm, takeoff, land, hold, goto_position, lemniscate };
+	/// mission: fly the uploaded waypoints by the planner's trajectories (the planner checked them).
+	enum class Type : uint8_t { arm, disarm, takeoff, land, hold, goto_position, lemniscate, mission };
 
 	Type type{Type::hold};
 	bool force{false};                               ///< disarm: also in flight
@@ -91,6 +94,7 @@ struct FlightCommand {
 	static FlightCommand takeoff(double altitude_m = kNaN) { return {.type = Type::takeoff, .altitude_m = altitude_m}; }
 	static FlightCommand land() { return {.type = Type::land}; }
 	static FlightCommand hold() { return {.type = Type::hold}; }
+	static FlightCommand mission() { return {.type = Type::mission}; }
 	static FlightCommand go_to(const Eigen::Vector3d &target_m, double yaw_rad = kNaN)
 	{
 		return {.type = Type::goto_position, .target_m = target_m, .yaw_rad = yaw_rad};

@@ -485,6 +485,45 @@ TEST_F(FlightStateMachineTest, HoldStaysAtTheReference)
 	EXPECT_TRUE(curve_position(now_us + 30000000).isApprox(reference, kTol_m));
 }
 
+TEST_F(FlightStateMachineTest, MissionNeedsARunningPlannerAndIsLeftWhenItGoesQuiet)
+{
+	fly();
+	EXPECT_EQ(send(FlightCommand::mission()), Refusal::no_planner) << "no planner_status yet";
+	expect_state(ArmingState::armed, FlightPhase::flying, NavState::hold);
+
+	vehicle.planner_us = now_us;
+	ASSERT_EQ(send(FlightCommand::mission()), Refusal::none);
+	expect_state(ArmingState::armed, FlightPhase::flying, NavState::mission);
+
+	// The planner flies it: the commander's reference is where the vehicle is.
+	vehicle.position_m = Eigen::Vector3d(3.0, 1.0, 1.2);
+	vehicle.planner_us = now_us + 400000;
+	step(400000);
+	EXPECT_EQ(fsm.status().nav, NavState::mission);
+	EXPECT_TRUE(fsm.reference_position(vehicle, now_us).isApprox(vehicle.position_m, kTol_m));
+
+	// COM_PLAN_TOUT without a planner_status: hold where the vehicle is.
+	step(fsm.settings().planner_timeout_us + 1);
+	EXPECT_EQ(fsm.status().nav, NavState::hold);
+	EXPECT_TRUE(curve_position(now_us + 5000000).isApprox(vehicle.position_m, kTol_m));
+}
+
+TEST_F(FlightStateMachineTest, MissionRefusedOnTheGroundAndLeftByLand)
+{
+	arm();
+	vehicle.planner_us = now_us;
+	EXPECT_EQ(send(FlightCommand::mission()), Refusal::not_flying);
+	ASSERT_EQ(send(FlightCommand::takeoff(1.5)), Refusal::none);
+	vehicle.position_m.z() = 1.5;
+	step(static_cast<uint64_t>(std::ceil(fsm.curve()->duration_s() * 1e6)));
+	vehicle.planner_us = now_us;
+	ASSERT_EQ(send(FlightCommand::mission()), Refusal::none);
+	vehicle.position_m = Eigen::Vector3d(2.0, 0.5, 1.4);
+	ASSERT_EQ(send(FlightCommand::land()), Refusal::none);
+	EXPECT_EQ(fsm.status().nav, NavState::land);
+	EXPECT_NEAR(curve_position(now_us).x(), 2.0, kTol_m) << "the landing starts where the vehicle is";
+}
+
 TEST_F(FlightStateMachineTest, GotoFliesToTheTargetAtTheGotoSpeed)
 {
 	fly();
