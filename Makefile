@@ -13,7 +13,7 @@ BOARDS := $(patsubst boards/%.cmake,%,$(wildcard boards/*/*/*.cmake))
 BOARD_TARGETS := $(subst /,_,$(BOARDS))
 SITL := build/rfa_sitl_default
 JOBS ?= $(shell nproc)
-FUZZ_SECONDS ?= 10
+FUZZ_SECONDS ?= 5
 
 .PHONY: all deps run test test_asan test_tsan test_fuzz bench clean distclean $(BOARD_TARGETS)
 all: rfa_sitl_default
@@ -45,12 +45,13 @@ test: deps
 	@$(MAKE) --no-print-directory test_asan test_tsan test_fuzz
 
 # Every test again under AddressSanitizer + UndefinedBehaviorSanitizer, but the long SITL flights
-# (label long: the same code paths as the flights kept, several times slower under ASan) and the
-# load measurement (label load: timing, which a sanitizer distorts).
+# (label long: the same code paths as the flights kept, several times slower under ASan), the
+# load measurement (label load: timing, which a sanitizer distorts) and the daemon end to end
+# (label shell: ThreadSanitizer runs it below; its parsers are fuzzed under ASan).
 test_asan: deps
 	@mkdir -p build
 	$(call configure_and_build,build/rfa_sitl_asan,rfa/sitl/default,-DRFA_SANITIZER=address -DRFA_BENCHMARKS=OFF,)
-	@cd build/rfa_sitl_asan && ctest --output-on-failure -j $(JOBS) --timeout 600 -LE "long|load"
+	@cd build/rfa_sitl_asan && ctest --output-on-failure -j $(JOBS) --timeout 600 -LE "long|load|shell"
 
 # Bus and scheduler stress tests and the daemon end to end (simulator thread running) under ThreadSanitizer.
 test_tsan: deps

@@ -7,6 +7,7 @@ float32[3] position_m           # world frame [m]
 float32[3] velocity_m_s         # world frame [m/s]
 float32 yaw_rate_rad_s          # body z rate [rad/s]
 float32 impact_speed_m_s        # speed at the last ground contact [m/s]
+float32 obstacle_clearance_m    # smallest gap of the body sphere to an obstacle since the last status, sampled at 100 Hz; inf beyond 2 m [m]
 float32[4] rotor_rpm            # true rotor speeds [rpm]
 float32[4] thrust_loss          # propeller damage, 0..1 (1: propeller gone)
 uint32 failures_injected

@@ -48,10 +48,15 @@ void Observer::step()
 		}
 
 		metrics.touchdown(status.impact_speed_m_s);
+		metrics.clearance(status.obstacle_clearance_m);
 
 		if (status.contact == simulator_status_s::CONTACT_CRASHED && !metrics.crashed()) {
 			metrics.crash(status.crash_reason == simulator_status_s::CRASH_OBSTACLE);
 		}
+	}
+
+	if (_planner_sub.update(_planner)) {
+		metrics.mission(_planner.waypoints_reached, _planner.mission_time_s);
 	}
 
 	logger_status_s logger{};
@@ -146,6 +151,8 @@ bool Observer::quantity(const std::string &name, double &value) const
 
 	else if (name == "error") { value = metrics.current_error_m(); }
 
+	else if (name == "waypoints") { value = _planner.waypoints_reached; }
+
 	else { return false; }
 
 	return true;
@@ -164,6 +171,8 @@ bool Observer::keyword(const std::string &name, bool &value) const
 	else if (name == "flying") { value = _vehicle_status.flight_phase == vehicle_status_s::PHASE_FLYING; }
 
 	else if (name == "crashed") { value = metrics.crashed(); }
+
+	else if (name == "mission_complete") { value = _planner.state == planner_status_s::STATE_COMPLETE; }
 
 	else { return false; }
 

@@ -7,6 +7,7 @@
 
 #include <trajectory/PolynomialTrajectory.hpp>
 #include <uORB/Subscription.hpp>
+#include <uORB/topics/planner_status.hpp>
 #include <uORB/topics/logger_status.hpp>
 #include <uORB/topics/rotor_failure_status.hpp>
 #include <uORB/topics/simulator_status.hpp>
@@ -45,6 +46,8 @@ private:
 	uORB::Subscription<vehicle_odometry_s> _estimate_sub{topic::vehicle_odometry};
 	uORB::Subscription<rotor_failure_status_s> _failure_sub{topic::rotor_failure_status};
 	uORB::Subscription<logger_status_s> _logger_sub{topic::logger_status};
+	uORB::Subscription<planner_status_s> _planner_sub{topic::planner_status};
+	planner_status_s _planner{};
 	std::array<uint8_t, 4> _detected_state{};
 	trajectory::PolynomialTrajectory _trajectory{};
 	bool _have_trajectory{false};

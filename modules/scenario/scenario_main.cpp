@@ -116,6 +116,8 @@ int scenario_main(int argc, char **argv, const ProgramServices &services)
 	ScriptInterpreter &interpreter = shell.interpreter();
 	interpreter.set_variable("SIM_OPTIONS", "--driven");
 	interpreter.set_variable("SIM_SPEED", "0");
+	// Files a scenario brings along (a mission's waypoints) are named from its own folder.
+	interpreter.set_variable("SCENARIO_DIR", std::filesystem::path(file).parent_path().string());
 
 	if (!log_dir.empty()) {
 		interpreter.set_variable("LOG_ROOT", log_dir);

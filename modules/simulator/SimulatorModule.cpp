@@ -25,6 +25,8 @@ namespace
 {
 
 constexpr uint64_t kStatusInterval_us = 100000;      // 10 Hz
+constexpr uint64_t kClearanceInterval_us = 10000;     // 100 Hz
+constexpr double kClearanceRange_m = 2.0;
 constexpr uint64_t kActuatorMaxAge_us = 100000;      // ESCs stop without fresh commands
 
 void to_odometry(const RigidBodyState &state, uint64_t now_us, uint64_t sample_us, vehicle_odometry_s &out)
@@ -541,6 +543,14 @@ void SimulatorModule::publish_status(bool force)
 	const uint8_t contact = static_cast<uint8_t>(plant.contact());
 	const bool changed = contact != _last_contact || _simulation->failures_applied() != _last_failures_applied;
 
+	// The gap to the obstacles at 100 Hz, its minimum reported with each status: a scenario's
+	// min_clearance_m. The ground is the plant's own contact, not an obstacle.
+	if (_simulation->time_us() % kClearanceInterval_us == 0 && _simulation->world().obstacle_count() > 0) {
+		const double gap = _simulation->world().clearance(plant.state().position_m, plant.params().body_radius_m, kClearanceRange_m,
+								 _simulation->time_s());
+		_clearance_since_status_m = std::min(_clearance_since_status_m, gap);
+	}
+
 	if (!force && !changed && _simulation->time_us() % kStatusInterval_us != 0) {
 		return;
 	}
@@ -559,6 +569,8 @@ void SimulatorModule::publish_status(bool force)
 
 	s.yaw_rate_rad_s = static_cast<float>(state.angular_velocity_rad_s.z());
 	s.impact_speed_m_s = static_cast<float>(plant.impact_speed_m_s());
+	s.obstacle_clearance_m = static_cast<float>(_clearance_since_status_m);
+	_clearance_since_status_m = std::numeric_limits<double>::infinity();
 
 	for (int i = 0; i < 4; i++) {
 		const Motor &m = plant.motor(i);

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <atomic>
+#include <limits>
 #include <thread>
 
 #include <module/ModuleBase.hpp>
@@ -60,6 +61,7 @@ private:
 	std::thread _thread;
 	double _realtime_factor{0.0};
 	uint8_t _last_contact{255};
+	double _clearance_since_status_m{std::numeric_limits<double>::infinity()};
 	uint32_t _last_failures_applied{0};
 	/// The simulated battery for `sim status`, written by the simulation thread.
 	std::atomic<bool> _battery_modelled{false};

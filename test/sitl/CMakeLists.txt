@@ -12,6 +12,9 @@ rfa_add_scenario(sitl_lemniscate_1ms lemniscate.rfa)
 rfa_add_scenario(sitl_lemniscate_2ms lemniscate.rfa)
 set_tests_properties(sitl_lemniscate_2ms PROPERTIES ENVIRONMENT "RFA_SPEED=2.0;RFA_RMSE=0.10")
 rfa_add_scenario(sitl_modes modes.rfa)
+# The hover and the 1 m/s figure-eight are flown again before the failures of
+# sitl_failure_hover_rotor0 and sitl_failure_lemniscate_rotor0: long (the ASan tree keeps those).
+set_tests_properties(sitl_hover sitl_lemniscate_1ms PROPERTIES LABELS "sitl;long")
 rfa_add_scenario(sitl_flight_critical_modules flight_critical_modules.rfa)
 
 # Odometry lost: the landing on the IMU dead reckoning, from 1 m and 3 m, while moving, spinning.
@@ -99,3 +102,10 @@ rfa_add_scenario(sitl_lio_forest_rotor3 lio_forest.rfa --seed 23)
 set_tests_properties(sitl_lio_forest_rotor3 PROPERTIES ENVIRONMENT "RFA_ROTOR=3")
 set_tests_properties(sitl_lio_room sitl_lio_room_failure_rotor2 sitl_lio_room_failure_eight_rotor1 sitl_lio_blackout
 	sitl_lio_forest_rotor3 PROPERTIES LABELS "sitl;long")
+
+# The planner's missions in the room (stand-in odometry): six waypoints past the furniture and the
+# walking person, on four rotors and with a propeller lost before the third waypoint.
+rfa_add_scenario(sitl_planner_room planner_room.rfa --seed 1)
+rfa_add_scenario(sitl_planner_room_failure_rotor2 planner_room_failure.rfa --seed 2)
+set_tests_properties(sitl_planner_room_failure_rotor2 PROPERTIES ENVIRONMENT "RFA_ROTOR=2")
+set_tests_properties(sitl_planner_room sitl_planner_room_failure_rotor2 PROPERTIES LABELS "sitl;long")

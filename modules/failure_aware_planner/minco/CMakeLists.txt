@@ -6,7 +6,7 @@ add_library(planner_minco STATIC
 	SampledPenalties.cpp
 	TrajectoryObjective.cpp
 )
-target_include_directories(planner_minco PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(planner_minco PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(planner_minco PUBLIC planner_optim Eigen3::Eigen)
 
 if(BUILD_TESTING AND NOT CMAKE_CROSSCOMPILING)

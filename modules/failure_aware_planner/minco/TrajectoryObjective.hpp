@@ -4,7 +4,7 @@
 #include <span>
 #include <vector>
 
-#include "CostFunction.hpp"
+#include <optim/CostFunction.hpp>
 #include "MincoJerk.hpp"
 #include "SampledPenalties.hpp"
 

@@ -7,7 +7,7 @@ add_library(planner_optim STATIC
 	Minimizer.cpp
 	NloptLbfgs.cpp
 )
-target_include_directories(planner_optim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(planner_optim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(planner_optim PUBLIC Eigen3::Eigen PRIVATE NLopt::nlopt)
 
 if(BUILD_TESTING AND NOT CMAKE_CROSSCOMPILING)

@@ -58,6 +58,18 @@ constexpr Metric kMetrics[] = {
 		[](const ScenarioMetrics & m) { return m.altitude_drop_m(); }, SummaryFormat::kFixed, 4
 	},
 	{
+		"min_clearance_m", "m", "smallest gap between the vehicle's contact sphere (0.15 m) and an obstacle, the ground aside, at 100 Hz; null in the summary when none came within 2 m",
+		[](const ScenarioMetrics & m) { return m.min_clearance_m(); }, SummaryFormat::kFixed, 3
+	},
+	{
+		"waypoints_reached", "", "waypoints of the planner's mission reached",
+		[](const ScenarioMetrics & m) { return static_cast<double>(m.waypoints_reached()); }, SummaryFormat::kInteger, 0
+	},
+	{
+		"mission_time_s", "s", "from the mission's start to its last waypoint; infinite for expect and null in the summary until then",
+		[](const ScenarioMetrics & m) { return m.mission_time_s(); }, SummaryFormat::kFixed, 2
+	},
+	{
 		"estimate_rmse_m", "m", "RMSE of the valid state estimate (vehicle_odometry) against the truth at its instant, the whole flight",
 		[](const ScenarioMetrics & m) { return m.estimate_rmse_m(); }, SummaryFormat::kFixed, 4
 	},

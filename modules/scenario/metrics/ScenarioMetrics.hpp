@@ -54,6 +54,16 @@ public:
 	void crash(bool collided);
 	/// The speed of a ground contact the simulator reported [m/s].
 	void touchdown(double impact_speed_m_s);
+
+	/// The body sphere's gap to the nearest obstacle (the simulator's, infinity when far).
+	void clearance(double gap_m) { _min_clearance_m = std::min(_min_clearance_m, gap_m); }
+
+	/// The planner's mission: its waypoints reached and, once complete, its time.
+	void mission(int waypoints_reached, double mission_time_s)
+	{
+		_waypoints_reached = std::max(_waypoints_reached, waypoints_reached);  // the mission ends when it is left
+		_mission_time_s = mission_time_s > 0.0 ? mission_time_s : _mission_time_s;
+	}
 	/// A detection; `first`: the rotor's first report (a later one only re-types it).
 	void detection(const DetectionRecord &record, bool first);
 
@@ -86,6 +96,9 @@ public:
 	double current_error_m() const { return _current_error_m; }
 	bool crashed() const { return _crashed; }
 	double max_touchdown_speed_m_s() const { return _max_touchdown_speed_m_s; }
+	double min_clearance_m() const { return _min_clearance_m; }
+	int waypoints_reached() const { return _waypoints_reached; }
+	double mission_time_s() const { return _mission_time_s; }
 	bool collided() const { return _collided; }
 	bool success() const { return !_crashed && _max_error_after_settle_m <= kSuccessError_m; }
 	size_t samples() const { return _count; }
@@ -115,6 +128,9 @@ private:
 	double _max_error_after_settle_m{0.0};
 	bool _crashed{false};
 	double _max_touchdown_speed_m_s{0.0};
+	double _min_clearance_m{std::numeric_limits<double>::infinity()};
+	int _waypoints_reached{0};
+	double _mission_time_s{std::numeric_limits<double>::infinity()};
 	bool _collided{false};
 	std::vector<FailureRecord> _failures;
 	std::vector<DetectionRecord> _detections;

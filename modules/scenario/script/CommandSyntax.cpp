@@ -11,8 +11,8 @@ namespace rfa::scenario
 namespace
 {
 
-constexpr std::string_view kQuantities[] = {"time", "altitude", "x", "y", "z", "speed", "spin", "error"};
-constexpr std::string_view kStates[] = {"armed", "disarmed", "landed", "flying", "crashed"};
+constexpr std::string_view kQuantities[] = {"time", "altitude", "x", "y", "z", "speed", "spin", "error", "waypoints"};
+constexpr std::string_view kStates[] = {"armed", "disarmed", "landed", "flying", "crashed", "mission_complete"};
 
 /// The whole word as a finite decimal: not strtod, which stops at an embedded NUL, skips leading
 /// blanks and takes "", "nan" and "inf".

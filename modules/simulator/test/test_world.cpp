@@ -216,3 +216,15 @@ TEST(World, RaycastReturnsTheNearestShapeWithItsReflectivity)
 }
 
 }  // namespace
+
+TEST(World, ClearanceIsTheGapOfASphereToTheNearestObstacle)
+{
+	World world;
+	world.set_ground(true);
+	world.add(Box{{2.0, 0.0, 1.0}, {1.0, 1.0, 2.0}});  // faces at x = 1.5 and 2.5
+	world.build();
+	// A 0.15 m sphere 1 m before the face: a gap of 0.85 m, found to within 5 mm.
+	EXPECT_NEAR(world.clearance({0.5, 0.0, 1.0}, 0.15, 2.0, 0.0), 0.85, 0.005);
+	EXPECT_EQ(world.clearance({1.4, 0.0, 1.0}, 0.15, 2.0, 0.0), 0.0) << "touching";
+	EXPECT_TRUE(std::isinf(world.clearance({-5.0, 0.0, 1.0}, 0.15, 2.0, 0.0))) << "nothing within 2 m; the ground is no obstacle";
+}

@@ -318,4 +318,24 @@ bool World::touches_obstacle(const Eigen::Vector3d &p, double radius_m, double t
 	return false;
 }
 
+double World::clearance(const Eigen::Vector3d &centre_m, double radius_m, double max_gap_m, double time_s) const
+{
+	if (touches_obstacle(centre_m, radius_m, time_s)) {
+		return 0.0;
+	}
+
+	if (!touches_obstacle(centre_m, radius_m + max_gap_m, time_s)) {
+		return std::numeric_limits<double>::infinity();
+	}
+
+	double free = 0.0, touching = max_gap_m;
+
+	while (touching - free > 0.005) {
+		const double mid = 0.5 * (free + touching);
+		(touches_obstacle(centre_m, radius_m + mid, time_s) ? touching : free) = mid;
+	}
+
+	return free;
+}
+
 }  // namespace rfa::sim

@@ -44,6 +44,10 @@ public:
 	/// True if a sphere touches any obstacle (the plant handles the ground itself).
 	bool touches_obstacle(const Eigen::Vector3d &centre_m, double radius_m, double time_s) const;
 
+	/// The gap between a sphere and the nearest obstacle (0 when they touch), found by bisection on
+	/// touches_obstacle to within 5 mm; infinity when none lies within max_gap_m.
+	double clearance(const Eigen::Vector3d &centre_m, double radius_m, double max_gap_m, double time_s) const;
+
 	size_t obstacle_count() const { return _boxes.size() + _cylinders.size() + _spheres.size() + _moving.size(); }
 	const std::vector<Box> &boxes() const { return _boxes; }
 	const std::vector<Cylinder> &cylinders() const { return _cylinders; }

@@ -5,7 +5,7 @@
 
 #include <Eigen/Dense>
 
-#include "BandedSystem.hpp"
+#include <minco/BandedSystem.hpp>
 
 namespace rfa::planner
 {

@@ -5,11 +5,11 @@
 #include <cmath>
 #include <vector>
 
-#include "DynamicLimits.hpp"
-#include "LewisOvertonLbfgs.hpp"
-#include "NloptLbfgs.hpp"
-#include "SampledPenalties.hpp"
-#include "TrajectoryObjective.hpp"
+#include <minco/DynamicLimits.hpp>
+#include <optim/LewisOvertonLbfgs.hpp>
+#include <optim/NloptLbfgs.hpp>
+#include <minco/SampledPenalties.hpp>
+#include <minco/TrajectoryObjective.hpp>
 
 namespace rfa::planner
 {

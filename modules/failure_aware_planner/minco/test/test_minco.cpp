@@ -6,8 +6,8 @@
 #include <random>
 #include <vector>
 
-#include "MincoJerk.hpp"
-#include "TimeMap.hpp"
+#include <minco/MincoJerk.hpp>
+#include <minco/TimeMap.hpp>
 
 namespace rfa::planner
 {

@@ -9,8 +9,8 @@
 #include <memory>
 #include <vector>
 
-#include "LewisOvertonLbfgs.hpp"
-#include "NloptLbfgs.hpp"
+#include <optim/LewisOvertonLbfgs.hpp>
+#include <optim/NloptLbfgs.hpp>
 
 namespace rfa::planner
 {

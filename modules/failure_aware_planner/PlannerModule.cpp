@@ -1,0 +1,487 @@
+// SPDX-License-Identifier: MIT
+#include "PlannerModule.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include <module/ModuleRegistry.hpp>
+#include <param/param.hpp>
+#include <time/hrt.hpp>
+#include <time/perf_counter.hpp>
+#include <trajectory/TrajectoryMessage.hpp>
+
+namespace rfa::planner
+{
+namespace
+{
+
+constexpr uint32_t kInterval_us = 50000;  // 20 Hz: every 10 Hz LiDAR frame is mapped the tick it ends
+constexpr size_t kMaxFramePoints = 65536;
+constexpr double kDegToRad = M_PI / 180.0;
+using Command = vehicle_command_s;
+using Ack = vehicle_command_ack_s;
+
+uint64_t host_clock_ns()
+{
+	return perf_counter_ns();
+}
+
+bool rotor_failed(const rotor_failure_status_s &s)
+{
+	return std::any_of(std::begin(s.state), std::end(s.state), [](uint8_t state) {
+		return state == rotor_failure_status_s::STATE_MOTOR_FAILED || state == rotor_failure_status_s::STATE_PROPELLER_FAILED;
+	});
+}
+
+}  // namespace
+
+PlannerModule::PlannerModule() : ScheduledWorkItem("planner", wq_configurations::planner), _planner({}, &host_clock_ns)
+{
+	_frame.reserve(kMaxFramePoints);
+}
+
+PlannerModule::~PlannerModule()
+{
+	stop();
+}
+
+LocalPlannerSettings PlannerModule::settings_from_params()
+{
+	using params::ParamId;
+	LocalPlannerSettings s;
+	s.cost.clearance_m = param_get<ParamId::PLN_CLEARANCE>();
+	s.cost.weights = {param_get<ParamId::PLN_W_TIME>(), param_get<ParamId::PLN_W_SMOOTH>(), param_get<ParamId::PLN_W_DYN>(),
+			  param_get<ParamId::PLN_W_COLL>()};
+	s.horizon_m = param_get<ParamId::PLN_HORIZON>();
+	s.min_clearance_m = param_get<ParamId::PLN_CHECK_CLR>();
+	s.tube_clearance_m = param_get<ParamId::PLN_TUBE_CLR>();
+	s.backend = param_get<ParamId::PLN_OPTIMISER>() == 1 ? OptimiserBackend::nlopt : OptimiserBackend::lewis_overton;
+	return s;
+}
+
+PlannerModule::Limits PlannerModule::limits_from_params()
+{
+	using params::ParamId;
+	Limits l;
+	l.normal = {param_get<ParamId::PLN_VEL_MAX>(), param_get<ParamId::PLN_ACC_MAX>(), param_get<ParamId::PLN_JERK_MAX>()};
+	// Eq. (33) from the vehicle's parameters: two rotors' thrust after the drag at the failure speed.
+	FailureAccelerationModel m;
+	m.mass_kg = param_get<ParamId::VEH_MASS>();
+	const double rpm_max = param_get<ParamId::VEH_RPM_MAX>();
+	m.rotor_max_thrust_n = param_get<ParamId::VEH_KN>() * rpm_max * rpm_max;
+	m.drag_max_kg_s = std::max({param_get<ParamId::VEH_DRAG_X>(), param_get<ParamId::VEH_DRAG_Y>(), param_get<ParamId::VEH_DRAG_Z>()});
+	m.v_max_m_s = param_get<ParamId::PLN_VEL_MAX_F>();
+	m.safety_factor = param_get<ParamId::PLN_ACC_GAMMA>();
+	const double a_max_f = post_failure_acceleration_limit(m);
+	l.failure = {m.v_max_m_s, std::min(l.normal.a_max_m_s2, a_max_f), l.normal.j_max_m_s3};
+	return l;
+}
+
+int PlannerModule::start(const CommandArgs &args, Console &console)
+{
+	using params::ParamId;
+
+	if (!args.empty()) {
+		console.error("[planner] start takes no options");
+		return kCommandUsage;
+	}
+
+	const LocalPlannerSettings settings = settings_from_params();
+	_limits = limits_from_params();
+
+	if (!_planner.configure(settings) || !_limits.normal.valid() || !_limits.failure.valid()) {
+		console.error("[planner] PLN_* parameters are inconsistent (PLN_CHECK_CLR <= PLN_TUBE_CLR <= PLN_CLEARANCE; "
+			      "the failure limits need two rotors' thrust above the weight)");
+		return kCommandFailed;
+	}
+
+	LocalOccupancyGridSettings grid;
+	grid.inflation_radius_m = settings.cost.clearance_m;
+
+	if (!_grid.configure(grid)) {
+		console.error("[planner] the local grid cannot be configured for PLN_CLEARANCE %.2f m", settings.cost.clearance_m);
+		return kCommandFailed;
+	}
+
+	MissionProgressSettings progress;
+	progress.reach_radius_m = param_get<ParamId::PLN_WP_RADIUS>();
+	_mission.set_settings(progress);
+	_deviation_max_m = param_get<ParamId::PLN_DEV_MAX>();
+	_replan_interval_s = param_get<ParamId::PLN_REPLAN_S>();
+	_z_min_m = param_get<ParamId::PLN_Z_MIN>();
+	_z_max_m = param_get<ParamId::PLN_Z_MAX>();
+	_lidar_position_m = {param_get<ParamId::LIO_LID_POS_X>(), param_get<ParamId::LIO_LID_POS_Y>(), param_get<ParamId::LIO_LID_POS_Z>()};
+	_lidar_rotation = (Eigen::AngleAxisd(param_get<ParamId::LIO_LID_YAW>() * kDegToRad, Eigen::Vector3d::UnitZ())
+			   * Eigen::AngleAxisd(param_get<ParamId::LIO_LID_PITCH>() * kDegToRad, Eigen::Vector3d::UnitY())
+			   * Eigen::AngleAxisd(param_get<ParamId::LIO_LID_ROLL>() * kDegToRad, Eigen::Vector3d::UnitX()))
+				  .toRotationMatrix();
+
+	if (!(_z_max_m > _z_min_m)) {
+		console.error("[planner] PLN_Z_MIN must be below PLN_Z_MAX");
+		return kCommandFailed;
+	}
+
+	_status_pub.advertise();
+	_trajectory_pub.advertise();
+	_ack_pub.advertise();
+	ScheduleOnInterval(kInterval_us);
+	return kCommandOk;
+}
+
+void PlannerModule::stop()
+{
+	ScheduleClear();
+	deinit();
+}
+
+void PlannerModule::take_odometry()
+{
+	vehicle_odometry_s o{};
+
+	while (_odometry_sub.update(o)) {
+		if (!o.valid) {
+			continue;
+		}
+
+		PoseHistory::Pose pose;
+		pose.time_us = o.timestamp_sample;
+		pose.position_m = Eigen::Vector3d(o.position_m[0], o.position_m[1], o.position_m[2]);
+		pose.attitude = Eigen::Quaterniond(o.q[0], o.q[1], o.q[2], o.q[3]);
+
+		if (_poses.add(pose)) {
+			_odometry = o;
+		}
+	}
+}
+
+void PlannerModule::take_lidar(uint64_t now_us)
+{
+	sensor_lidar_points_s packet{};
+
+	while (_lidar_sub.update(packet)) {
+		if (_frame_started && packet.frame_index != _frame_index) {
+			insert_frame();
+		}
+
+		PoseHistory::Pose pose;
+
+		// Each packet at its own pose: the vehicle may spin at 11 rad/s.
+		if (!_poses.at(packet.timestamp_sample, pose)) {
+			continue;
+		}
+
+		const Eigen::Matrix3d rotation = pose.attitude.toRotationMatrix() * _lidar_rotation;
+		const Eigen::Vector3d origin = pose.position_m + pose.attitude * _lidar_position_m;
+
+		if (!_frame_started || packet.frame_index != _frame_index) {
+			_frame_origin_m = origin;
+			_frame_index = packet.frame_index;
+			_frame_started = true;
+		}
+
+		const int count = std::min<int>(packet.point_count, static_cast<int>(std::size(packet.x_m)));
+
+		for (int i = 0; i < count && _frame.size() < kMaxFramePoints; i++) {
+			const Eigen::Vector3d p = origin + rotation * Eigen::Vector3d(packet.x_m[i], packet.y_m[i], packet.z_m[i]);
+			_frame.emplace_back(p.cast<float>());
+		}
+	}
+
+	(void)now_us;
+}
+
+void PlannerModule::insert_frame()
+{
+	const uint64_t started = perf_counter_ns();
+	_grid.move_to(Eigen::Vector3d(_odometry.position_m[0], _odometry.position_m[1], _odometry.position_m[2]));
+	const FrameUpdate update = _grid.insert_frame(_frame_origin_m, _frame);
+	_map_changed = _map_changed || update.flips > 0;
+	_frame.clear();
+	_frame_started = false;
+	_status.time_map_us = static_cast<float>(perf_counter_ns() - started) * 1e-3f;
+}
+
+void PlannerModule::answer_commands(uint64_t now_us)
+{
+	vehicle_command_s command{};
+
+	while (_command_sub.update(command)) {
+		if (command.command != Command::VEHICLE_CMD_MISSION_CHECK) {
+			continue;  // the commander's and the simulator's
+		}
+
+		Ack ack{};
+		ack.timestamp = now_us;
+		ack.command = command.command;
+		ack.command_sequence = command.sequence;
+		ack.result = Ack::RESULT_ACCEPTED;
+		ack.result_param1 = -1;
+		_mission_sub.copy(_uploaded);
+
+		if (_uploaded.mission_id != static_cast<uint32_t>(command.param1) || _uploaded.waypoint_count == 0
+		    || _uploaded.waypoint_count > planner_mission_s::MAX_WAYPOINTS) {
+			ack.result = Ack::RESULT_DENIED;
+			ack.reason = Ack::REASON_UNKNOWN_MISSION;
+		}
+
+		for (int i = 0; ack.result == Ack::RESULT_ACCEPTED && i < _uploaded.waypoint_count; i++) {
+			const Eigen::Vector3d w(_uploaded.x_m[i], _uploaded.y_m[i], _uploaded.z_m[i]);
+
+			// What the map has seen: unknown space is accepted and checked again when seen.
+			if (_grid.occupied_inflated(w)) {
+				ack.result = Ack::RESULT_DENIED;
+				ack.reason = Ack::REASON_WAYPOINT_BLOCKED;
+				ack.result_param1 = i;
+				char text[sizeof(log_message_s::text)];
+				std::snprintf(text, sizeof(text), "planner: waypoint %d (%.2f, %.2f, %.2f) refused: within %.2f m of an obstacle", i + 1,
+					      w.x(), w.y(), w.z(), _planner.settings().cost.clearance_m);
+				report(log_message_s::LEVEL_WARNING, text, now_us);
+			}
+		}
+
+		_ack_pub.publish(ack);
+	}
+}
+
+uint8_t PlannerModule::replan_trigger(uint64_t now_us) const
+{
+	if (!_have_trajectory) {
+		return planner_status_s::REPLAN_NEW_GOAL;
+	}
+
+	if (_failure_mode && !_failure_replanned) {
+		return planner_status_s::REPLAN_FAILURE;
+	}
+
+	if (_map_changed && _planner.violates(_trajectory, now_us, _grid)) {
+		return planner_status_s::REPLAN_OBSTACLE;
+	}
+
+	if (_state == planner_status_s::STATE_BRAKING) {
+		return planner_status_s::REPLAN_OBSTACLE;  // try again every tick until a safe plan exists
+	}
+
+	const double since_s = static_cast<double>(now_us - _last_plan_us) * 1e-6;
+
+	if (!_reaches_goal && since_s >= _replan_interval_s) {
+		return planner_status_s::REPLAN_HORIZON;
+	}
+
+	return planner_status_s::REPLAN_NONE;
+}
+
+void PlannerModule::replan(uint64_t now_us, uint8_t reason)
+{
+	const Eigen::Vector3d position(_odometry.position_m[0], _odometry.position_m[1], _odometry.position_m[2]);
+	const Eigen::Vector3d velocity(_odometry.velocity_m_s[0], _odometry.velocity_m_s[1], _odometry.velocity_m_s[2]);
+	PlanRequest request;
+	request.start_us = now_us;
+	request.head.position_m = position;
+	request.head.velocity_m_s = velocity;
+
+	if (_have_trajectory) {
+		// From the reference being flown, so that it stays smooth; from the vehicle if it strayed.
+		const trajectory::FlatState s = _trajectory.evaluate(now_us);
+
+		if ((s.position - position).norm() <= _deviation_max_m) {
+			request.head.position_m = s.position;
+			request.head.velocity_m_s = s.velocity;
+			request.head.acceleration_m_s2 = s.acceleration;
+		}
+	}
+
+	request.goal_m = _mission.current();
+	request.limits = _failure_mode ? _limits.failure : _limits.normal;
+	request.yaw_rad = _yaw_rad;
+	request.z_min_m = _z_min_m;
+	request.z_max_m = _z_max_m;
+	const PlanOutcome out = _planner.plan(request, _grid);
+	_last_plan_us = now_us;
+	_map_changed = false;
+	_failure_replanned = _failure_mode;
+	_status.replans++;
+	_status.replan_reason = reason;
+	_status.front_end_result = static_cast<uint8_t>(out.search);
+	_status.optimiser_result = static_cast<uint8_t>(out.optimisation.result);
+	_status.time_front_end_us = static_cast<float>(out.time_front_end_us);
+	_status.time_back_end_us = static_cast<float>(out.time_back_end_us);
+	_status.time_check_us = static_cast<float>(out.time_check_us);
+	_status.cost_time = static_cast<float>(out.cost.time);
+	_status.cost_smoothness = static_cast<float>(out.cost.smoothness);
+	_status.cost_dynamics = static_cast<float>(out.cost.dynamics);
+	_status.cost_collision = static_cast<float>(out.cost.collision);
+	_status.iterations = static_cast<uint16_t>(std::min(out.optimisation.iterations, 65535));
+	_status.evaluations = static_cast<uint16_t>(std::min(out.optimisation.evaluations, 65535));
+
+	if (out.status == PlanStatus::planned) {
+		_trajectory = out.trajectory;
+		_reaches_goal = out.reaches_goal;
+		_status.plan_clearance_m = static_cast<float>(out.min_clearance_m);
+
+		if (_state == planner_status_s::STATE_BRAKING) {
+			report(log_message_s::LEVEL_INFO, "planner: a safe trajectory again", now_us);
+		}
+
+		_state = planner_status_s::STATE_FLYING;
+	} else {
+		_status.rejected_plans += out.status == PlanStatus::check_failed ? 1 : 0;
+
+		if (_state != planner_status_s::STATE_BRAKING) {
+			char text[sizeof(log_message_s::text)];
+			std::snprintf(text, sizeof(text), "planner: no safe trajectory (%s, search %s): braking to a hover", to_string(out.status),
+				      to_string(out.search));
+			report(log_message_s::LEVEL_WARNING, text, now_us);
+			_trajectory = _planner.brake(request);
+		}
+
+		_reaches_goal = false;
+		_state = planner_status_s::STATE_BRAKING;
+	}
+
+	_have_trajectory = _trajectory.valid();
+
+	if (_have_trajectory) {
+		publish_trajectory(_trajectory, now_us);
+	}
+}
+
+void PlannerModule::follow_mission(uint64_t now_us)
+{
+	const bool in_mission = _vehicle_status.arming_state == vehicle_status_s::ARMING_STATE_ARMED
+				&& _vehicle_status.nav_state == vehicle_status_s::NAV_STATE_MISSION;
+
+	if (!in_mission) {
+		_mission.clear();
+		_have_trajectory = false;
+		_state = planner_status_s::STATE_IDLE;
+		return;
+	}
+
+	if (_mission.mission_id() != _uploaded.mission_id || _mission.count() == 0) {
+		std::array<Eigen::Vector3d, planner_mission_s::MAX_WAYPOINTS> waypoints;
+		const size_t count = std::min<size_t>(_uploaded.waypoint_count, waypoints.size());
+
+		for (size_t i = 0; i < count; i++) {
+			waypoints[i] = Eigen::Vector3d(_uploaded.x_m[i], _uploaded.y_m[i], _uploaded.z_m[i]);
+		}
+
+		_mission.start(_uploaded.mission_id, {waypoints.data(), count}, now_us);
+		const auto &q = _odometry.q;
+		_yaw_rad = std::atan2(2.0 * (q[0] * q[3] + q[1] * q[2]), 1.0 - 2.0 * (q[2] * q[2] + q[3] * q[3]));
+		_have_trajectory = false;
+	}
+
+	const Eigen::Vector3d position(_odometry.position_m[0], _odometry.position_m[1], _odometry.position_m[2]);
+	const Eigen::Vector3d velocity(_odometry.velocity_m_s[0], _odometry.velocity_m_s[1], _odometry.velocity_m_s[2]);
+	const bool next_waypoint = _mission.update(position, velocity, now_us);
+
+	if (_mission.complete()) {
+		_state = planner_status_s::STATE_COMPLETE;  // the last trajectory ends at rest there
+		return;
+	}
+
+	const uint8_t reason = next_waypoint ? planner_status_s::REPLAN_WAYPOINT : replan_trigger(now_us);
+
+	if (reason != planner_status_s::REPLAN_NONE) {
+		replan(now_us, reason);
+	}
+}
+
+void PlannerModule::Run()
+{
+	const uint64_t now = hrt_absolute_time();
+	take_odometry();
+	take_lidar(now);
+
+	rotor_failure_status_s failure{};
+
+	if (_failure_sub.copy(failure) && rotor_failed(failure) && !_failure_mode) {
+		_failure_mode = true;
+		_failure_replanned = false;
+		report(log_message_s::LEVEL_WARNING, "planner: rotor failure reported, post-failure limits", now);
+	}
+
+	_vehicle_status_sub.copy(_vehicle_status);
+
+	if (_vehicle_status.arming_state != vehicle_status_s::ARMING_STATE_ARMED) {
+		_failure_mode = false;  // fdd latches until disarm, and so do the limits
+	}
+
+	answer_commands(now);
+	_mission_sub.copy(_uploaded);
+	follow_mission(now);
+	publish_status(now);
+}
+
+void PlannerModule::publish_trajectory(const trajectory::PolynomialTrajectory &t, uint64_t now_us)
+{
+	_trajectory_pub.publish(trajectory::to_message(t, now_us));
+}
+
+void PlannerModule::publish_status(uint64_t now_us)
+{
+	_status.timestamp = now_us;
+	_status.mission_id = _mission.mission_id();
+	_status.state = _state;
+	_status.waypoint_count = static_cast<uint8_t>(_mission.count());
+	_status.waypoint_index = static_cast<uint8_t>(_mission.count() > 0 ? _mission.index() : 0);
+	_status.waypoints_reached = static_cast<uint8_t>(_mission.reached());
+	_status.failure_mode = _failure_mode;
+	_status.mission_time_s = static_cast<float>(_mission.mission_time_s());
+	const DynamicLimits &l = _failure_mode ? _limits.failure : _limits.normal;
+	_status.v_max_m_s = static_cast<float>(l.v_max_m_s);
+	_status.a_max_m_s2 = static_cast<float>(l.a_max_m_s2);
+	_status_pub.publish(_status);
+}
+
+void PlannerModule::report(uint8_t severity, const char *text, uint64_t now_us)
+{
+	log_message_s message{};
+	message.timestamp = now_us;
+	message.severity = severity;
+	std::snprintf(message.text, sizeof(message.text), "%s", text);
+	_log_pub.publish(message);
+}
+
+int PlannerModule::status(Console &console)
+{
+	planner_status_s s{};
+
+	if (!_status_sub.copy(s)) {
+		console.print("no planner_status yet\n");
+		return kCommandOk;
+	}
+
+	static const char *states[] = {"idle (no mission)", "flying", "braking (no safe trajectory)", "mission complete"};
+	console.print("%s; mission %u, waypoint %u of %u (%u reached)%s\n", s.state < 4 ? states[s.state] : "?", s.mission_id,
+		      s.waypoint_index + 1u, s.waypoint_count, s.waypoints_reached, s.failure_mode ? ", post-failure limits" : "");
+	console.print("limits: v %.2f m/s, a %.2f m/s^2; %u plans (%u rejected); last: front end %.0f us, back end %.0f us, "
+		      "check %.0f us, %u iterations\n",
+		      static_cast<double>(s.v_max_m_s), static_cast<double>(s.a_max_m_s2), s.replans, s.rejected_plans,
+		      static_cast<double>(s.time_front_end_us), static_cast<double>(s.time_back_end_us), static_cast<double>(s.time_check_us),
+		      s.iterations);
+	console.print("map update %.0f us; plan clearance %.2f m\n", static_cast<double>(s.time_map_us), static_cast<double>(s.plan_clearance_m));
+	return kCommandOk;
+}
+
+int PlannerModule::custom_command(const CommandArgs &args, Console &console)
+{
+	console.error("[planner] unknown command '%s' (planner start|stop|status)", args.empty() ? "" : args[0].c_str());
+	return kCommandUsage;
+}
+
+}  // namespace rfa::planner
+
+namespace rfa
+{
+
+void rfa_register_planner(ModuleRegistry &registry)
+{
+	registry.add(ModuleDescriptor{.command = "planner",
+		.description = "local map from the LiDAR and planned trajectories for the commander's missions",
+		.custom_commands = {},
+		.create = []() -> std::unique_ptr<ModuleBase> { return std::make_unique<planner::PlannerModule>(); }});
+}
+
+}  // namespace rfa

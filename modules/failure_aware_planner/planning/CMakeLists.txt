@@ -1,0 +1,14 @@
+# SPDX-License-Identifier: MIT
+# One local plan: guide path, MINCO pieces and planes along it, L-BFGS, final check.
+add_library(planner_planning STATIC
+	LocalPlanner.cpp
+	MissionProgress.cpp
+	ObstaclePlaneFinder.cpp
+	PoseHistory.cpp
+)
+target_include_directories(planner_planning PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
+target_link_libraries(planner_planning PUBLIC planner_map planner_search planner_minco planner_optim trajectory)
+
+if(BUILD_TESTING AND NOT CMAKE_CROSSCOMPILING)
+	rfa_add_test(NAME test_planner_planning SRCS test/test_local_planner.cpp test/test_mission_and_poses.cpp LIBS planner_planning)
+endif()

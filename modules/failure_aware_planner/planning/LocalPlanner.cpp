@@ -1,0 +1,319 @@
+// SPDX-License-Identifier: MIT
+#include "LocalPlanner.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include <optim/LewisOvertonLbfgs.hpp>
+#include <optim/NloptLbfgs.hpp>
+
+#include "ObstaclePlaneFinder.hpp"
+
+namespace rfa::planner
+{
+namespace
+{
+
+constexpr int kMaxPieces = trajectory::PolynomialTrajectory::kMaxPieces;
+constexpr int kMaxVariables = 4 * kMaxPieces - 3;
+constexpr size_t kMaxGuidePoints = 512;
+/// Occupied cells this far beyond C_o of a piece give it planes: near enough to matter once
+/// the optimiser moves the piece, few enough to keep the search cheap.
+constexpr double kPlaneSearchMargin_m = 0.4;
+constexpr double kPlaneMinAngle_rad = 45.0 * M_PI / 180.0;
+
+trajectory::PolynomialTrajectory to_polynomial(const MincoJerk &minco, uint64_t start_us, double yaw_rad)
+{
+	trajectory::PolynomialTrajectory t;
+	t.start_us = start_us;
+	t.piece_count = minco.piece_count();
+	t.yaw_rad = yaw_rad;
+
+	for (int i = 0; i < t.piece_count; i++) {
+		t.duration_s[static_cast<size_t>(i)] = minco.duration_s(i);
+		const Eigen::Matrix<double, MincoJerk::kCoefficients, 3> c = minco.piece(i);
+
+		for (int axis = 0; axis < 3; axis++) {
+			for (int n = 0; n < MincoJerk::kCoefficients; n++) {
+				t.coefficients[static_cast<size_t>(i)][static_cast<size_t>(axis)][static_cast<size_t>(n)] = c(n, axis);
+			}
+		}
+	}
+
+	return t;
+}
+
+bool finite(const BoundaryState &s)
+{
+	return s.position_m.allFinite() && s.velocity_m_s.allFinite() && s.acceleration_m_s2.allFinite();
+}
+
+}  // namespace
+
+const char *to_string(PlanStatus status)
+{
+	switch (status) {
+	case PlanStatus::planned: return "planned";
+	case PlanStatus::no_guide_path: return "no guide path";
+	case PlanStatus::optimisation_failed: return "optimisation failed";
+	case PlanStatus::check_failed: return "failed the final check";
+	case PlanStatus::invalid_request: return "invalid request";
+	}
+
+	return "?";
+}
+
+LocalPlanner::LocalPlanner(const LocalPlannerSettings &settings, uint64_t (*clock_ns)())
+	: _clock_ns(clock_ns), _objective(kMaxPieces)
+{
+	_guide.resize(kMaxGuidePoints);
+	_waypoints.setZero(3, kMaxPieces);
+	_durations_s.resize(kMaxPieces);
+	_x.resize(kMaxVariables);
+	_gradient.resize(kMaxVariables);
+	_piece_segments.resize(kMaxPieces);
+	configure(settings);
+}
+
+bool LocalPlanner::configure(const LocalPlannerSettings &settings)
+{
+	if (!settings.valid()) {
+		return false;
+	}
+
+	_settings = settings;
+	GridAstarSettings search;
+	search.max_nodes = 200000;
+	_astar.configure(search);
+
+	if (settings.backend == OptimiserBackend::nlopt) {
+		_minimizer = std::make_unique<NloptLbfgs>(kMaxVariables, settings.lbfgs);
+	} else {
+		_minimizer = std::make_unique<LewisOvertonLbfgs>(kMaxVariables, settings.lbfgs);
+	}
+
+	return true;
+}
+
+Eigen::Vector3d LocalPlanner::local_target(const PlanRequest &request, const LocalOccupancyGrid &grid, bool &is_goal) const
+{
+	const Eigen::Vector3d start = request.head.position_m;
+	const Eigen::Vector3d to_goal = request.goal_m - start;
+	const double distance = to_goal.norm();
+	const double margin = _settings.cost.clearance_m;
+	const Eigen::Vector3d lo = grid.window_min_m() + Eigen::Vector3d::Constant(margin);
+	const Eigen::Vector3d hi = grid.window_max_m() - Eigen::Vector3d::Constant(margin);
+	is_goal = distance <= _settings.horizon_m && (request.goal_m.array() >= lo.array()).all() && (request.goal_m.array() <= hi.array()).all();
+
+	if (is_goal) {
+		return request.goal_m;
+	}
+
+	Eigen::Vector3d target = start + to_goal * (std::min(distance, _settings.horizon_m) / std::max(distance, 1e-9));
+	target = target.cwiseMax(lo).cwiseMin(hi);
+	target.z() = std::clamp(target.z(), request.z_min_m, request.z_max_m);
+	const double step = grid.settings().resolution_m;
+
+	// On the way, not the goal: a blocked local target moves back towards the vehicle.
+	for (int i = 0; i < 200 && grid.occupied_inflated(target) && (target - start).norm() > step; i++) {
+		target -= (target - start).normalized() * step;
+	}
+
+	return target;
+}
+
+int LocalPlanner::lay_pieces(const PlanRequest &request, int &edges_used)
+{
+	// Each guide edge gets whole pieces of about piece_length_m (at least one), so that no piece's
+	// chord cuts a corner of the guide path; at most kMaxPieces in all, edges beyond are left out.
+	int pieces = 0;
+	edges_used = 0;
+
+	for (size_t e = 0; e + 1 < _guide_size && pieces < kMaxPieces; e++) {
+		const Eigen::Vector3d a = _guide[e];
+		const Eigen::Vector3d b = _guide[e + 1];
+		const double length = (b - a).norm();
+		const int n = std::clamp(static_cast<int>(std::lround(length / _settings.piece_length_m)), 1, kMaxPieces - pieces);
+
+		for (int k = 0; k < n; k++) {
+			_piece_segments[static_cast<size_t>(pieces + k)] = {a + (b - a) * (static_cast<double>(k) / n), a + (b - a) * (static_cast<double>(k + 1) / n)};
+		}
+
+		pieces += n;
+		edges_used++;
+	}
+
+	const double speed = _settings.initial_speed_fraction * request.limits.v_max_m_s;
+
+	for (int i = 0; i < pieces; i++) {
+		const auto &[a, b] = _piece_segments[static_cast<size_t>(i)];
+
+		if (i < pieces - 1) {
+			_waypoints.col(i) = b;
+		}
+
+		_durations_s[static_cast<size_t>(i)] = std::max(0.2, (b - a).norm() / speed);
+	}
+
+	return pieces;
+}
+
+bool LocalPlanner::check(const MincoJerk &t, const DynamicLimits &limits, const LocalOccupancyGrid &grid, double &clearance_m) const
+{
+	const double tolerance = _settings.limit_tolerance;
+	const double reach = _settings.cost.clearance_m;
+	const Eigen::Vector3d start = t.derivative(0, 0.0, 0);
+	// Where the vehicle already is nearer an obstacle than the check allows (a person stepped up
+	// to it), the way out may not come nearer still; beyond C_o of the start the check's own value.
+	const double own_radius = reach + grid.settings().resolution_m;
+	const double near_start_m = std::min(_settings.min_clearance_m, grid.nearest_occupied_distance(start, reach) - 0.02);
+	clearance_m = reach;
+	bool ok = true;
+
+	for (int i = 0; i < t.piece_count(); i++) {
+		const int samples = std::max(1, static_cast<int>(std::ceil(t.duration_s(i) / _settings.check_step_s)));
+
+		for (int j = 0; j <= samples; j++) {
+			const double at = t.duration_s(i) * j / samples;
+			const Eigen::Vector3d p = t.derivative(i, at, 0);
+			const double clearance = grid.nearest_occupied_distance(p, reach);
+			const double required = (p - start).norm() <= own_radius ? near_start_m : _settings.min_clearance_m;
+			clearance_m = std::min(clearance_m, clearance);
+			ok = ok && clearance >= required && t.derivative(i, at, 1).norm() <= tolerance * limits.v_max_m_s
+			     && t.derivative(i, at, 2).norm() <= tolerance * limits.a_max_m_s2;
+		}
+	}
+
+	return ok;
+}
+
+PlanOutcome LocalPlanner::plan(const PlanRequest &request, const LocalOccupancyGrid &grid)
+{
+	PlanOutcome out;
+
+	if (!finite(request.head) || !request.goal_m.allFinite() || !request.limits.valid() || !(request.z_max_m > request.z_min_m)) {
+		return out;
+	}
+
+	const double t0 = now_us();
+	const Eigen::Vector3d start = request.head.position_m;
+	bool is_goal = false;
+	out.target_m = local_target(request, grid, is_goal);
+
+	SearchBox box;
+	box.min_m = grid.window_min_m();
+	box.max_m = grid.window_max_m();
+	box.min_m.z() = std::max(box.min_m.z(), std::min(request.z_min_m, start.z()));
+	box.max_m.z() = std::min(box.max_m.z(), std::max(request.z_max_m, start.z()));
+	// The vehicle itself may sit within C_o of an obstacle (pushed there after a failure): the
+	// cells about it do not block, or no search could leave.
+	const double own_radius = _settings.cost.clearance_m + grid.settings().resolution_m;
+	const auto blocked = [&](const Eigen::Vector3d &p) { return (p - start).norm() > own_radius && grid.occupied_inflated(p); };
+	out.search = _astar.search(start, out.target_m, box, blocked);
+	_guide_size = 0;
+
+	if (out.search != SearchResult::found || _astar.path().size() < 2) {
+		out.status = PlanStatus::no_guide_path;
+		out.time_front_end_us = now_us() - t0;
+		return out;
+	}
+
+	const std::span<const Eigen::Vector3d> path = _astar.path();
+	_guide_size = std::min(path.size(), _guide.size());
+	std::copy(path.begin(), path.begin() + static_cast<std::ptrdiff_t>(_guide_size), _guide.begin());
+	const double t1 = now_us();
+	out.time_front_end_us = t1 - t0;
+
+	int edges_used = 0;
+	const int pieces = lay_pieces(request, edges_used);
+	out.reaches_goal = is_goal && edges_used == static_cast<int>(_guide_size) - 1;
+
+	if (!out.reaches_goal) {
+		out.target_m = _guide[static_cast<size_t>(edges_used)];
+	}
+
+	BoundaryState tail;
+	tail.position_m = out.target_m;
+	TrajectoryCostSettings cost = _settings.cost;
+	cost.limits = {request.limits.v_max_m_s * _settings.limit_margin, request.limits.a_max_m_s2 * _settings.limit_margin,
+		       request.limits.j_max_m_s3 * _settings.limit_margin};
+	bool passed = false;
+	const int n = 4 * pieces - 3;
+	const std::span<double> x{_x.data(), static_cast<size_t>(n)};
+	const std::span<double> gradient{_gradient.data(), static_cast<size_t>(n)};
+
+	// A trajectory that fails the check is optimised again with stronger penalties.
+	for (int attempt = 0; attempt < 2 && !passed; attempt++) {
+		if (!_objective.set_problem(request.head, tail, pieces, cost)) {
+			out.status = PlanStatus::invalid_request;
+			return out;
+		}
+
+		for (int i = 0; i < pieces; i++) {
+			const auto &[a, b] = _piece_segments[static_cast<size_t>(i)];
+			add_obstacle_planes(grid, a, b, cost.clearance_m + kPlaneSearchMargin_m, kPlaneMinAngle_rad, i, _objective.planes());
+		}
+
+		_objective.pack(_waypoints.leftCols(pieces - 1), {_durations_s.data(), static_cast<size_t>(pieces)}, x);
+		out.optimisation = _minimizer->minimize(_objective, x);
+
+		if (!out.optimisation.usable() || !std::isfinite(_objective.evaluate(x, gradient))) {
+			out.status = PlanStatus::optimisation_failed;
+			break;
+		}
+
+		out.cost = _objective.last_breakdown();
+		passed = check(_objective.trajectory(), request.limits, grid, out.min_clearance_m);
+		out.status = passed ? PlanStatus::planned : PlanStatus::check_failed;
+		cost.weights.collision *= 10.0;
+		cost.weights.dynamics *= 10.0;
+	}
+
+	const double t2 = now_us();
+	out.time_back_end_us = t2 - t1;
+
+	if (passed) {
+		out.trajectory = to_polynomial(_objective.trajectory(), request.start_us, request.yaw_rad);
+	}
+
+	out.time_check_us = now_us() - t2;
+	return out;
+}
+
+trajectory::PolynomialTrajectory LocalPlanner::brake(const PlanRequest &request) const
+{
+	const BoundaryState &head = request.head;
+	const double speed = head.velocity_m_s.norm();
+	// Half the acceleration limit: a stop, not a manoeuvre; at least half a second.
+	const double duration_s = std::max(0.5, 2.0 * speed / (0.5 * request.limits.a_max_m_s2));
+	BoundaryState tail;
+	tail.position_m = head.position_m + 0.5 * duration_s * head.velocity_m_s;
+	MincoJerk minco(1);
+	const double durations[1] = {duration_s};
+	trajectory::PolynomialTrajectory t;
+
+	if (finite(head) && minco.generate(head, tail, Eigen::Matrix3Xd(3, 0), durations)) {
+		t = to_polynomial(minco, request.start_us, request.yaw_rad);
+	}
+
+	return t;
+}
+
+bool LocalPlanner::violates(const trajectory::PolynomialTrajectory &t, uint64_t from_us, const LocalOccupancyGrid &grid, double *clearance_m) const
+{
+	const uint64_t end_us = t.start_us + static_cast<uint64_t>(t.total_duration_s() * 1e6);
+	const uint64_t step_us = static_cast<uint64_t>(_settings.check_step_s * 1e6);
+	double nearest = _settings.cost.clearance_m;
+
+	for (uint64_t at = std::max(from_us, t.start_us); at <= end_us; at += step_us) {
+		nearest = std::min(nearest, grid.nearest_occupied_distance(t.evaluate(at).position, _settings.cost.clearance_m));
+	}
+
+	if (clearance_m != nullptr) {
+		*clearance_m = nearest;
+	}
+
+	return nearest < _settings.tube_clearance_m;
+}
+
+}  // namespace rfa::planner

@@ -1,0 +1,103 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <span>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include <search/GridAstar.hpp>
+#include <map/LocalOccupancyGrid.hpp>
+#include <minco/MincoJerk.hpp>
+#include <minco/TrajectoryObjective.hpp>
+#include <trajectory/PolynomialTrajectory.hpp>
+
+#include "PlannerSettings.hpp"
+
+namespace rfa::planner
+{
+
+/// One planning request: where the trajectory starts (the reference being flown at start_us, or
+/// the vehicle when it strayed from it), where it goes, and the limits in force.
+struct PlanRequest {
+	uint64_t start_us{0};
+	BoundaryState head;
+	Eigen::Vector3d goal_m{Eigen::Vector3d::Zero()};
+	DynamicLimits limits;
+	double yaw_rad{0.0};
+	double z_min_m{0.3};  ///< the flying band the guide path keeps to
+	double z_max_m{3.0};
+};
+
+enum class PlanStatus : uint8_t {
+	planned,              ///< a checked trajectory to the goal or the local target
+	no_guide_path,        ///< the front end found no way (search says why)
+	optimisation_failed,  ///< the optimiser gave nothing usable
+	check_failed,         ///< the optimised trajectory failed the final collision or limit check
+	invalid_request,
+};
+
+const char *to_string(PlanStatus status);
+
+struct PlanOutcome {
+	PlanStatus status{PlanStatus::invalid_request};
+	trajectory::PolynomialTrajectory trajectory;  ///< for planned only
+	Eigen::Vector3d target_m{Eigen::Vector3d::Zero()};  ///< the goal, or the local target on the way to it
+	bool reaches_goal{false};          ///< the target is the goal itself
+	SearchResult search{SearchResult::invalid_input};
+	MinimizeReport optimisation;
+	CostBreakdown cost;
+	double min_clearance_m{0.0};       ///< of the checked trajectory, up to C_o
+	double time_front_end_us{0.0};     ///< host time of the phases, from the injected clock
+	double time_back_end_us{0.0};
+	double time_check_us{0.0};
+};
+
+/// The paper's planning step on the local grid: guide path by A* on the inflated grid (unknown
+/// space counts as free, as in EGO-Planner, and the map is refreshed at 10 Hz), MINCO pieces along
+/// it with obstacle planes from it, L-BFGS, and a final dense check against the raw grid. No bus,
+/// no threads; the work space is allocated in configure().
+class LocalPlanner
+{
+public:
+	/// `clock_ns` (host time in ns) times the phases; nullptr leaves the times 0.
+	explicit LocalPlanner(const LocalPlannerSettings &settings = {}, uint64_t (*clock_ns)() = nullptr);
+
+	bool configure(const LocalPlannerSettings &settings);
+	const LocalPlannerSettings &settings() const { return _settings; }
+
+	PlanOutcome plan(const PlanRequest &request, const LocalOccupancyGrid &grid);
+
+	/// A stop as fast as the limits allow: one piece from the head to rest, straight ahead.
+	trajectory::PolynomialTrajectory brake(const PlanRequest &request) const;
+
+	/// Whether `t` between from_us and its end comes nearer an occupied cell than tube_clearance_m
+	/// (an obstacle entered its tube): the module's replan trigger.
+	bool violates(const trajectory::PolynomialTrajectory &t, uint64_t from_us, const LocalOccupancyGrid &grid, double *clearance_m = nullptr) const;
+
+	/// The last guide path (start to target), for the log and the report.
+	std::span<const Eigen::Vector3d> guide_path() const { return {_guide.data(), _guide_size}; }
+
+private:
+	Eigen::Vector3d local_target(const PlanRequest &request, const LocalOccupancyGrid &grid, bool &is_goal) const;
+	/// Pieces along the guide path's edges: waypoints (3 x (M - 1)) and initial durations.
+	int lay_pieces(const PlanRequest &request, int &edges_used);
+	bool check(const MincoJerk &t, const DynamicLimits &limits, const LocalOccupancyGrid &grid, double &clearance_m) const;
+	double now_us() const { return _clock_ns != nullptr ? static_cast<double>(_clock_ns()) * 1e-3 : 0.0; }
+
+	LocalPlannerSettings _settings;
+	uint64_t (*_clock_ns)();
+	GridAstar _astar;
+	TrajectoryObjective _objective;
+	std::unique_ptr<Minimizer> _minimizer;
+	std::vector<Eigen::Vector3d> _guide;
+	size_t _guide_size{0};
+	Eigen::Matrix3Xd _waypoints;
+	std::vector<double> _durations_s;
+	std::vector<double> _x, _gradient;
+	std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>> _piece_segments;  ///< the guide edge part of each piece
+};
+
+}  // namespace rfa::planner

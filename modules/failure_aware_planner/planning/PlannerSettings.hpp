@@ -1,0 +1,38 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+#include <optim/Minimizer.hpp>
+#include <minco/TrajectoryObjective.hpp>
+
+namespace rfa::planner
+{
+
+enum class OptimiserBackend : uint8_t { lewis_overton = 0, nlopt = 1 };
+
+/// Everything one local plan needs besides the map and the request.
+struct LocalPlannerSettings {
+	TrajectoryCostSettings cost;         ///< lambda, C_o, samples; its limits are replaced per request
+	LbfgsSettings lbfgs{.memory = 8, .max_iterations = 150, .max_evaluations = 600, .gradient_tolerance = 1e-5,
+			    .relative_decrease = 1e-5, .past = 3};
+	OptimiserBackend backend{OptimiserBackend::lewis_overton};
+	double horizon_m{6.0};               ///< a goal farther away is approached by a local target this far along the guide path
+	double piece_length_m{1.0};          ///< guide path length per MINCO piece (at most 8 pieces)
+	double initial_speed_fraction{0.7};  ///< the first guess flies the guide path at this fraction of v_max
+	double check_step_s{0.02};           ///< the final collision check's sampling
+	double min_clearance_m{0.15};        ///< the final check: no sample nearer an occupied cell than this
+	double tube_clearance_m{0.25};       ///< replan once an obstacle comes this near the trajectory being flown
+	double limit_tolerance{1.15};        ///< the final check: v and a at most this times their limits
+	/// The optimiser aims at this fraction of the limits: its penalties are soft, and the trajectory
+	/// overshoots a limit it aims at by up to 20 % where the time cost pulls.
+	double limit_margin{1.0};
+
+	bool valid() const
+	{
+		return cost.valid() && lbfgs.valid() && horizon_m > 0.5 && piece_length_m > 0.1 && initial_speed_fraction > 0.0
+		       && initial_speed_fraction <= 1.0 && check_step_s > 0.0 && min_clearance_m >= 0.0 && min_clearance_m <= tube_clearance_m
+		       && tube_clearance_m <= cost.clearance_m
+		       && limit_tolerance >= 1.0 && limit_margin > 0.0 && limit_margin <= 1.0;
+	}
+};
+
+}  // namespace rfa::planner
