@@ -155,7 +155,7 @@ void PlannerModule::take_odometry()
 	}
 }
 
-void PlannerModule::take_lidar(uint64_t now_us)
+void PlannerModule::take_lidar()
 {
 	sensor_lidar_points_s packet{};
 
@@ -187,8 +187,6 @@ void PlannerModule::take_lidar(uint64_t now_us)
 			_frame.emplace_back(p.cast<float>());
 		}
 	}
-
-	(void)now_us;
 }
 
 void PlannerModule::insert_frame()
@@ -392,7 +390,7 @@ void PlannerModule::Run()
 {
 	const uint64_t now = hrt_absolute_time();
 	take_odometry();
-	take_lidar(now);
+	take_lidar();
 
 	rotor_failure_status_s failure{};
 

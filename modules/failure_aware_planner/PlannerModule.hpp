@@ -51,7 +51,7 @@ private:
 
 	void Run() override;
 	void take_odometry();
-	void take_lidar(uint64_t now_us);
+	void take_lidar();
 	void insert_frame();
 	void answer_commands(uint64_t now_us);
 	void follow_mission(uint64_t now_us);

@@ -164,8 +164,10 @@ bool Reception::read(Pending &pending)
 
 void Reception::drop_oldest(const char *why)
 {
-	refuse(_pending.front().fd, why, kCommandFailed);
-	_pending.erase(_pending.begin());
+	auto silent = std::find_if(_pending.begin(), _pending.end(), [](const Pending &p) { return !p.reader.started(); });
+	const auto victim = silent != _pending.end() ? silent : _pending.begin();
+	refuse(victim->fd, why, kCommandFailed);
+	_pending.erase(victim);
 }
 
 int Reception::poll_timeout_ms(Clock::time_point now) const

@@ -49,7 +49,9 @@ private:
 	void accept_some();
 	/// Reads what `pending` sent; false once it left the pending set (delivered or refused).
 	bool read(Pending &pending);
-	/// Answers and closes the oldest pending connection: it has had the most time to send.
+	/// Answers and closes the oldest pending connection that has sent nothing yet (an honest client
+	/// sends its request right after connect(), so a request under way is the last to go), or the
+	/// oldest of all when every one has started.
 	void drop_oldest(const char *why);
 	int poll_timeout_ms(protocol::Clock::time_point now) const;
 

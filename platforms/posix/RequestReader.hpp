@@ -20,6 +20,9 @@ public:
 	/// kMalformed also covers a peer that hung up (or failed) before the end of its request.
 	State read_from(int fd);
 
+	/// Whether any byte of the request has arrived.
+	bool started() const { return _field != Field::kHeader || _filled_bytes > 0; }
+
 	/// The request's arguments, once read_from() said kComplete.
 	std::vector<std::string> take_args() { return std::move(_args); }
 

@@ -108,4 +108,9 @@ set_tests_properties(sitl_lio_room sitl_lio_room_failure_rotor2 sitl_lio_room_fa
 rfa_add_scenario(sitl_planner_room planner_room.rfa --seed 1)
 rfa_add_scenario(sitl_planner_room_failure_rotor2 planner_room_failure.rfa --seed 2)
 set_tests_properties(sitl_planner_room_failure_rotor2 PROPERTIES ENVIRONMENT "RFA_ROTOR=2")
-set_tests_properties(sitl_planner_room sitl_planner_room_failure_rotor2 PROPERTIES LABELS "sitl;long")
+# Through the forest to its far end (33 m, beyond the local map) at 0.8 m/s, and with a propeller lost half way.
+rfa_add_scenario(sitl_planner_forest planner_forest.rfa --seed 1)
+rfa_add_scenario(sitl_planner_forest_failure_rotor1 planner_forest_failure.rfa --seed 2)
+set_tests_properties(sitl_planner_forest_failure_rotor1 PROPERTIES ENVIRONMENT "RFA_ROTOR=1")
+set_tests_properties(sitl_planner_room sitl_planner_room_failure_rotor2 sitl_planner_forest sitl_planner_forest_failure_rotor1
+	PROPERTIES LABELS "sitl;long")

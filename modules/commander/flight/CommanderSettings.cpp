@@ -68,6 +68,10 @@ bool CommanderSettings::valid(std::string *reason) const
 		return fail("COM_ODOM_TOUT must be > 0");
 	}
 
+	if (planner_timeout_us == 0) {
+		return fail("COM_PLAN_TOUT must be > 0");
+	}
+
 	if (takeoff_altitude_min_m >= takeoff_altitude_max_m) {
 		return fail("COM_TKO_ALT_MIN must be < COM_TKO_ALT_MAX");
 	}

@@ -263,20 +263,20 @@ PlanOutcome LocalPlanner::plan(const PlanRequest &request, const LocalOccupancyG
 		}
 
 		out.cost = _objective.last_breakdown();
+		const double check_start = now_us();
 		passed = check(_objective.trajectory(), request.limits, grid, out.min_clearance_m);
+		out.time_check_us += now_us() - check_start;
 		out.status = passed ? PlanStatus::planned : PlanStatus::check_failed;
 		cost.weights.collision *= 10.0;
 		cost.weights.dynamics *= 10.0;
 	}
 
-	const double t2 = now_us();
-	out.time_back_end_us = t2 - t1;
+	out.time_back_end_us = now_us() - t1 - out.time_check_us;
 
 	if (passed) {
 		out.trajectory = to_polynomial(_objective.trajectory(), request.start_us, request.yaw_rad);
 	}
 
-	out.time_check_us = now_us() - t2;
 	return out;
 }
 

@@ -42,6 +42,7 @@ TEST(CommanderSettings, DefaultsAreTheParameterDefaultsAndValid)
 	EXPECT_EQ(s.lemniscate_az_max_m, 10.0);
 	EXPECT_EQ(s.prearm_max_age_us, 100000u);
 	EXPECT_EQ(s.odometry_timeout_us, 500000u);
+	EXPECT_EQ(s.planner_timeout_us, 500000u);
 	EXPECT_EQ(s.touchdown_lag_m, 0.3);
 	EXPECT_EQ(s.dead_reckoning_land_depth_m, 1.0);
 	EXPECT_NEAR(s.crash_tilt_rad, 70.0 * M_PI / 180.0, 1e-12);
@@ -109,6 +110,7 @@ TEST(CommanderSettings, DurationsMustBePositive)
 	expect_rejected({"COM_DISARM_LAND must be > 0", [](CommanderSettings &s) { s.disarm_delay_us = 0; }});
 	expect_rejected({"COM_ARM_MAXAGE must be > 0", [](CommanderSettings &s) { s.prearm_max_age_us = 0; }});
 	expect_rejected({"COM_ODOM_TOUT must be > 0", [](CommanderSettings &s) { s.odometry_timeout_us = 0; }});
+	expect_rejected({"COM_PLAN_TOUT must be > 0", [](CommanderSettings &s) { s.planner_timeout_us = 0; }});
 	expect_rejected({"COM_CRASH_TIME must be > 0", [](CommanderSettings &s) { s.crash_time_us = 0; }});
 }
 
