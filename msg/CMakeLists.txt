@@ -12,6 +12,7 @@ rfa_add_msgs(FILES
 	OrbTestQueue.msg
 	ParameterUpdate.msg
 	PlannerMission.msg
+	PlannerPath.msg
 	PlannerStatus.msg
 	RotorFailureStatus.msg
 	SensorImu.msg

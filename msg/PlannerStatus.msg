@@ -27,6 +27,14 @@ float32 a_max_m_s2
 float32 plan_clearance_m    # the last published plan's smallest distance to an occupied cell
 uint32 occupied_cells       # in the local grid
 uint32 octomap_leaves       # in the global OctoMap
+uint32 octomap_frames       # frames inserted into the OctoMap
+float32 time_octomap_us     # wall time of the last OctoMap insertion (low-priority queue) [us]
+float32 time_global_search_us  # of the last global path search on the OctoMap [us]
+uint8 global_search_result  # its SearchResult
+uint16 global_path_points   # of the global path in use, 0: none (the goal is near or no path)
+uint8 front_end             # FRONT_END_*: which search gave the last guide path
+uint8 FRONT_END_KINODYNAMIC = 0
+uint8 FRONT_END_GEOMETRIC = 1
 uint8 STATE_IDLE = 0        # no mission
 uint8 STATE_FLYING = 1      # following a plan to the current waypoint
 uint8 STATE_BRAKING = 2     # no safe plan found: stopping and hovering

@@ -11,4 +11,4 @@ add_subdirectory(planning)
 
 rfa_add_params(planner_params.yaml)
 rfa_add_module(NAME failure_aware_planner COMMAND planner REGISTER rfa_register_planner
-	SRCS PlannerModule.cpp DEPENDS planner_planning trajectory_message)
+	SRCS GlobalMapper.cpp PlannerModule.cpp DEPENDS planner_planning trajectory_message)

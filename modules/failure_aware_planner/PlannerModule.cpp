@@ -57,6 +57,7 @@ LocalPlannerSettings PlannerModule::settings_from_params()
 	s.min_clearance_m = param_get<ParamId::PLN_CHECK_CLR>();
 	s.tube_clearance_m = param_get<ParamId::PLN_TUBE_CLR>();
 	s.backend = param_get<ParamId::PLN_OPTIMISER>() == 1 ? OptimiserBackend::nlopt : OptimiserBackend::lewis_overton;
+	s.front_end = param_get<ParamId::PLN_FRONT_END>() == 1 ? FrontEnd::geometric : FrontEnd::kinodynamic;
 	return s;
 }
 
@@ -122,6 +123,16 @@ int PlannerModule::start(const CommandArgs &args, Console &console)
 		return kCommandFailed;
 	}
 
+	GlobalMapperSettings global;
+	global.z_min_m = _z_min_m;
+	global.z_max_m = _z_max_m;
+	_octomap_period_s = param_get<ParamId::PLN_OCT_PERIOD>();
+
+	if (!_mapper.configure(global)) {
+		console.error("[planner] the global map cannot be configured");
+		return kCommandFailed;
+	}
+
 	_status_pub.advertise();
 	_trajectory_pub.advertise();
 	_ack_pub.advertise();
@@ -161,7 +172,7 @@ void PlannerModule::take_lidar()
 
 	while (_lidar_sub.update(packet)) {
 		if (_frame_started && packet.frame_index != _frame_index) {
-			insert_frame();
+			insert_frame(packet.timestamp);
 		}
 
 		PoseHistory::Pose pose;
@@ -189,15 +200,68 @@ void PlannerModule::take_lidar()
 	}
 }
 
-void PlannerModule::insert_frame()
+void PlannerModule::insert_frame(uint64_t now_us)
 {
 	const uint64_t started = perf_counter_ns();
-	_grid.move_to(Eigen::Vector3d(_odometry.position_m[0], _odometry.position_m[1], _odometry.position_m[2]));
+	const Eigen::Vector3d position(_odometry.position_m[0], _odometry.position_m[1], _odometry.position_m[2]);
+	_grid.move_to(position);
 	const FrameUpdate update = _grid.insert_frame(_frame_origin_m, _frame);
 	_map_changed = _map_changed || update.flips > 0;
+	_status.time_map_us = static_cast<float>(perf_counter_ns() - started) * 1e-3f;
+
+	// The global map takes a frame now and then; the path is searched only for a goal the
+	// local map cannot hold.
+	const double since_s = static_cast<double>(now_us - _last_offer_us) * 1e-6;
+
+	if (_octomap_period_s > 0.0 && (_last_offer_us == 0 || since_s >= _octomap_period_s)) {
+		const bool goal_far = _mission.count() > 0 && !_mission.complete()
+				      && (_mission.current() - position).norm() > _planner.settings().horizon_m;
+
+		if (_mapper.offer(_frame_origin_m, _frame, position, goal_far ? _mission.current() : position, goal_far)) {
+			_last_offer_us = now_us;
+		}
+	}
+
 	_frame.clear();
 	_frame_started = false;
-	_status.time_map_us = static_cast<float>(perf_counter_ns() - started) * 1e-3f;
+}
+
+void PlannerModule::take_global_path()
+{
+	const GlobalMapperStats stats = _mapper.stats();
+	_status.octomap_leaves = stats.leaves;
+	_status.octomap_frames = stats.frames;
+	_status.time_octomap_us = stats.time_insert_us;
+	_status.time_global_search_us = stats.time_search_us;
+	_status.global_search_result = static_cast<uint8_t>(stats.search);
+	_global_path_size = _mission.count() > 0 && !_mission.complete() ? _mapper.global_path(_mission.current(), _global_path) : 0;
+	_status.global_path_points = static_cast<uint16_t>(_global_path_size);
+
+	if (_global_path_size > 0 && stats.path_sequence != _global_path_sequence) {
+		_global_path_sequence = stats.path_sequence;
+		publish_path(_global_path_pub, {_global_path.data(), _global_path_size}, _global_path_sequence, hrt_absolute_time());
+	}
+}
+
+void PlannerModule::publish_path(uORB::Publication<planner_path_s> &pub, std::span<const Eigen::Vector3d> path, uint32_t sequence,
+				 uint64_t now_us)
+{
+	planner_path_s m{};
+	m.timestamp = now_us;
+	m.sequence = sequence;
+	m.original_count = static_cast<uint16_t>(std::min<size_t>(path.size(), 65535));
+	const size_t n = std::min<size_t>(path.size(), planner_path_s::MAX_POINTS);
+
+	for (size_t i = 0; i < n; i++) {
+		// Evenly thinned, the last point kept.
+		const size_t k = n < 2 ? 0 : (i * (path.size() - 1)) / (n - 1);
+		m.x_m[i] = static_cast<float>(path[k].x());
+		m.y_m[i] = static_cast<float>(path[k].y());
+		m.z_m[i] = static_cast<float>(path[k].z());
+	}
+
+	m.point_count = static_cast<uint16_t>(n);
+	pub.publish(m);
 }
 
 void PlannerModule::answer_commands(uint64_t now_us)
@@ -294,6 +358,7 @@ void PlannerModule::replan(uint64_t now_us, uint8_t reason)
 	request.yaw_rad = _yaw_rad;
 	request.z_min_m = _z_min_m;
 	request.z_max_m = _z_max_m;
+	request.global_path = {_global_path.data(), _global_path_size};
 	const PlanOutcome out = _planner.plan(request, _grid);
 	_last_plan_us = now_us;
 	_map_changed = false;
@@ -301,6 +366,7 @@ void PlannerModule::replan(uint64_t now_us, uint8_t reason)
 	_status.replans++;
 	_status.replan_reason = reason;
 	_status.front_end_result = static_cast<uint8_t>(out.search);
+	_status.front_end = out.front_end == FrontEnd::kinodynamic ? planner_status_s::FRONT_END_KINODYNAMIC : planner_status_s::FRONT_END_GEOMETRIC;
 	_status.optimiser_result = static_cast<uint8_t>(out.optimisation.result);
 	_status.time_front_end_us = static_cast<float>(out.time_front_end_us);
 	_status.time_back_end_us = static_cast<float>(out.time_back_end_us);
@@ -316,6 +382,7 @@ void PlannerModule::replan(uint64_t now_us, uint8_t reason)
 		_trajectory = out.trajectory;
 		_reaches_goal = out.reaches_goal;
 		_status.plan_clearance_m = static_cast<float>(out.min_clearance_m);
+		publish_path(_guide_pub, _planner.guide_path(), ++_guide_sequence, now_us);
 
 		if (_state == planner_status_s::STATE_BRAKING) {
 			report(log_message_s::LEVEL_INFO, "planner: a safe trajectory again", now_us);
@@ -408,6 +475,7 @@ void PlannerModule::Run()
 
 	answer_commands(now);
 	_mission_sub.copy(_uploaded);
+	take_global_path();
 	follow_mission(now);
 	publish_status(now);
 }
@@ -459,13 +527,46 @@ int PlannerModule::status(Console &console)
 		      static_cast<double>(s.v_max_m_s), static_cast<double>(s.a_max_m_s2), s.replans, s.rejected_plans,
 		      static_cast<double>(s.time_front_end_us), static_cast<double>(s.time_back_end_us), static_cast<double>(s.time_check_us),
 		      s.iterations);
-	console.print("map update %.0f us; plan clearance %.2f m\n", static_cast<double>(s.time_map_us), static_cast<double>(s.plan_clearance_m));
+	static const char *front_ends[] = {"kinodynamic A*", "geometric A*"};
+	console.print("guide path by %s; local map update %.0f us; plan clearance %.2f m\n", s.front_end < 2 ? front_ends[s.front_end] : "?",
+		      static_cast<double>(s.time_map_us), static_cast<double>(s.plan_clearance_m));
+	console.print("global map: %u frames, %u leaves, last insertion %.1f ms, global path %u points (last search %s, %.1f ms)\n",
+		      s.octomap_frames, s.octomap_leaves, static_cast<double>(s.time_octomap_us) * 1e-3, s.global_path_points,
+		      to_string(static_cast<SearchResult>(s.global_search_result)), static_cast<double>(s.time_global_search_us) * 1e-3);
 	return kCommandOk;
+}
+
+int PlannerModule::map_command(const CommandArgs &args, Console &console)
+{
+	if (args.size() == 3 && args[1] == "save") {
+		if (_octomap_period_s <= 0.0) {
+			console.error("[planner] no global map (PLN_OCT_PERIOD 0)");
+			return kCommandFailed;
+		}
+
+		const MapFileResult saved = _mapper.save(args[2]);
+
+		if (!saved.ok) {
+			console.error("[planner] %s", saved.error.c_str());
+			return kCommandFailed;
+		}
+
+		const GlobalMapperStats stats = _mapper.stats();
+		console.print("global map saved to %s (%u frames, %u leaves)\n", args[2].c_str(), stats.frames, stats.leaves);
+		return kCommandOk;
+	}
+
+	console.error("[planner] usage: planner map save FILE.bt");
+	return kCommandUsage;
 }
 
 int PlannerModule::custom_command(const CommandArgs &args, Console &console)
 {
-	console.error("[planner] unknown command '%s' (planner start|stop|status)", args.empty() ? "" : args[0].c_str());
+	if (!args.empty() && args[0] == "map") {
+		return map_command(args, console);
+	}
+
+	console.error("[planner] unknown command '%s' (planner start|stop|status|map save FILE.bt)", args.empty() ? "" : args[0].c_str());
 	return kCommandUsage;
 }
 
@@ -476,9 +577,12 @@ namespace rfa
 
 void rfa_register_planner(ModuleRegistry &registry)
 {
+	static constexpr UsageLine kUsage[] = {
+		{"map save", "FILE.bt", "write the global OctoMap (opens in octovis)"},
+	};
 	registry.add(ModuleDescriptor{.command = "planner",
-		.description = "local map from the LiDAR and planned trajectories for the commander's missions",
-		.custom_commands = {},
+		.description = "local and global maps from the LiDAR and planned trajectories for the commander's missions",
+		.custom_commands = kUsage,
 		.create = []() -> std::unique_ptr<ModuleBase> { return std::make_unique<planner::PlannerModule>(); }});
 }
 

@@ -1,7 +1,9 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
+#include <array>
 #include <atomic>
+#include <span>
 #include <vector>
 
 #include <module/ModuleBase.hpp>
@@ -9,6 +11,7 @@
 #include <uORB/Subscription.hpp>
 #include <uORB/topics/log_message.hpp>
 #include <uORB/topics/planner_mission.hpp>
+#include <uORB/topics/planner_path.hpp>
 #include <uORB/topics/planner_status.hpp>
 #include <uORB/topics/rotor_failure_status.hpp>
 #include <uORB/topics/sensor_lidar_points.hpp>
@@ -18,6 +21,8 @@
 #include <uORB/topics/vehicle_odometry.hpp>
 #include <uORB/topics/vehicle_status.hpp>
 #include <work_queue/ScheduledWorkItem.hpp>
+
+#include "GlobalMapper.hpp"
 
 #include <map/LocalOccupancyGrid.hpp>
 #include <planning/LocalPlanner.hpp>
@@ -52,7 +57,10 @@ private:
 	void Run() override;
 	void take_odometry();
 	void take_lidar();
-	void insert_frame();
+	void insert_frame(uint64_t now_us);
+	void take_global_path();
+	void publish_path(uORB::Publication<planner_path_s> &pub, std::span<const Eigen::Vector3d> path, uint32_t sequence, uint64_t now_us);
+	int map_command(const CommandArgs &args, Console &console);
 	void answer_commands(uint64_t now_us);
 	void follow_mission(uint64_t now_us);
 	uint8_t replan_trigger(uint64_t now_us) const;
@@ -64,6 +72,13 @@ private:
 	static Limits limits_from_params();
 
 	LocalOccupancyGrid _grid;
+	GlobalMapper _mapper;
+	double _octomap_period_s{1.0};  ///< 0: no global map
+	uint64_t _last_offer_us{0};
+	std::array<Eigen::Vector3d, GlobalMapper::kMaxPathPoints> _global_path;
+	size_t _global_path_size{0};
+	uint32_t _global_path_sequence{0};
+	uint32_t _guide_sequence{0};
 	LocalPlanner _planner;
 	PoseHistory _poses;
 	MissionProgress _mission;
@@ -103,6 +118,8 @@ private:
 	uORB::Subscription<vehicle_command_s> _command_sub{topic::vehicle_command};
 	uORB::Subscription<planner_status_s> _status_sub{topic::planner_status};  ///< for `planner status`
 	uORB::Publication<trajectory_s> _trajectory_pub{topic::trajectory};
+	uORB::Publication<planner_path_s> _guide_pub{topic::planner_guide_path};
+	uORB::Publication<planner_path_s> _global_path_pub{topic::planner_global_path};
 	uORB::Publication<planner_status_s> _status_pub{topic::planner_status};
 	uORB::Publication<vehicle_command_ack_s> _ack_pub{topic::vehicle_command_ack};
 	uORB::Publication<log_message_s> _log_pub{topic::log_message};

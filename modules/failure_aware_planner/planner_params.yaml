@@ -154,3 +154,19 @@ parameters:
     unit: ''
     description: "Weight lambda_c of the clearance penalty."
     reboot_required: true
+  PLN_FRONT_END:
+    type: int32
+    default: 0
+    min: 0
+    max: 1
+    unit: ''
+    description: "Guide path search: 0 kinodynamic A* from the vehicle's state (geometric A* where it finds nothing), 1 geometric A* only."
+    reboot_required: true
+  PLN_OCT_PERIOD:
+    type: float
+    default: 1.0
+    min: 0.0
+    max: 60.0
+    unit: s
+    description: "A LiDAR frame goes into the global OctoMap (low-priority queue) at most this often; 0: no global map."
+    reboot_required: true

@@ -7,6 +7,7 @@
 #include <optim/LewisOvertonLbfgs.hpp>
 #include <optim/NloptLbfgs.hpp>
 
+#include "GuidePath.hpp"
 #include "ObstaclePlaneFinder.hpp"
 
 namespace rfa::planner
@@ -17,6 +18,8 @@ namespace
 constexpr int kMaxPieces = trajectory::PolynomialTrajectory::kMaxPieces;
 constexpr int kMaxVariables = 4 * kMaxPieces - 3;
 constexpr size_t kMaxGuidePoints = 512;
+/// The kinodynamic path is sampled this often before it is shortened to free chords.
+constexpr double kSampleInterval_s = 0.05;
 /// Occupied cells this far beyond C_o of a piece give it planes: near enough to matter once
 /// the optimiser moves the piece, few enough to keep the search cheap.
 constexpr double kPlaneSearchMargin_m = 0.4;
@@ -67,6 +70,10 @@ LocalPlanner::LocalPlanner(const LocalPlannerSettings &settings, uint64_t (*cloc
 	: _clock_ns(clock_ns), _objective(kMaxPieces)
 {
 	_guide.resize(kMaxGuidePoints);
+	_samples.resize(kMaxGuidePoints);
+	_sample_points.resize(kMaxGuidePoints);
+	_kept.resize(kMaxGuidePoints);
+	_guide_times_s.resize(kMaxGuidePoints);
 	_waypoints.setZero(3, kMaxPieces);
 	_durations_s.resize(kMaxPieces);
 	_x.resize(kMaxVariables);
@@ -85,6 +92,7 @@ bool LocalPlanner::configure(const LocalPlannerSettings &settings)
 	GridAstarSettings search;
 	search.max_nodes = 200000;
 	_astar.configure(search);
+	_kinodynamic.configure(settings.kinodynamic);
 
 	if (settings.backend == OptimiserBackend::nlopt) {
 		_minimizer = std::make_unique<NloptLbfgs>(kMaxVariables, settings.lbfgs);
@@ -110,6 +118,37 @@ Eigen::Vector3d LocalPlanner::local_target(const PlanRequest &request, const Loc
 	}
 
 	Eigen::Vector3d target = start + to_goal * (std::min(distance, _settings.horizon_m) / std::max(distance, 1e-9));
+	const std::span<const Eigen::Vector3d> path = request.global_path;
+
+	if (path.size() >= 2) {
+		// Along the global path from its point nearest the vehicle, as far as the horizon and the
+		// window allow.
+		size_t nearest = 0;
+
+		for (size_t i = 1; i < path.size(); i++) {
+			nearest = (path[i] - start).squaredNorm() < (path[nearest] - start).squaredNorm() ? i : nearest;
+		}
+
+		const double step = grid.settings().resolution_m;
+		target = path[nearest];
+
+		for (size_t i = nearest; i + 1 < path.size(); i++) {
+			const Eigen::Vector3d edge = path[i + 1] - path[i];
+			const int n = std::max(1, static_cast<int>(std::ceil(edge.norm() / step)));
+			bool beyond = false;
+
+			for (int k = 1; k <= n && !beyond; k++) {
+				const Eigen::Vector3d p = path[i] + edge * (static_cast<double>(k) / n);
+				beyond = (p - start).norm() > _settings.horizon_m || (p.array() < lo.array()).any() || (p.array() > hi.array()).any();
+				target = beyond ? target : p;
+			}
+
+			if (beyond) {
+				break;
+			}
+		}
+	}
+
 	target = target.cwiseMax(lo).cwiseMin(hi);
 	target.z() = std::clamp(target.z(), request.z_min_m, request.z_max_m);
 	const double step = grid.settings().resolution_m;
@@ -122,6 +161,59 @@ Eigen::Vector3d LocalPlanner::local_target(const PlanRequest &request, const Loc
 	return target;
 }
 
+bool LocalPlanner::guide(const PlanRequest &request, const SearchBox &box, BlockedQuery blocked, const Eigen::Vector3d &target,
+			 PlanOutcome &out)
+{
+	const Eigen::Vector3d start = request.head.position_m;
+	_guide_size = 0;
+	_guide_times_size = 0;
+
+	if (_settings.front_end == FrontEnd::kinodynamic) {
+		// From the state being flown: a vehicle faster than the limits (they just dropped after a
+		// failure) may still start at its own speed.
+		const KinodynamicLimits limits{std::max(request.limits.v_max_m_s, 1.01 * request.head.velocity_m_s.norm()),
+					       request.limits.a_max_m_s2};
+		out.search = _kinodynamic.search(start, request.head.velocity_m_s, target, Eigen::Vector3d::Zero(), limits, box, blocked);
+		out.front_end = FrontEnd::kinodynamic;
+
+		if (out.search == SearchResult::found) {
+			const double interval_s = std::max(kSampleInterval_s, _kinodynamic.duration_s() / static_cast<double>(_samples.size() - 1));
+			const size_t n = _kinodynamic.sample(interval_s, _samples);
+
+			for (size_t i = 0; i < n; i++) {
+				_sample_points[i] = _samples[i].position_m;
+			}
+
+			_guide_size = shorten_to_edges({_sample_points.data(), n}, 0.5 * _astar.settings().resolution_m, _settings.guide_edge_max_m,
+						       blocked, _kept);
+
+			for (size_t i = 0; i < _guide_size; i++) {
+				_guide[i] = _samples[_kept[i]].position_m;
+				_guide_times_s[i] = _samples[_kept[i]].time_s;
+			}
+
+			_guide_times_size = _guide_size;
+
+			if (_guide_size >= 2) {
+				return true;
+			}
+		}
+	}
+
+	out.search = _astar.search(start, target, box, blocked);
+	out.front_end = FrontEnd::geometric;
+	_guide_times_size = 0;
+
+	if (out.search != SearchResult::found || _astar.path().size() < 2) {
+		return false;
+	}
+
+	const std::span<const Eigen::Vector3d> path = _astar.path();
+	_guide_size = std::min(path.size(), _guide.size());
+	std::copy(path.begin(), path.begin() + static_cast<std::ptrdiff_t>(_guide_size), _guide.begin());
+	return true;
+}
+
 int LocalPlanner::lay_pieces(const PlanRequest &request, int &edges_used)
 {
 	// Each guide edge gets whole pieces of about piece_length_m (at least one), so that no piece's
@@ -129,30 +221,31 @@ int LocalPlanner::lay_pieces(const PlanRequest &request, int &edges_used)
 	int pieces = 0;
 	edges_used = 0;
 
+	const double speed = _settings.initial_speed_fraction * request.limits.v_max_m_s;
+	const bool timed = _guide_times_size == _guide_size;
+
 	for (size_t e = 0; e + 1 < _guide_size && pieces < kMaxPieces; e++) {
 		const Eigen::Vector3d a = _guide[e];
 		const Eigen::Vector3d b = _guide[e + 1];
 		const double length = (b - a).norm();
 		const int n = std::clamp(static_cast<int>(std::lround(length / _settings.piece_length_m)), 1, kMaxPieces - pieces);
+		// The kinodynamic path's own timing where there is one (it keeps to v_max and a_max);
+		// else the speed fraction, and never faster than a rest-to-rest move under a_max, so that
+		// the first guess of a short edge is not far beyond the limits.
+		const double edge_s = timed ? _guide_times_s[e + 1] - _guide_times_s[e] : length / speed;
+		const double piece_s = std::max({0.2, edge_s / n, 2.0 * std::sqrt(length / n / request.limits.a_max_m_s2)});
 
 		for (int k = 0; k < n; k++) {
 			_piece_segments[static_cast<size_t>(pieces + k)] = {a + (b - a) * (static_cast<double>(k) / n), a + (b - a) * (static_cast<double>(k + 1) / n)};
+			_durations_s[static_cast<size_t>(pieces + k)] = piece_s;
 		}
 
 		pieces += n;
 		edges_used++;
 	}
 
-	const double speed = _settings.initial_speed_fraction * request.limits.v_max_m_s;
-
-	for (int i = 0; i < pieces; i++) {
-		const auto &[a, b] = _piece_segments[static_cast<size_t>(i)];
-
-		if (i < pieces - 1) {
-			_waypoints.col(i) = b;
-		}
-
-		_durations_s[static_cast<size_t>(i)] = std::max(0.2, (b - a).norm() / speed);
+	for (int i = 0; i + 1 < pieces; i++) {
+		_waypoints.col(i) = _piece_segments[static_cast<size_t>(i)].second;
 	}
 
 	return pieces;
@@ -209,18 +302,13 @@ PlanOutcome LocalPlanner::plan(const PlanRequest &request, const LocalOccupancyG
 	// cells about it do not block, or no search could leave.
 	const double own_radius = _settings.cost.clearance_m + grid.settings().resolution_m;
 	const auto blocked = [&](const Eigen::Vector3d &p) { return (p - start).norm() > own_radius && grid.occupied_inflated(p); };
-	out.search = _astar.search(start, out.target_m, box, blocked);
-	_guide_size = 0;
 
-	if (out.search != SearchResult::found || _astar.path().size() < 2) {
+	if (!guide(request, box, blocked, out.target_m, out)) {
 		out.status = PlanStatus::no_guide_path;
 		out.time_front_end_us = now_us() - t0;
 		return out;
 	}
 
-	const std::span<const Eigen::Vector3d> path = _astar.path();
-	_guide_size = std::min(path.size(), _guide.size());
-	std::copy(path.begin(), path.begin() + static_cast<std::ptrdiff_t>(_guide_size), _guide.begin());
 	const double t1 = now_us();
 	out.time_front_end_us = t1 - t0;
 

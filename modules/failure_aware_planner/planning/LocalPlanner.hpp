@@ -8,8 +8,9 @@
 
 #include <Eigen/Core>
 
-#include <search/GridAstar.hpp>
 #include <map/LocalOccupancyGrid.hpp>
+#include <search/GridAstar.hpp>
+#include <search/KinodynamicAstar.hpp>
 #include <minco/MincoJerk.hpp>
 #include <minco/TrajectoryObjective.hpp>
 #include <trajectory/PolynomialTrajectory.hpp>
@@ -29,6 +30,9 @@ struct PlanRequest {
 	double yaw_rad{0.0};
 	double z_min_m{0.3};  ///< the flying band the guide path keeps to
 	double z_max_m{3.0};
+	/// A guide to a goal beyond the local map (the global map's path), empty if none: the local
+	/// target is taken along it instead of along the straight line.
+	std::span<const Eigen::Vector3d> global_path{};
 };
 
 enum class PlanStatus : uint8_t {
@@ -46,7 +50,8 @@ struct PlanOutcome {
 	trajectory::PolynomialTrajectory trajectory;  ///< for planned only
 	Eigen::Vector3d target_m{Eigen::Vector3d::Zero()};  ///< the goal, or the local target on the way to it
 	bool reaches_goal{false};          ///< the target is the goal itself
-	SearchResult search{SearchResult::invalid_input};
+	SearchResult search{SearchResult::invalid_input};  ///< of the search that gave the guide path (or the last tried)
+	FrontEnd front_end{FrontEnd::geometric};          ///< which search gave the guide path
 	MinimizeReport optimisation;
 	CostBreakdown cost;
 	double min_clearance_m{0.0};       ///< of the checked trajectory, up to C_o
@@ -55,10 +60,12 @@ struct PlanOutcome {
 	double time_check_us{0.0};
 };
 
-/// The paper's planning step on the local grid: guide path by A* on the inflated grid (unknown
-/// space counts as free, as in EGO-Planner, and the map is refreshed at 10 Hz), MINCO pieces along
-/// it with obstacle planes from it, L-BFGS, and a final dense check against the raw grid. No bus,
-/// no threads; the work space is allocated in configure().
+/// The paper's planning step on the local grid: guide path by the kinodynamic A* from the
+/// vehicle's position and velocity (shortened to free chords; the geometric A* if it finds
+/// nothing) on the inflated grid (unknown space counts as free, as in EGO-Planner, and the map is
+/// refreshed at 10 Hz), MINCO pieces along it with obstacle planes from it, L-BFGS, and a final
+/// dense check against the raw grid. No bus, no threads; the work space is allocated in the
+/// constructor and configure().
 class LocalPlanner
 {
 public:
@@ -82,6 +89,8 @@ public:
 
 private:
 	Eigen::Vector3d local_target(const PlanRequest &request, const LocalOccupancyGrid &grid, bool &is_goal) const;
+	/// The guide path into _guide by the configured front end; false if none was found.
+	bool guide(const PlanRequest &request, const SearchBox &box, BlockedQuery blocked, const Eigen::Vector3d &target, PlanOutcome &out);
 	/// Pieces along the guide path's edges: waypoints (3 x (M - 1)) and initial durations.
 	int lay_pieces(const PlanRequest &request, int &edges_used);
 	bool check(const MincoJerk &t, const DynamicLimits &limits, const LocalOccupancyGrid &grid, double &clearance_m) const;
@@ -90,6 +99,12 @@ private:
 	LocalPlannerSettings _settings;
 	uint64_t (*_clock_ns)();
 	GridAstar _astar;
+	KinodynamicAstar _kinodynamic;
+	std::vector<PathSample> _samples;
+	std::vector<Eigen::Vector3d> _sample_points;
+	std::vector<size_t> _kept;
+	std::vector<double> _guide_times_s;  ///< arrival time at each guide point (kinodynamic), else empty
+	size_t _guide_times_size{0};
 	TrajectoryObjective _objective;
 	std::unique_ptr<Minimizer> _minimizer;
 	std::vector<Eigen::Vector3d> _guide;

@@ -167,6 +167,52 @@ TEST(LocalPlanner, AnObstacleAcrossThePlanIsSeenAndTheBrakeStops)
 	EXPECT_LT((stop.evaluate(stop.start_us).velocity - r.head.velocity_m_s).norm(), 1e-6);
 }
 
+TEST(LocalPlanner, TheKinodynamicFrontEndGuidesAndTheGeometricOneIsItsFallback)
+{
+	const LocalOccupancyGrid grid = grid_with_wall();
+	LocalPlanner kinodynamic;
+	PlanRequest r = request_to({6.0, 0.0, 1.0});
+	// Flying away from the gap: the kinodynamic path starts with this velocity and turns.
+	r.head.velocity_m_s = Eigen::Vector3d(0.0, -0.8, 0.0);
+	const PlanOutcome out = kinodynamic.plan(r, grid);
+	ASSERT_EQ(out.status, PlanStatus::planned) << to_string(out.status) << ", search " << to_string(out.search);
+	EXPECT_EQ(out.front_end, FrontEnd::kinodynamic);
+	EXPECT_TRUE(out.reaches_goal);
+	EXPECT_GE(wall_clearance(out.trajectory), 0.15);
+	EXPECT_LT((out.trajectory.evaluate(out.trajectory.start_us).velocity - r.head.velocity_m_s).norm(), 1e-6);
+
+	LocalPlannerSettings settings;
+	settings.front_end = FrontEnd::geometric;
+	LocalPlanner geometric(settings);
+	const PlanOutcome g = geometric.plan(r, grid);
+	ASSERT_EQ(g.status, PlanStatus::planned);
+	EXPECT_EQ(g.front_end, FrontEnd::geometric);
+
+	// A node budget too small for any path: the geometric search still guides.
+	settings.front_end = FrontEnd::kinodynamic;
+	settings.kinodynamic.max_nodes = 2;
+	LocalPlanner starved(settings);
+	const PlanOutcome f = starved.plan(r, grid);
+	ASSERT_EQ(f.status, PlanStatus::planned) << to_string(f.status);
+	EXPECT_EQ(f.front_end, FrontEnd::geometric);
+}
+
+TEST(LocalPlanner, AFarGoalsLocalTargetFollowsTheGlobalPath)
+{
+	const LocalOccupancyGrid grid = grid_with_wall();
+	LocalPlanner planner;
+	PlanRequest r = request_to({40.0, 4.0, 1.0});
+	const Eigen::Vector3d path[] = {kSensor, {0.0, 4.0, 1.0}, {40.0, 4.0, 1.0}};
+	r.global_path = path;
+	const PlanOutcome out = planner.plan(r, grid);
+	ASSERT_EQ(out.status, PlanStatus::planned) << to_string(out.status);
+	EXPECT_FALSE(out.reaches_goal);
+	// Up the first edge, then along the second to the horizon: (sqrt(6^2 - 4^2), 4, 1).
+	EXPECT_NEAR(out.target_m.y(), 4.0, 0.15);
+	EXPECT_NEAR(out.target_m.x(), std::sqrt(20.0), 0.2);
+	EXPECT_LE((out.target_m - kSensor).norm(), planner.settings().horizon_m + 1e-9);
+}
+
 TEST(LocalPlanner, BadRequestsAreRefused)
 {
 	const LocalOccupancyGrid grid = grid_with_wall();
