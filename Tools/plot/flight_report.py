@@ -4,7 +4,9 @@
 
 Figures: top view and 3D trajectory (reference and flown; failure and detection marked), position
 error, rotor rpm commanded vs measured, rotor thrusts, FDD indices M_i and P_i with their
-thresholds, attitude and body rates (the spin), altitude, NMPC solve-time histogram.
+thresholds, attitude and body rates (the spin), altitude, NMPC solve-time histogram; for a flight
+of the planner, the top view over the map it built (occupied cells, waypoints, guide and global
+paths, planned and flown) and its replan times.
 """
 import argparse
 import html
@@ -294,6 +296,84 @@ class Report:
         ax.legend(loc='upper right', fontsize=7)
         self.save(fig, 'nmpc_phases.png', 'NMPC solve time by phase')
 
+    def map_cells(self):
+        """The planner's global map at the end of the log: planner_map_cells replayed in order, the
+        cells above the floor and below the ceiling (z in 0.15 .. 2.9 m) as (x, y) centres."""
+        cells = self.log.topic('planner_map_cells')
+        if cells is None:
+            return None, 0.1
+        occupied = {}
+        resolution = float(cells['resolution_m'][0]) if len(cells['timestamp']) else 0.1
+        for k in range(len(cells['timestamp'])):
+            for i in range(int(cells['cell_count'][k])):
+                key = (round(float(cells[f'x_m[{i}]'][k]) / resolution), round(float(cells[f'y_m[{i}]'][k]) / resolution),
+                       round(float(cells[f'z_m[{i}]'][k]) / resolution))
+                occupied[key] = bool(cells[f'occupied[{i}]'][k])
+        keep = [(x, y) for (x, y, z), on in occupied.items() if on and 0.15 <= z * resolution <= 2.9]
+        columns = np.array(sorted(set(keep)), dtype=float).reshape(-1, 2) * resolution
+        return columns, resolution
+
+    def planning(self):
+        status = self.log.topic('planner_status')
+        if status is None or not np.any(status['mission_id'] > 0):
+            return
+        _, t, p = self.flown()
+        ref = reference_positions(self.log, t)
+        fig, ax = plt.subplots(figsize=(10, 7))
+        columns, resolution = self.map_cells()
+        if columns is not None and len(columns):
+            ax.scatter(columns[:, 0], columns[:, 1], s=4, marker='s', color='0.55', linewidths=0,
+                       label=f'map: occupied cells ({len(columns)} columns of {resolution:.2f} m)')
+        guides = self.log.topic('planner_guide_path')
+        if guides is not None:
+            for k in range(len(guides['timestamp'])):
+                n = int(guides['point_count'][k])
+                xs = [guides[f'x_m[{i}]'][k] for i in range(n)]
+                ys = [guides[f'y_m[{i}]'][k] for i in range(n)]
+                ax.plot(xs, ys, color='tab:orange', linewidth=0.6, alpha=0.35,
+                        label='guide paths (front end)' if k == 0 else None)
+        global_paths = self.log.topic('planner_global_path')
+        if global_paths is not None and len(global_paths['timestamp']):
+            k = len(global_paths['timestamp']) - 1
+            n = int(global_paths['point_count'][k])
+            ax.plot([global_paths[f'x_m[{i}]'][k] for i in range(n)], [global_paths[f'y_m[{i}]'][k] for i in range(n)],
+                    color='tab:green', linestyle='-.', linewidth=1, label='global path (OctoMap)')
+        ax.plot(ref[:, 0], ref[:, 1], 'k--', linewidth=1, label='planned (published trajectories)')
+        ax.plot(p[:, 0], p[:, 1], color='tab:blue', linewidth=1.3, label='flown')
+        mission = self.log.topic('planner_mission')
+        if mission is not None and len(mission['timestamp']):
+            k = len(mission['timestamp']) - 1
+            n = int(mission['waypoint_count'][k])
+            wx = [mission[f'x_m[{i}]'][k] for i in range(n)]
+            wy = [mission[f'y_m[{i}]'][k] for i in range(n)]
+            ax.plot(wx, wy, 'D', color='tab:purple', markersize=7, label='waypoints')
+            for i in range(n):
+                ax.annotate(str(i + 1), (wx[i], wy[i]), textcoords='offset points', xytext=(6, 6), color='tab:purple')
+        for time_s, style, label in ((self.failure_s, 'x', 'failure'), (self.detection_s, 'o', 'detection')):
+            if time_s is not None:
+                k = min(np.searchsorted(t, time_s), len(t) - 1)
+                ax.plot(p[k, 0], p[k, 1], style, markersize=11, markeredgewidth=2, color='tab:red', fillstyle='none',
+                        label=label)
+        ax.set_xlabel('x [m]')
+        ax.set_ylabel('y [m]')
+        ax.set_aspect('equal', adjustable='datalim')
+        ax.set_title('Top view over the planner\'s map')
+        ax.legend(loc='best', fontsize=8)
+        self.save(fig, 'planning_top_view.png', 'Planning: top view over the map (waypoints, guide paths, planned, flown)')
+
+        ts = seconds(status)
+        fig, ax = plt.subplots(figsize=(9, 4))
+        replanned = np.nonzero(np.diff(status['replans'], prepend=0) > 0)[0]
+        for field, label in (('time_front_end_us', 'front end'), ('time_back_end_us', 'back end'),
+                             ('time_check_us', 'final check')):
+            ax.plot(ts[replanned], status[field][replanned] * 1e-3, '.', markersize=4, label=label)
+        ax.plot(ts, status['time_map_us'] * 1e-3, color='0.6', linewidth=0.8, label='local map update')
+        self.mark(ax)
+        ax.set_xlabel('time [s]')
+        ax.set_ylabel('[ms]')
+        ax.legend(fontsize=8)
+        self.save(fig, 'planner_times.png', 'Planner: time per replan and per map update')
+
     def index(self):
         rows = '\n'.join(f'<h2>{html.escape(title)}</h2>\n<img src="{name}" alt="{html.escape(title)}">'
                          for name, title in self.figures)
@@ -325,6 +405,7 @@ def main():
     except ULogError as e:
         print(f'flight_report: {e}', file=sys.stderr)
         return 1
+    report.planning()
     report.rotors()
     report.fdd()
     report.attitude()

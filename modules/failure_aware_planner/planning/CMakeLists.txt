@@ -13,3 +13,9 @@ target_link_libraries(planner_planning PUBLIC planner_map planner_search planner
 if(BUILD_TESTING AND NOT CMAKE_CROSSCOMPILING)
 	rfa_add_test(NAME test_planner_planning SRCS test/test_guide_path.cpp test/test_local_planner.cpp test/test_mission_and_poses.cpp LIBS planner_planning)
 endif()
+
+if(BUILD_TESTING AND NOT CMAKE_CROSSCOMPILING AND RFA_BENCHMARKS)
+	add_executable(bench_planner bench/bench_planner.cpp)
+	target_link_libraries(bench_planner PRIVATE planner_planning rfa_test_plant)
+	set_target_properties(bench_planner PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bench)
+endif()
