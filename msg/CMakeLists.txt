@@ -11,6 +11,7 @@ rfa_add_msgs(FILES
 	OrbTestLarge.msg
 	OrbTestQueue.msg
 	ParameterUpdate.msg
+	PlannerMapCells.msg
 	PlannerMission.msg
 	PlannerPath.msg
 	PlannerStatus.msg

@@ -25,6 +25,7 @@ uint16 evaluations          # cost evaluations of the last plan
 float32 v_max_m_s           # limits in force
 float32 a_max_m_s2
 float32 plan_clearance_m    # the last published plan's smallest distance to an occupied cell
+float32 tube_clearance_m    # the rest of the trajectory being flown, against the map of the last frame (up to C_o)
 uint32 occupied_cells       # in the local grid
 uint32 octomap_leaves       # in the global OctoMap
 uint32 octomap_frames       # frames inserted into the OctoMap

@@ -306,11 +306,11 @@ class Report:
         resolution = float(cells['resolution_m'][0]) if len(cells['timestamp']) else 0.1
         for k in range(len(cells['timestamp'])):
             for i in range(int(cells['cell_count'][k])):
-                key = (round(float(cells[f'x_m[{i}]'][k]) / resolution), round(float(cells[f'y_m[{i}]'][k]) / resolution),
-                       round(float(cells[f'z_m[{i}]'][k]) / resolution))
+                # Centres lie half a voxel off the grid lines: floor, not round (which ties to even).
+                key = tuple(int(np.floor(float(cells[f'{axis}_m[{i}]'][k]) / resolution)) for axis in 'xyz')
                 occupied[key] = bool(cells[f'occupied[{i}]'][k])
-        keep = [(x, y) for (x, y, z), on in occupied.items() if on and 0.15 <= z * resolution <= 2.9]
-        columns = np.array(sorted(set(keep)), dtype=float).reshape(-1, 2) * resolution
+        keep = [(x, y) for (x, y, z), on in occupied.items() if on and 0.15 <= (z + 0.5) * resolution <= 2.9]
+        columns = (np.array(sorted(set(keep)), dtype=float).reshape(-1, 2) + 0.5) * resolution
         return columns, resolution
 
     def planning(self):
@@ -358,7 +358,7 @@ class Report:
         ax.set_ylabel('y [m]')
         ax.set_aspect('equal', adjustable='datalim')
         ax.set_title('Top view over the planner\'s map')
-        ax.legend(loc='best', fontsize=8)
+        ax.legend(loc='upper left', bbox_to_anchor=(1.01, 1.0), fontsize=8)
         self.save(fig, 'planning_top_view.png', 'Planning: top view over the map (waypoints, guide paths, planned, flown)')
 
         ts = seconds(status)

@@ -14,6 +14,7 @@ GlobalMapper::GlobalMapper() : WorkItem("planner_map", wq_configurations::lp_def
 {
 	_points.resize(kMaxPoints);
 	_path.resize(kMaxPathPoints);
+	_changes.resize(kMaxPendingChanges);
 }
 
 GlobalMapper::~GlobalMapper()
@@ -32,9 +33,11 @@ bool GlobalMapper::configure(const GlobalMapperSettings &settings)
 	search.max_nodes = settings.max_nodes;
 	search.heuristic_weight = 1.5;  // a guide, not the shortest path: far fewer expansions
 
+	GlobalOctoMapSettings octomap = settings.octomap;
+	octomap.track_changes = true;  // drained after every insertion
 	const std::lock_guard lock(_map_mutex);
 
-	if (!search.valid() || !_astar.configure(search) || !_map.configure(settings.octomap)) {
+	if (!search.valid() || !_astar.configure(search) || !_map.configure(octomap)) {
 		return false;
 	}
 
@@ -73,6 +76,7 @@ void GlobalMapper::Run()
 		// save() prunes the tree, so the search reads under the same lock as the insertion.
 		const std::lock_guard lock(_map_mutex);
 		_map.insert_frame(_origin_m, {_points.data(), _point_count});
+		queue_changes();
 		inserted = perf_counter_ns();
 
 		if (_want_path) {
@@ -87,6 +91,11 @@ void GlobalMapper::Run()
 		_stats.memory_kb = static_cast<uint32_t>(_map.memory_bytes() / 1024);
 		_stats.time_insert_us = static_cast<float>(inserted - started) * 1e-3f;
 		_stats.time_search_us = static_cast<float>(searched - inserted) * 1e-3f;
+	}
+	{
+		const std::lock_guard lock(_changes_mutex);
+		_stats.cells_pending = static_cast<uint32_t>(_changes_size);
+		_stats.cells_dropped = _changes_dropped;
 	}
 	_busy.store(false, std::memory_order_release);
 }
@@ -121,6 +130,44 @@ void GlobalMapper::search_path()
 	_path_goal_m = _goal_m;
 	_stats.path_points = static_cast<uint32_t>(_path_size);
 	_stats.path_sequence++;
+}
+
+void GlobalMapper::queue_changes()
+{
+	const double res = _settings.octomap.resolution_m;
+	const double z_lo = _settings.z_min_m - res;
+	const double z_hi = _settings.z_max_m - res;
+	const std::lock_guard lock(_changes_mutex);
+
+	_map.drain_changes([&](const Eigen::Vector3d &centre_m, bool occupied) {
+		if (centre_m.z() < z_lo || centre_m.z() > z_hi) {
+			return;
+		}
+
+		if (_changes_size == _changes.size()) {
+			// Full: the oldest goes, as a bus queue does.
+			_changes_head = (_changes_head + 1) % _changes.size();
+			_changes_size--;
+			_changes_dropped++;
+		}
+
+		_changes[(_changes_head + _changes_size) % _changes.size()] = {centre_m.cast<float>(), occupied};
+		_changes_size++;
+	});
+}
+
+size_t GlobalMapper::take_changes(std::span<MapChange> out)
+{
+	const std::lock_guard lock(_changes_mutex);
+	const size_t n = std::min(out.size(), _changes_size);
+
+	for (size_t i = 0; i < n; i++) {
+		out[i] = _changes[(_changes_head + i) % _changes.size()];
+	}
+
+	_changes_head = (_changes_head + n) % _changes.size();
+	_changes_size -= n;
+	return n;
 }
 
 size_t GlobalMapper::global_path(const Eigen::Vector3d &goal_m, std::span<Eigen::Vector3d> out) const

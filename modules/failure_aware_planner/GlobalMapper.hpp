@@ -38,6 +38,14 @@ struct GlobalMapperStats {
 	SearchResult search{SearchResult::invalid_input};
 	uint32_t path_points{0};
 	uint32_t path_sequence{0};   ///< counts the global paths found
+	uint32_t cells_pending{0};   ///< changed voxels not yet taken (take_changes())
+	uint32_t cells_dropped{0};   ///< changed voxels lost because nobody took them in time
+};
+
+/// A voxel whose occupancy changed.
+struct MapChange {
+	Eigen::Vector3f centre_m;
+	bool occupied;
 };
 
 /// The planner's global map on the low-priority queue: OctoMap takes far longer per frame than
@@ -50,6 +58,7 @@ class GlobalMapper final : public WorkItem
 public:
 	static constexpr size_t kMaxPoints = 65536;
 	static constexpr size_t kMaxPathPoints = 256;
+	static constexpr size_t kMaxPendingChanges = 65536;
 
 	GlobalMapper();
 	~GlobalMapper() override;
@@ -67,6 +76,10 @@ public:
 	size_t global_path(const Eigen::Vector3d &goal_m, std::span<Eigen::Vector3d> out) const;
 	void forget_path();
 
+	/// Takes the oldest changed voxels (in the flying band) into `out`; returns how many.
+	size_t take_changes(std::span<MapChange> out);
+	double resolution_m() const { return _settings.octomap.resolution_m; }
+
 	/// The map as a .bt file (waits for an insertion under way).
 	MapFileResult save(const std::string &path);
 	GlobalMapperStats stats() const;
@@ -75,6 +88,7 @@ public:
 private:
 	void Run() override;
 	void search_path();
+	void queue_changes();
 
 	GlobalMapperSettings _settings;
 	GlobalOctoMap _map;
@@ -95,6 +109,12 @@ private:
 	size_t _path_size{0};
 	Eigen::Vector3d _path_goal_m{Eigen::Vector3d::Zero()};
 	GlobalMapperStats _stats;
+
+	mutable std::mutex _changes_mutex;  ///< guards the ring below; held for copies only
+	std::vector<MapChange> _changes;    ///< ring buffer of kMaxPendingChanges
+	size_t _changes_head{0};            ///< oldest
+	size_t _changes_size{0};
+	uint32_t _changes_dropped{0};
 };
 
 }  // namespace rfa::planner

@@ -243,6 +243,35 @@ void PlannerModule::take_global_path()
 	}
 }
 
+void PlannerModule::publish_map_changes(uint64_t now_us)
+{
+	// A few messages a tick: the logger takes each topic at 200 Hz from a queue of 16.
+	constexpr int kMessagesPerTick = 8;
+
+	for (int m = 0; m < kMessagesPerTick; m++) {
+		const size_t n = _mapper.take_changes(_cells);
+
+		if (n == 0) {
+			return;
+		}
+
+		planner_map_cells_s msg{};
+		msg.timestamp = now_us;
+		msg.sequence = ++_cells_sequence;
+		msg.resolution_m = static_cast<float>(_mapper.resolution_m());
+		msg.cell_count = static_cast<uint16_t>(n);
+
+		for (size_t i = 0; i < n; i++) {
+			msg.x_m[i] = _cells[i].centre_m.x();
+			msg.y_m[i] = _cells[i].centre_m.y();
+			msg.z_m[i] = _cells[i].centre_m.z();
+			msg.occupied[i] = _cells[i].occupied;
+		}
+
+		_map_cells_pub.publish(msg);
+	}
+}
+
 void PlannerModule::publish_path(uORB::Publication<planner_path_s> &pub, std::span<const Eigen::Vector3d> path, uint32_t sequence,
 				 uint64_t now_us)
 {
@@ -306,7 +335,7 @@ void PlannerModule::answer_commands(uint64_t now_us)
 	}
 }
 
-uint8_t PlannerModule::replan_trigger(uint64_t now_us) const
+uint8_t PlannerModule::replan_trigger(uint64_t now_us)
 {
 	if (!_have_trajectory) {
 		return planner_status_s::REPLAN_NEW_GOAL;
@@ -316,8 +345,14 @@ uint8_t PlannerModule::replan_trigger(uint64_t now_us) const
 		return planner_status_s::REPLAN_FAILURE;
 	}
 
-	if (_map_changed && _planner.violates(_trajectory, now_us, _grid)) {
-		return planner_status_s::REPLAN_OBSTACLE;
+	if (_map_changed) {
+		double clearance_m = 0.0;
+		const bool violated = _planner.violates(_trajectory, now_us, _grid, &clearance_m);
+		_status.tube_clearance_m = static_cast<float>(clearance_m);
+
+		if (violated) {
+			return planner_status_s::REPLAN_OBSTACLE;
+		}
 	}
 
 	if (_state == planner_status_s::STATE_BRAKING) {
@@ -392,12 +427,19 @@ void PlannerModule::replan(uint64_t now_us, uint8_t reason)
 	} else {
 		_status.rejected_plans += out.status == PlanStatus::check_failed ? 1 : 0;
 
+		// A new stop when braking starts, and again when something comes near the stop in force.
+		const bool brake_unsafe = _state == planner_status_s::STATE_BRAKING && _have_trajectory && _planner.violates(_trajectory, now_us, _grid);
+
+		if (brake_unsafe) {
+			_trajectory = _planner.brake(request, _grid);
+		}
+
 		if (_state != planner_status_s::STATE_BRAKING) {
 			char text[sizeof(log_message_s::text)];
 			std::snprintf(text, sizeof(text), "planner: no safe trajectory (%s, search %s): braking to a hover", to_string(out.status),
 				      to_string(out.search));
 			report(log_message_s::LEVEL_WARNING, text, now_us);
-			_trajectory = _planner.brake(request);
+			_trajectory = _planner.brake(request, _grid);
 		}
 
 		_reaches_goal = false;
@@ -476,6 +518,7 @@ void PlannerModule::Run()
 	answer_commands(now);
 	_mission_sub.copy(_uploaded);
 	take_global_path();
+	publish_map_changes(now);
 	follow_mission(now);
 	publish_status(now);
 }

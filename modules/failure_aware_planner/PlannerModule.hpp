@@ -10,6 +10,7 @@
 #include <uORB/Publication.hpp>
 #include <uORB/Subscription.hpp>
 #include <uORB/topics/log_message.hpp>
+#include <uORB/topics/planner_map_cells.hpp>
 #include <uORB/topics/planner_mission.hpp>
 #include <uORB/topics/planner_path.hpp>
 #include <uORB/topics/planner_status.hpp>
@@ -59,11 +60,12 @@ private:
 	void take_lidar();
 	void insert_frame(uint64_t now_us);
 	void take_global_path();
+	void publish_map_changes(uint64_t now_us);
 	void publish_path(uORB::Publication<planner_path_s> &pub, std::span<const Eigen::Vector3d> path, uint32_t sequence, uint64_t now_us);
 	int map_command(const CommandArgs &args, Console &console);
 	void answer_commands(uint64_t now_us);
 	void follow_mission(uint64_t now_us);
-	uint8_t replan_trigger(uint64_t now_us) const;
+	uint8_t replan_trigger(uint64_t now_us);
 	void replan(uint64_t now_us, uint8_t reason);
 	void publish_trajectory(const trajectory::PolynomialTrajectory &t, uint64_t now_us);
 	void publish_status(uint64_t now_us);
@@ -79,6 +81,8 @@ private:
 	size_t _global_path_size{0};
 	uint32_t _global_path_sequence{0};
 	uint32_t _guide_sequence{0};
+	uint32_t _cells_sequence{0};
+	std::array<MapChange, planner_map_cells_s::MAX_CELLS> _cells;
 	LocalPlanner _planner;
 	PoseHistory _poses;
 	MissionProgress _mission;
@@ -120,6 +124,7 @@ private:
 	uORB::Publication<trajectory_s> _trajectory_pub{topic::trajectory};
 	uORB::Publication<planner_path_s> _guide_pub{topic::planner_guide_path};
 	uORB::Publication<planner_path_s> _global_path_pub{topic::planner_global_path};
+	uORB::Publication<planner_map_cells_s> _map_cells_pub{topic::planner_map_cells};
 	uORB::Publication<planner_status_s> _status_pub{topic::planner_status};
 	uORB::Publication<vehicle_command_ack_s> _ack_pub{topic::vehicle_command_ack};
 	uORB::Publication<log_message_s> _log_pub{topic::log_message};

@@ -203,9 +203,9 @@ class SitlFlight(unittest.TestCase):
         names = {name for name, _ in self.log.topic_names()}
         with open(os.path.join(ROOT, 'ROMFS', 'logging', 'default.txt')) as f:
             profile = {line.split()[0] for line in f if line.strip() and not line.startswith('#')}
-        # lio_status comes only from a flight on the LiDAR-inertial odometry (LIO_EN 1), planner_mission
-        # only from a mission; this flight has neither.
-        idle = {'lio_status', 'planner_mission'}
+        # lio_status comes only from a flight on the LiDAR-inertial odometry (LIO_EN 1), the planner's
+        # mission and paths only from a mission, its map cells only from a LiDAR; this flight has none.
+        idle = {'lio_status', 'planner_mission', 'planner_guide_path', 'planner_global_path', 'planner_map_cells'}
         self.assertLessEqual(profile - idle, names, 'every topic of the profile this flight publishes is in the log')
         for key in ('sys_name', 'ver_sw', 'ver_hw', 'sys_os_name'):
             self.assertIn(key, self.log.info)

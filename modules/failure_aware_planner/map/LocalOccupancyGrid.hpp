@@ -34,7 +34,7 @@ struct LocalOccupancyGridSettings {
 	/// Cells per axis, each a power of two (the ring buffer wraps with a mask). 128 x 128 x 64 at
 	/// 0.1 m is 12.8 x 12.8 x 6.4 m: +-6.4 m around the vehicle covers EGO-Planner's local update
 	/// range (+-5.5 m) plus the inflation, about 3 s of flight at 2 m/s; +-3.2 m in height holds a
-	/// 3 m room or the forest below its canopy from any flying height. 6 bytes a cell: 6.3 MB.
+	/// 3 m room or the forest below its canopy from any flying height. 4.1 bytes a cell: 4.3 MB.
 	Eigen::Vector3i size_cells{128, 128, 64};
 	/// Log-odds of one observation (OctoMap's defaults: hit p = 0.7, miss p = 0.4), so the local
 	/// grid and the global OctoMap agree on a cell seen once. Stored in thousandths: |values| <= 30.
@@ -89,9 +89,11 @@ struct SegmentCheck {
 /// world lives at storage (i mod Nx, j mod Ny, k mod Nz), so move_to() only clears the slabs that
 /// leave the window instead of copying the grid.
 ///
-/// Rays are walked with Amanatides-Woo traversal. Within a frame every cell is updated at most
-/// once, and a hit wins over a miss (as OctoMap's insertPointCloud does), with a per-cell frame
-/// stamp instead of OctoMap's key sets.
+/// A ray clears the cells of traverse_voxels() (Amanatides-Woo), found slab by slab along its
+/// main axis without a branch. Within a frame every cell is updated at most once, and a hit wins
+/// over a miss (as OctoMap's insertPointCloud does), with a bitmap of the cells updated in the
+/// frame instead of OctoMap's key sets: a ray's cells near the sensor, where the rays converge,
+/// were mostly updated by another ray already and cost a bit test.
 ///
 /// Inflation: each cell counts the occupied cells within C_o of it (inside the window), updated
 /// when a cell flips state, so occupied_inflated() is one lookup, which the searches call for
@@ -153,55 +155,86 @@ public:
 	uint64_t rejected_frames() const { return _rejected_frames; }
 	size_t memory_bytes() const
 	{
-		return _cells.capacity() * sizeof(Cell) + (_inflation.capacity() + _ray_stamp.capacity()) * sizeof(uint16_t)
-		       + _ball.capacity() * sizeof(Eigen::Vector3i) + (_ray_from.capacity() + _ray_to.capacity()) * sizeof(Eigen::Vector3d)
+		return _cells.capacity() * sizeof(Cell) + _inflation.capacity() * sizeof(uint16_t)
+		       + (_seen.capacity() + _hit.capacity() + _ray_cast.capacity()) * sizeof(uint64_t)
+		       + (_offset_x.capacity() + _offset_y.capacity() + _offset_z.capacity() + _walk_offset.capacity() + _ray_cells.capacity()) * sizeof(uint32_t)
+		       + _ball_rows.capacity() * sizeof(BallRow) + (_ray_from.capacity() + _ray_to.capacity()) * sizeof(Eigen::Vector3d)
 		       + (_ray_key.capacity() + _ray_order.capacity() + _region_count.capacity()) * sizeof(uint32_t);
 	}
 	const LocalOccupancyGridSettings &settings() const { return _settings; }
 
 private:
-	/// 4 bytes a cell, so that the rays' walk through the window stays in cache: log-odds in
-	/// thousandths (kUnknown: never observed) and what the current frame did to the cell.
+	/// Log-odds in thousandths (kUnknown: never observed). 2 bytes, so that the rays' walk
+	/// through the window stays in cache; what a frame did to a cell is kept in bitmaps.
 	struct Cell {
 		int16_t log_odds{kUnknown};
-		uint16_t stamp{0};   ///< 2 frame + kCleared or kHit, frames counted modulo 2^15
 	};
 	static constexpr int16_t kUnknown = INT16_MIN;
-	static constexpr uint16_t kCleared = 0;   ///< a ray crossed the cell
-	static constexpr uint16_t kHit = 1;       ///< a point ended in it
+	/// Storage is in bricks of 4^3 cells (a brick is 128 bytes of Cell and one 64-bit word of a
+	/// bitmap), the bricks x fastest: a ray, whatever its direction, finds a few of its next
+	/// cells in the cache lines of its last one. Row-major storage (x fastest) lets a ray along
+	/// y or z touch a new cache line every cell.
+	static constexpr int kBrickShift = 2;
 
-	/// x fastest, z slowest: rays run mostly level, so a walk stays in a few layers.
+	/// Storage index of a world cell: separable by axis, so a table per axis.
 	size_t address(const Eigen::Vector3i &cell) const
 	{
-		return (static_cast<size_t>(cell.z() & _mask.z()) << _shift_z) | (static_cast<size_t>(cell.y() & _mask.y()) << _shift_y)
-		       | static_cast<size_t>(cell.x() & _mask.x());
+		return static_cast<size_t>(_offset_x[static_cast<size_t>(cell.x() & _mask.x())])
+		       + _offset_y[static_cast<size_t>(cell.y() & _mask.y())] + _offset_z[static_cast<size_t>(cell.z() & _mask.z())];
 	}
 
 	bool is_occupied(const Cell &cell) const { return cell.log_odds > _occupied_milli; }
-	/// Applies one observation (thousandths of log-odds); true if the cell flipped between
-	/// occupied and not.
-	bool observe(Cell &cell, int delta_milli);
+	/// What the rays of one frame share, and what they did.
+	struct RayPass {
+		Eigen::Vector3i origin_cell{0, 0, 0};
+		int stop_squared{0};   ///< stop_near_sensor_m in cells, squared; 0: off
+		uint32_t traversed{0};
+		uint32_t cleared{0};
+		uint32_t flips{0};
+	};
+	/// Walks one ray clipped to the window from its end `from` to `to` (cells), each cell not yet
+	/// updated this frame one miss.
+	void clear_ray_by_slabs(const Eigen::Vector3d &from, const Eigen::Vector3d &to, RayPass &pass);
+	/// The same for stop_near_sensor_m > 0: the ray may stop before `to`.
+	void clear_ray_stopping_near_sensor(const Eigen::Vector3d &from, const Eigen::Vector3d &to, RayPass &pass);
+	/// The world cell stored at `address` (the inverse of address()).
+	Eigen::Vector3i cell_at(uint32_t address) const;
 	/// Adds `delta` to the inflation count of every window cell within C_o of `cell`.
 	void inflate_around(const Eigen::Vector3i &cell, int delta);
+	/// The same for the cells within C_o of `cell` with lo <= cell < hi (inside the window).
+	void inflate_within(const Eigen::Vector3i &cell, int delta, const Eigen::Vector3i &lo, const Eigen::Vector3i &hi);
 	/// Moves the window by `shift` cells along `axis` (|shift| < size).
 	void shift_window(int axis, int shift);
-	/// Calls f(cell) for the window cells with lo <= cell < hi (world indices, clipped to the window).
+	/// Calls f(cell, address(cell)) for the window cells with lo <= cell < hi (world indices,
+	/// clipped to the window).
 	template <class F> void for_each_cell(Eigen::Vector3i lo, Eigen::Vector3i hi, F f) const;
 	/// Whether a cell stops a segment under `check`; cells outside the window are unknown.
 	bool blocks(const Eigen::Vector3i &cell, const SegmentCheck &check) const;
 	void forget_all();
+	/// Fills _walk_offset for the window's position.
+	void update_walk_offsets();
 
 	LocalOccupancyGridSettings _settings;
 	double _inverse_resolution{10.0};
 	int _hit_milli{0}, _miss_milli{0}, _min_milli{0}, _max_milli{0}, _occupied_milli{0};
 	Eigen::Vector3i _size{0, 0, 0};
 	Eigen::Vector3i _mask{0, 0, 0};
-	int _shift_y{0};
-	int _shift_z{0};
+	std::vector<uint32_t> _offset_x;      ///< per storage index along each axis: its part of address()
+	std::vector<uint32_t> _offset_y;
+	std::vector<uint32_t> _offset_z;
 	Eigen::Vector3i _min_cell{0, 0, 0};   ///< world index of the window's lowest corner cell
+	/// The rays' address tables (see clear_ray_by_slabs()): address() of the window's cells per
+	/// axis from its lowest cell, x, y, z, then the same from its highest, rebuilt when it moves.
+	std::vector<uint32_t> _walk_offset;
+	std::vector<uint32_t> _ray_cells;     ///< one ray's cells (clear_ray_by_slabs()), by address
 	std::vector<Cell> _cells;
 	std::vector<uint16_t> _inflation;     ///< per cell: occupied cells of the window within C_o
-	std::vector<uint16_t> _ray_stamp;     ///< per ray block: the last frame that cast a ray to it
+	/// Per cell, one bit per brick's cell (address() / 64, address() % 64), this frame only:
+	/// updated already (hits and misses alike: one update a frame, hits win), and hit (kept for
+	/// stop_near_sensor_m only).
+	std::vector<uint64_t> _seen;
+	std::vector<uint64_t> _hit;
+	std::vector<uint64_t> _ray_cast;      ///< per ray block, this frame only: a ray was cast to it
 	std::vector<Eigen::Vector3d> _ray_from;   ///< the frame's queued rays (sort_rays), in cells
 	std::vector<Eigen::Vector3d> _ray_to;
 	std::vector<uint32_t> _ray_key;           ///< their region
@@ -211,9 +244,14 @@ private:
 	int _block_shift{1};
 	int _block_shift_y{0};
 	int _block_shift_z{0};
-	std::vector<Eigen::Vector3i> _ball;   ///< offsets within the inflation radius (centre included)
+	/// The offsets within the inflation radius (centre included), as rows along x.
+	struct BallRow {
+		int dy, dz;
+		int half_width;   ///< the row's x offsets are -half_width .. half_width
+	};
+	std::vector<BallRow> _ball_rows;
+	static constexpr int kMaxBallRadius = 16;   ///< inflation_radius_m / resolution_m, see valid()
 	int _ball_radius_cells{0};
-	uint32_t _frame{0};
 	uint64_t _invalid_points_total{0};
 	uint64_t _rejected_frames{0};
 };

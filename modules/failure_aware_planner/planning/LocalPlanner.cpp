@@ -368,23 +368,83 @@ PlanOutcome LocalPlanner::plan(const PlanRequest &request, const LocalOccupancyG
 	return out;
 }
 
-trajectory::PolynomialTrajectory LocalPlanner::brake(const PlanRequest &request) const
+trajectory::PolynomialTrajectory LocalPlanner::brake(const PlanRequest &request, const LocalOccupancyGrid &grid, double *clearance_m)
 {
 	const BoundaryState &head = request.head;
-	const double speed = head.velocity_m_s.norm();
-	// Half the acceleration limit: a stop, not a manoeuvre; at least half a second.
-	const double duration_s = std::max(0.5, 2.0 * speed / (0.5 * request.limits.a_max_m_s2));
-	BoundaryState tail;
-	tail.position_m = head.position_m + 0.5 * duration_s * head.velocity_m_s;
-	MincoJerk minco(1);
-	const double durations[1] = {duration_s};
-	trajectory::PolynomialTrajectory t;
+	trajectory::PolynomialTrajectory best;
+	double best_clearance = -1.0;
 
-	if (finite(head) && minco.generate(head, tail, Eigen::Matrix3Xd(3, 0), durations)) {
-		t = to_polynomial(minco, request.start_us, request.yaw_rad);
+	if (!finite(head) || !request.limits.valid()) {
+		return best;
 	}
 
-	return t;
+	const double speed = head.velocity_m_s.norm();
+	const double a_max = request.limits.a_max_m_s2;
+	// Half the acceleration limit for the straight stop: a stop, not a manoeuvre; at least 0.5 s.
+	const double straight_s = std::max(0.5, 2.0 * speed / (0.5 * a_max));
+	const Eigen::Vector3d straight_stop = head.position_m + 0.5 * straight_s * head.velocity_m_s;
+	const double reach = _settings.cost.clearance_m;
+
+	// The straight stop first, then stop points this far round it in the 26 grid directions.
+	constexpr double kOffsets_m[] = {0.3, 0.6};
+	const auto clearance_of = [&](const MincoJerk &t) {
+		double nearest = reach;
+		const int samples = std::max(1, static_cast<int>(std::ceil(t.duration_s(0) / _settings.check_step_s)));
+
+		for (int j = 1; j <= samples; j++) {
+			nearest = std::min(nearest, grid.nearest_occupied_distance(t.derivative(0, t.duration_s(0) * j / samples, 0), reach));
+		}
+
+		return nearest;
+	};
+	const auto consider = [&](const Eigen::Vector3d &stop, double duration_s) {
+		BoundaryState tail;
+		tail.position_m = stop;
+		const double durations[1] = {duration_s};
+
+		if (stop.z() < request.z_min_m || stop.z() > request.z_max_m
+		    || !_stop.generate(head, tail, Eigen::Matrix3Xd(3, 0), {durations, 1})) {
+			return false;
+		}
+
+		const double clearance = clearance_of(_stop);
+
+		if (clearance > best_clearance + 1e-3) {
+			best_clearance = clearance;
+			best = to_polynomial(_stop, request.start_us, request.yaw_rad);
+		}
+
+		return clearance >= _settings.tube_clearance_m;
+	};
+
+	if (!consider(straight_stop, straight_s)) {
+		// At the full limit the stop is half as long; round either stop point, the offsets take
+		// as long again as a rest-to-rest move of their length at half the limit.
+		for (const double stop_s : {0.5 * straight_s, straight_s}) {
+			const Eigen::Vector3d centre = head.position_m + 0.5 * stop_s * head.velocity_m_s;
+			consider(centre, stop_s);
+
+			for (const double offset : kOffsets_m) {
+				const double duration_s = stop_s + 2.0 * std::sqrt(offset / (0.5 * a_max));
+
+				for (int dx = -1; dx <= 1; dx++) {
+					for (int dy = -1; dy <= 1; dy++) {
+						for (int dz = -1; dz <= 1; dz++) {
+							if (dx != 0 || dy != 0 || dz != 0) {
+								consider(centre + offset * Eigen::Vector3d(dx, dy, dz).normalized(), duration_s);
+							}
+						}
+					}
+				}
+			}
+		}
+	}
+
+	if (clearance_m != nullptr) {
+		*clearance_m = best_clearance;
+	}
+
+	return best;
 }
 
 bool LocalPlanner::violates(const trajectory::PolynomialTrajectory &t, uint64_t from_us, const LocalOccupancyGrid &grid, double *clearance_m) const
@@ -393,7 +453,8 @@ bool LocalPlanner::violates(const trajectory::PolynomialTrajectory &t, uint64_t 
 	const uint64_t step_us = static_cast<uint64_t>(_settings.check_step_s * 1e6);
 	double nearest = _settings.cost.clearance_m;
 
-	for (uint64_t at = std::max(from_us, t.start_us); at <= end_us; at += step_us) {
+	// Past its end the trajectory holds its last point (a hover): that point is still checked.
+	for (uint64_t at = std::min(std::max(from_us, t.start_us), end_us); at <= end_us; at += step_us) {
 		nearest = std::min(nearest, grid.nearest_occupied_distance(t.evaluate(at).position, _settings.cost.clearance_m));
 	}
 

@@ -77,11 +77,15 @@ public:
 
 	PlanOutcome plan(const PlanRequest &request, const LocalOccupancyGrid &grid);
 
-	/// A stop as fast as the limits allow: one piece from the head to rest, straight ahead.
-	trajectory::PolynomialTrajectory brake(const PlanRequest &request) const;
+	/// A stop to a hover when no safe plan exists: one piece from the head to rest. Straight
+	/// ahead while that keeps clear of the map; else, where something comes near (a person
+	/// walking up, a vehicle pushed off its path after a failure), to the stop point with the most
+	/// clearance among points round the straight one. `clearance_m`, if given, gets its clearance.
+	trajectory::PolynomialTrajectory brake(const PlanRequest &request, const LocalOccupancyGrid &grid, double *clearance_m = nullptr);
 
-	/// Whether `t` between from_us and its end comes nearer an occupied cell than tube_clearance_m
-	/// (an obstacle entered its tube): the module's replan trigger.
+	/// Whether `t` between from_us and its end (its end point if from_us is past it) comes nearer
+	/// an occupied cell than tube_clearance_m (an obstacle entered its tube): the module's replan
+	/// trigger, and while braking the trigger of a new stop.
 	bool violates(const trajectory::PolynomialTrajectory &t, uint64_t from_us, const LocalOccupancyGrid &grid, double *clearance_m = nullptr) const;
 
 	/// The last guide path (start to target), for the log and the report.
@@ -113,6 +117,7 @@ private:
 	std::vector<double> _durations_s;
 	std::vector<double> _x, _gradient;
 	std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>> _piece_segments;  ///< the guide edge part of each piece
+	MincoJerk _stop{1};
 };
 
 }  // namespace rfa::planner

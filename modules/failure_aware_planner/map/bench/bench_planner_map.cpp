@@ -3,7 +3,9 @@
 // points each) flown through the room and the forest, one core (thread CPU time).
 //  - local grid: window move + insert per frame for the ray-casting choices, and how far each
 //    map is from the exact one's after the flight. Goal: mean <= 2 ms per frame.
-//  - OctoMap: insertPointCloud of the same frames (the global map, fed at a low rate).
+//  - OctoMap: insert_frame of the same frames (the global map, fed at a low rate) for its ray
+//    choices, how far each map is from OctoMap's own insertPointCloud's, and the cost of
+//    draining its changes every frame.
 //  - searches on the inflated local grid (unknown space free, as EGO-Planner does): geometric A*
 //    and kinodynamic A* at the nominal and the post-failure a_max.
 #include <algorithm>
@@ -12,6 +14,7 @@
 #include <cstdio>
 #include <numbers>
 #include <numeric>
+#include <utility>
 #include <vector>
 
 #include <time.h>
@@ -19,6 +22,7 @@
 #include <map/GlobalOctoMap.hpp>
 #include <map/LocalOccupancyGrid.hpp>
 #include <map/test/simulated_frames.hpp>
+#include <octomap/OcTree.h>
 #include <search/GridAstar.hpp>
 #include <search/KinodynamicAstar.hpp>
 
@@ -243,19 +247,86 @@ void run(const Flight &flight)
 	}
 }
 
-void run_octomap(const Flight &flight)
+struct OctoMapCase {
+	const char *name;
+	OctoMapRays rays;
+	int block_voxels;
+	bool track_changes;
+};
+
+struct OctoMapRun {
+	std::vector<double> ms;   ///< insert_frame (and drain_changes when tracking), per frame
+	size_t changes{0};        ///< changes drained over the frames
+};
+
+OctoMapRun fly_octomap(GlobalOctoMap &octomap, const std::vector<LidarFrame> &frames)
 {
-	GlobalOctoMap octomap;
-	std::vector<double> ms;
+	OctoMapRun run;
 
 	for (int k = 0; k < kOctoMapFrames; k++) {
 		const double t0 = cpu_ms();
-		octomap.insert_frame(flight.frames[k].origin_m, flight.frames[k].points_m);
-		ms.push_back(cpu_ms() - t0);
+		octomap.insert_frame(frames[k].origin_m, frames[k].points_m);
+
+		if (octomap.settings().track_changes) {
+			run.changes += octomap.drain_changes([](const Eigen::Vector3d &, bool) {});
+		}
+
+		run.ms.push_back(cpu_ms() - t0);
 	}
 
-	std::printf("| %s | %.1f | %.1f | %zu | %.1f |\n", flight.name, mean(ms), *std::max_element(ms.begin(), ms.end()), octomap.leaf_count(),
-		    static_cast<double>(octomap.memory_bytes()) / 1e6);
+	return run;
+}
+
+struct OctoMapAgreement {
+	double kept{1.0};    ///< share of the exact map's occupied voxels occupied in the other
+	double extra{0.0};   ///< the other's occupied voxels free or unknown in the exact map, per exact occupied voxel
+	double known{1.0};   ///< share of the exact map's known voxels known in the other
+};
+
+/// Sums over the leaves of `a` that are occupied (or known) in it whether they are in `b`, each
+/// leaf sampled at its centre and weighted by its volume in voxels (pruned leaves are larger).
+template <class F> void for_each_leaf(const GlobalOctoMap &a, F f)
+{
+	for (auto it = a.tree().begin_leafs(); it != a.tree().end_leafs(); ++it) {
+		const double voxels = std::ldexp(1.0, 3 * static_cast<int>(a.tree().getTreeDepth() - it.getDepth()));
+		f(Eigen::Vector3d(it.getX(), it.getY(), it.getZ()), a.tree().isNodeOccupied(*it), voxels);
+	}
+}
+
+OctoMapAgreement octomap_agreement(const GlobalOctoMap &exact, const GlobalOctoMap &other)
+{
+	double occupied = 0.0, kept = 0.0, known = 0.0, still_known = 0.0, extra = 0.0;
+	for_each_leaf(exact, [&](const Eigen::Vector3d &c, bool is_occupied, double voxels) {
+		const CellState s = other.state(c);
+		known += voxels;
+		still_known += s != CellState::unknown ? voxels : 0.0;
+		occupied += is_occupied ? voxels : 0.0;
+		kept += is_occupied && s == CellState::occupied ? voxels : 0.0;
+	});
+	for_each_leaf(other, [&](const Eigen::Vector3d &c, bool is_occupied, double voxels) {
+		extra += is_occupied && !exact.occupied(c) ? voxels : 0.0;
+	});
+	return {occupied > 0.0 ? kept / occupied : 1.0, occupied > 0.0 ? extra / occupied : 0.0, known > 0.0 ? still_known / known : 1.0};
+}
+
+void run_octomap(const Flight &flight)
+{
+	const std::array<OctoMapCase, 5> cases{{{"every_point", OctoMapRays::every_point, 1, false},
+						{"one per end voxel (discretize)", OctoMapRays::one_per_end_voxel, 1, false},
+						{"one per 2^3 end block (default)", OctoMapRays::one_per_end_block, 2, false},
+						{"one per 2^3 end block, changes drained", OctoMapRays::one_per_end_block, 2, true},
+						{"one per 4^3 end block", OctoMapRays::one_per_end_block, 4, false}}};
+	GlobalOctoMap exact(GlobalOctoMapSettings{.rays = OctoMapRays::every_point});
+	fly_octomap(exact, flight.frames);
+
+	for (const OctoMapCase &c : cases) {
+		GlobalOctoMap octomap(GlobalOctoMapSettings{.rays = c.rays, .ray_block_voxels = c.block_voxels, .track_changes = c.track_changes});
+		const OctoMapRun r = fly_octomap(octomap, flight.frames);
+		const OctoMapAgreement a = octomap_agreement(exact, octomap);
+		std::printf("| %s | %s | %.1f | %.1f | %zu | %.1f | %.2f | %.2f | %.2f | %zu |\n", flight.name, c.name, mean(r.ms),
+			    *std::max_element(r.ms.begin(), r.ms.end()), octomap.leaf_count(), static_cast<double>(octomap.memory_bytes()) / 1e6,
+			    100.0 * a.kept, 100.0 * a.extra, 100.0 * a.known, r.changes);
+	}
 }
 
 void run_searches(const Flight &flight, LocalOccupancyGrid &grid)
@@ -327,8 +398,11 @@ int main()
 		run(f);
 	}
 
-	std::printf("\nOctoMap (0.1 m, 10 m range, insertPointCloud), first %d frames:\n\n", kOctoMapFrames);
-	std::printf("| world | mean | max | leaves | memory [MB] |\n|---|---|---|---|---|\n");
+	std::printf("\nOctoMap (0.1 m, 10 m range), insert_frame of the first %d frames; against every_point's map [%% of its occupied\n", kOctoMapFrames);
+	std::printf("voxels occupied, occupied voxels it has not in %% of its occupied ones, %% of its known voxels known], and the\n");
+	std::printf("occupancy changes drained:\n\n");
+	std::printf("| world | rays | mean | max | leaves | memory [MB] | occupied kept | extra occupied | known | changes |\n");
+	std::printf("|---|---|---|---|---|---|---|---|---|---|\n");
 
 	for (const Flight &f : flights) {
 		run_octomap(f);

@@ -1,18 +1,22 @@
 // SPDX-License-Identifier: MIT
-// The global OctoMap: a wall seen from the sensor, the range cut, bad input, a .bt round trip
-// through a temporary folder, and saving or loading where that cannot work.
+// The global OctoMap: a wall seen from the sensor, the range cut, bad input, the cheaper ray
+// choices against OctoMap's own, the change reports, a .bt round trip through a temporary folder,
+// and saving or loading where that cannot work.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <limits>
+#include <map>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include <unistd.h>
 
 #include <map/GlobalOctoMap.hpp>
+#include <map/test/simulated_frames.hpp>
 #include <octomap/OcTree.h>
 
 namespace
@@ -21,6 +25,7 @@ namespace
 using rfa::planner::CellState;
 using rfa::planner::GlobalOctoMap;
 using rfa::planner::GlobalOctoMapSettings;
+using rfa::planner::OctoMapRays;
 
 std::vector<Eigen::Vector3f> wall(double x_m)
 {
@@ -102,10 +107,140 @@ TEST(GlobalOctoMap, BadInputIsSkippedAndCounted)
 	EXPECT_TRUE(map.occupied({1.05, 0.05, 0.55})) << "a refused configuration changes nothing";
 }
 
+/// The centres of the occupied leaves, in the units of their indices (floor(p / resolution)).
+std::vector<Eigen::Vector3d> occupied_leaves(const GlobalOctoMap &map)
+{
+	std::vector<Eigen::Vector3d> centres;
+
+	for (auto it = map.tree().begin_leafs(); it != map.tree().end_leafs(); ++it) {
+		if (map.tree().isNodeOccupied(*it)) {
+			centres.emplace_back(it.getX(), it.getY(), it.getZ());
+		}
+	}
+
+	return centres;
+}
+
+TEST(GlobalOctoMap, CastingFewerRaysKeepsTheWallsOccupied)
+{
+	const rfa::sim::World room = rfa::planner::test::load_world("room.world");
+	rfa::planner::test::FrameSource lidar(room);
+	std::vector<rfa::planner::test::LidarFrame> frames;
+
+	for (int k = 0; k < 3; k++) {
+		frames.push_back(lidar.next({1.0 + 0.3 * k, 0.2, 1.0}, 0.4 * k, 20000));
+	}
+
+	GlobalOctoMap exact(GlobalOctoMapSettings{.rays = OctoMapRays::every_point});
+
+	for (const auto &f : frames) {
+		exact.insert_frame(f.origin_m, f.points_m);
+	}
+
+	const std::vector<Eigen::Vector3d> walls = occupied_leaves(exact);
+	ASSERT_GT(walls.size(), 5000u);
+
+	for (const OctoMapRays rays : {OctoMapRays::one_per_end_voxel, OctoMapRays::one_per_end_block}) {
+		SCOPED_TRACE(static_cast<int>(rays));
+		GlobalOctoMap cheap(GlobalOctoMapSettings{.rays = rays});
+
+		for (const auto &f : frames) {
+			cheap.insert_frame(f.origin_m, f.points_m);
+		}
+
+		// Every point still hits its voxel: the walls are the same but for the few voxels that
+		// the one map's extra rays cleared after a hit.
+		size_t kept = 0;
+
+		for (const Eigen::Vector3d &c : walls) {
+			kept += cheap.occupied(c);
+		}
+
+		EXPECT_GE(static_cast<double>(kept), 0.99 * static_cast<double>(walls.size())) << kept << " of " << walls.size();
+		const std::vector<Eigen::Vector3d> cheap_walls = occupied_leaves(cheap);
+		size_t extra = 0;
+
+		for (const Eigen::Vector3d &c : cheap_walls) {
+			extra += !exact.occupied(c);
+		}
+
+		EXPECT_LE(static_cast<double>(extra), 0.01 * static_cast<double>(walls.size())) << extra;
+		// Free space in front of the wall as before.
+		GlobalOctoMap wall_map(GlobalOctoMapSettings{.rays = rays});
+		const auto points = wall(2.05);
+		wall_map.insert_frame({0.0, 0.0, 0.5}, points);
+
+		for (const Eigen::Vector3f &p : points) {
+			ASSERT_TRUE(wall_map.occupied(p.cast<double>())) << p.transpose();
+		}
+
+		for (double x = 0.05; x < 1.9; x += 0.1) {
+			EXPECT_EQ(wall_map.state({x, 0.05 * x, 0.5}), CellState::free) << x;
+		}
+	}
+}
+
+TEST(GlobalOctoMap, ChangesReportNewlyOccupiedAndFreedVoxels)
+{
+	GlobalOctoMap map(GlobalOctoMapSettings{.rays = OctoMapRays::every_point, .track_changes = true});
+	const Eigen::Vector3d origin(0.0, 0.0, 0.5);
+	const auto key = [](const Eigen::Vector3d &p) {
+		return std::make_tuple(std::lround(std::floor(p.x() / 0.1)), std::lround(std::floor(p.y() / 0.1)), std::lround(std::floor(p.z() / 0.1)));
+	};
+	std::map<std::tuple<long, long, long>, bool> reported;
+	const auto drain = [&] {
+		reported.clear();
+		size_t calls = 0;
+		const size_t n = map.drain_changes([&](const Eigen::Vector3d &centre_m, bool occupied) {
+			EXPECT_TRUE(reported.emplace(key(centre_m), occupied).second) << "reported twice: " << centre_m.transpose();
+			calls++;
+		});
+		EXPECT_EQ(n, calls);
+		return n;
+	};
+
+	const auto near_wall = wall(1.25);
+	map.insert_frame(origin, near_wall);
+	drain();
+	EXPECT_EQ(reported.size(), occupied_leaves(map).size()) << "new free voxels are no change of occupancy";
+
+	for (const Eigen::Vector3f &p : near_wall) {
+		const auto it = reported.find(key(p.cast<double>()));
+		ASSERT_NE(it, reported.end()) << p.transpose();
+		EXPECT_TRUE(it->second);
+	}
+
+	EXPECT_EQ(drain(), 0u) << "a drain forgets what it reported";
+
+	// A farther wall: its rays cross the middle of the near one, which is free after 3 misses
+	// (log-odds 0.85 - 3 x 0.41), while its rim stays occupied.
+	for (int frame = 0; frame < 3; frame++) {
+		map.insert_frame(origin, wall(2.05));
+	}
+
+	drain();
+	ASSERT_TRUE(reported.contains(key({1.25, 0.01, 0.51})));
+	EXPECT_FALSE(reported.at(key({1.25, 0.01, 0.51})));
+	EXPECT_FALSE(map.occupied({1.25, 0.01, 0.51}));
+	EXPECT_TRUE(map.occupied({1.25, 0.59, 0.03}));
+	EXPECT_FALSE(reported.contains(key({1.25, 0.59, 0.03})));
+	ASSERT_TRUE(reported.contains(key({2.05, 0.01, 0.51})));
+	EXPECT_TRUE(reported.at(key({2.05, 0.01, 0.51})));
+	size_t freed = 0;
+
+	for (const auto &[cell, occupied] : reported) {
+		const Eigen::Vector3d centre = (Eigen::Vector3d(std::get<0>(cell), std::get<1>(cell), std::get<2>(cell)) + Eigen::Vector3d::Constant(0.5)) * 0.1;
+		EXPECT_EQ(map.occupied(centre), occupied) << centre.transpose();
+		freed += !occupied;
+	}
+
+	EXPECT_GT(freed, 40u);
+}
+
 TEST(GlobalOctoMap, SavedMapsReloadWithTheSameCells)
 {
 	const TempDir dir;
-	GlobalOctoMap map;
+	GlobalOctoMap map(GlobalOctoMapSettings{.rays = OctoMapRays::every_point});  // the most known cells to compare
 	const Eigen::Vector3d origin(0.0, 0.0, 0.5);
 	map.insert_frame(origin, wall(2.05));
 	map.insert_frame({0.3, 0.2, 0.6}, wall(-1.25));

@@ -5,10 +5,13 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <utility>
 #include <cmath>
+#include <iterator>
 #include <limits>
 #include <random>
+#include <set>
+#include <tuple>
+#include <utility>
 #include <vector>
 
 #include <map/LocalOccupancyGrid.hpp>
@@ -414,6 +417,78 @@ TEST(LocalOccupancyGrid, PointsBeyondTheRangeClearUpToTheRangeOnly)
 
 	EXPECT_EQ(grid.state({1.15, 0.05, 0.55}), CellState::unknown);
 	EXPECT_EQ(grid.state({1.45, 0.05, 0.55}), CellState::unknown);
+}
+
+TEST(LocalOccupancyGrid, EachRayUpdatesTheCellsOfItsTraversal)
+{
+	// Against traverse_voxels() over the ray clipped to the window: the same cells, but where the
+	// sensor lies on a cell corner. There the crossings are ties, which the grid's fixed point
+	// takes as ties and traverse_voxels()'s rounding may not: the two may differ in the cells
+	// the ray only touches next to the sensor.
+	LocalOccupancyGridSettings s = small_grid(RayCasting::every_point);
+	s.sort_rays = false;
+	LocalOccupancyGrid grid(s);
+	std::mt19937 rng(11);
+	std::uniform_real_distribution<double> u(-1.0, 1.0);
+	const auto key = [](const Eigen::Vector3i &c) { return std::make_tuple(c.x(), c.y(), c.z()); };
+
+	for (int ray = 0; ray < 600; ray++) {
+		SCOPED_TRACE(ray);
+		grid.clear();
+		grid.move_to(Eigen::Vector3d::Zero());
+		Eigen::Vector3d origin(0.6 * u(rng), 0.6 * u(rng), 0.3 * u(rng));
+		const bool on_corner = ray % 4 == 0;
+
+		if (on_corner) {
+			origin = (origin * 10.0).array().round() / 10.0;   // as near to cell corners as 0.1 m allows
+		}
+
+		Eigen::Vector3f point(static_cast<float>(3.0 * u(rng)), static_cast<float>(3.0 * u(rng)), static_cast<float>(1.5 * u(rng)));
+
+		if (ray % 3 == 0) {
+			point.z() = static_cast<float>(origin.z());   // level rays
+		}
+
+		const FrameUpdate update = grid.insert_frame(origin, std::vector<Eigen::Vector3f>{point});
+		Eigen::Vector3d from = point.cast<double>() * 10.0;
+		Eigen::Vector3d to = origin * 10.0;
+		const Eigen::Vector3d lo = grid.window_min_cell().cast<double>() + Eigen::Vector3d::Constant(1e-6);
+		const Eigen::Vector3d hi = (grid.window_min_cell() + s.size_cells).cast<double>() - Eigen::Vector3d::Constant(1e-6);
+		ASSERT_TRUE(rfa::planner::clip_segment_to_box(from, to, lo, hi));
+		std::set<std::tuple<int, int, int>> expected;
+		rfa::planner::traverse_voxels(from, to, [&](const Eigen::Vector3i &c) {
+			expected.insert(key(c));
+			return true;
+		});
+		std::set<std::tuple<int, int, int>> updated;
+
+		for (int x = -16; x < 16; x++) {
+			for (int y = -16; y < 16; y++) {
+				for (int z = -8; z < 8; z++) {
+					if (grid.cell_state({x, y, z}) != CellState::unknown) {
+						updated.insert({x, y, z});
+					}
+				}
+			}
+		}
+
+		EXPECT_EQ(update.cells_traversed, updated.size());
+
+		if (!on_corner) {
+			EXPECT_EQ(updated, expected);
+			continue;
+		}
+
+		const Eigen::Vector3i sensor = grid.cell_of(origin);
+		std::vector<std::tuple<int, int, int>> differing;
+		std::set_symmetric_difference(updated.begin(), updated.end(), expected.begin(), expected.end(), std::back_inserter(differing));
+
+		for (const auto &[x, y, z] : differing) {
+			EXPECT_LE((Eigen::Vector3i(x, y, z) - sensor).cwiseAbs().maxCoeff(), 1) << x << " " << y << " " << z;
+		}
+
+		EXPECT_LE(differing.size(), 3u);
+	}
 }
 
 TEST(LocalOccupancyGrid, RaysLeavingTheWindowClearItsPartAndHitNothing)

@@ -159,7 +159,7 @@ TEST(LocalPlanner, AnObstacleAcrossThePlanIsSeenAndTheBrakeStops)
 
 	PlanRequest r = request_to({6.0, 0.0, 1.0});
 	r.head.velocity_m_s = Eigen::Vector3d(1.0, 0.5, 0.0);
-	const trajectory::PolynomialTrajectory stop = planner.brake(r);
+	const trajectory::PolynomialTrajectory stop = planner.brake(r, grid);
 	ASSERT_TRUE(stop.valid());
 	const uint64_t end = stop.start_us + static_cast<uint64_t>(stop.total_duration_s() * 1e6);
 	EXPECT_LT(stop.evaluate(end).velocity.norm(), 1e-6);
@@ -211,6 +211,31 @@ TEST(LocalPlanner, AFarGoalsLocalTargetFollowsTheGlobalPath)
 	EXPECT_NEAR(out.target_m.y(), 4.0, 0.15);
 	EXPECT_NEAR(out.target_m.x(), std::sqrt(20.0), 0.2);
 	EXPECT_LE((out.target_m - kSensor).norm(), planner.settings().horizon_m + 1e-9);
+}
+
+TEST(LocalPlanner, TheBrakeTurnsAwayFromAnObstacleOnItsStraightStop)
+{
+	// Flying at 1 m/s straight at the wall 3 m ahead, 0.6 m from it: the straight stop (0.67 m
+	// on at half of a_max) would end within C_o of it.
+	const LocalOccupancyGrid grid = grid_with_wall();
+	LocalPlanner planner;
+	PlanRequest r = request_to({6.0, 0.0, 1.0});
+	r.head.position_m = Eigen::Vector3d(2.4, -2.0, 1.0);
+	r.head.velocity_m_s = Eigen::Vector3d(1.0, 0.0, 0.0);
+	double clearance = 0.0;
+	const trajectory::PolynomialTrajectory stop = planner.brake(r, grid, &clearance);
+	ASSERT_TRUE(stop.valid());
+	const uint64_t end = stop.start_us + static_cast<uint64_t>(stop.total_duration_s() * 1e6);
+	EXPECT_LT(stop.evaluate(end).velocity.norm(), 1e-6);
+	EXPECT_GE(clearance, planner.settings().tube_clearance_m);
+	EXPECT_GE(wall_clearance(stop), planner.settings().tube_clearance_m - 0.01);
+	EXPECT_LT(stop.evaluate(end).position.x(), 2.75) << "stopped short of the wall, not pressed into it";
+
+	// Nothing near: the straight stop.
+	r.head.position_m = Eigen::Vector3d(0.0, -2.0, 1.0);
+	const trajectory::PolynomialTrajectory free = planner.brake(r, grid);
+	const uint64_t free_end = free.start_us + static_cast<uint64_t>(free.total_duration_s() * 1e6);
+	EXPECT_LT(std::abs(free.evaluate(free_end).position.y() + 2.0), 1e-9);
 }
 
 TEST(LocalPlanner, BadRequestsAreRefused)
