@@ -304,8 +304,10 @@ class Report:
             return None, 0.1
         occupied = {}
         resolution = float(cells['resolution_m'][0]) if len(cells['timestamp']) else 0.1
+        if not np.isfinite(resolution) or resolution <= 0:
+            resolution = 0.1
         for k in range(len(cells['timestamp'])):
-            for i in range(int(cells['cell_count'][k])):
+            for i in range(min(int(cells['cell_count'][k]), 64)):
                 # Centres lie half a voxel off the grid lines: floor, not round (which ties to even).
                 key = tuple(int(np.floor(float(cells[f'{axis}_m[{i}]'][k]) / resolution)) for axis in 'xyz')
                 occupied[key] = bool(cells[f'occupied[{i}]'][k])
@@ -327,7 +329,7 @@ class Report:
         guides = self.log.topic('planner_guide_path')
         if guides is not None:
             for k in range(len(guides['timestamp'])):
-                n = int(guides['point_count'][k])
+                n = min(int(guides['point_count'][k]), 64)
                 xs = [guides[f'x_m[{i}]'][k] for i in range(n)]
                 ys = [guides[f'y_m[{i}]'][k] for i in range(n)]
                 ax.plot(xs, ys, color='tab:orange', linewidth=0.6, alpha=0.35,
@@ -335,7 +337,7 @@ class Report:
         global_paths = self.log.topic('planner_global_path')
         if global_paths is not None and len(global_paths['timestamp']):
             k = len(global_paths['timestamp']) - 1
-            n = int(global_paths['point_count'][k])
+            n = min(int(global_paths['point_count'][k]), 64)
             ax.plot([global_paths[f'x_m[{i}]'][k] for i in range(n)], [global_paths[f'y_m[{i}]'][k] for i in range(n)],
                     color='tab:green', linestyle='-.', linewidth=1, label='global path (OctoMap)')
         ax.plot(ref[:, 0], ref[:, 1], 'k--', linewidth=1, label='planned (published trajectories)')
@@ -343,7 +345,7 @@ class Report:
         mission = self.log.topic('planner_mission')
         if mission is not None and len(mission['timestamp']):
             k = len(mission['timestamp']) - 1
-            n = int(mission['waypoint_count'][k])
+            n = min(int(mission['waypoint_count'][k]), 32)
             wx = [mission[f'x_m[{i}]'][k] for i in range(n)]
             wy = [mission[f'y_m[{i}]'][k] for i in range(n)]
             ax.plot(wx, wy, 'D', color='tab:purple', markersize=7, label='waypoints')

@@ -72,8 +72,9 @@ void GlobalMapper::Run()
 
 	const uint64_t started = perf_counter_ns();
 	uint64_t inserted = 0;
+	uint32_t leaves = 0, memory_kb = 0;
 	{
-		// save() prunes the tree, so the search reads under the same lock as the insertion.
+		// save() prunes the tree, so everything that reads it holds the same lock as the insertion.
 		const std::lock_guard lock(_map_mutex);
 		_map.insert_frame(_origin_m, {_points.data(), _point_count});
 		queue_changes();
@@ -82,20 +83,26 @@ void GlobalMapper::Run()
 		if (_want_path) {
 			search_path();
 		}
+
+		leaves = static_cast<uint32_t>(_map.leaf_count());
+		memory_kb = static_cast<uint32_t>(_map.memory_bytes() / 1024);
 	}
 	const uint64_t searched = perf_counter_ns();
+	uint32_t pending = 0, dropped = 0;
+	{
+		const std::lock_guard lock(_changes_mutex);
+		pending = static_cast<uint32_t>(_changes_size);
+		dropped = _changes_dropped;
+	}
 	{
 		const std::lock_guard lock(_path_mutex);
 		_stats.frames++;
-		_stats.leaves = static_cast<uint32_t>(_map.leaf_count());
-		_stats.memory_kb = static_cast<uint32_t>(_map.memory_bytes() / 1024);
+		_stats.leaves = leaves;
+		_stats.memory_kb = memory_kb;
 		_stats.time_insert_us = static_cast<float>(inserted - started) * 1e-3f;
 		_stats.time_search_us = static_cast<float>(searched - inserted) * 1e-3f;
-	}
-	{
-		const std::lock_guard lock(_changes_mutex);
-		_stats.cells_pending = static_cast<uint32_t>(_changes_size);
-		_stats.cells_dropped = _changes_dropped;
+		_stats.cells_pending = pending;
+		_stats.cells_dropped = dropped;
 	}
 	_busy.store(false, std::memory_order_release);
 }

@@ -104,7 +104,7 @@ private:
 	Eigen::Vector3d _goal_m{Eigen::Vector3d::Zero()};
 	bool _want_path{false};
 
-	mutable std::mutex _path_mutex;  ///< guards the fields below; held for copies only
+	mutable std::mutex _path_mutex;  ///< guards the path and _stats; held for copies only
 	std::vector<Eigen::Vector3d> _path;
 	size_t _path_size{0};
 	Eigen::Vector3d _path_goal_m{Eigen::Vector3d::Zero()};

@@ -428,7 +428,8 @@ void PlannerModule::replan(uint64_t now_us, uint8_t reason)
 		_status.rejected_plans += out.status == PlanStatus::check_failed ? 1 : 0;
 
 		// A new stop when braking starts, and again when something comes near the stop in force.
-		const bool brake_unsafe = _state == planner_status_s::STATE_BRAKING && _have_trajectory && _planner.violates(_trajectory, now_us, _grid);
+		const bool brake_unsafe = _state == planner_status_s::STATE_BRAKING
+					  && (!_trajectory.valid() || _planner.violates(_trajectory, now_us, _grid));
 
 		if (brake_unsafe) {
 			_trajectory = _planner.brake(request, _grid);

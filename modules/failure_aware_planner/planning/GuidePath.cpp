@@ -37,9 +37,17 @@ size_t shorten_to_edges(std::span<const Eigen::Vector3d> samples, double step_m,
 		// The samples are a collision-checked path: each one's neighbour is always reachable. The
 		// farthest free chord, not the first blocked one, ends the edge: a path bending round an
 		// obstacle's corner sees past it again.
-		for (size_t j = anchor + 2; j < samples.size() && (samples[j] - samples[anchor]).norm() <= max_edge_m; j++) {
+		size_t last = anchor + 1;
+
+		while (last + 1 < samples.size() && (samples[last + 1] - samples[anchor]).norm() <= max_edge_m) {
+			last++;
+		}
+
+		// From the farthest in reach down: the first free chord is the one kept.
+		for (size_t j = last; j >= anchor + 2; j--) {
 			if (segment_free(samples[anchor], samples[j], step_m, blocked)) {
 				next = j;
+				break;
 			}
 		}
 

@@ -402,8 +402,10 @@ trajectory::PolynomialTrajectory LocalPlanner::brake(const PlanRequest &request,
 		tail.position_m = stop;
 		const double durations[1] = {duration_s};
 
-		if (stop.z() < request.z_min_m || stop.z() > request.z_max_m
-		    || !_stop.generate(head, tail, Eigen::Matrix3Xd(3, 0), {durations, 1})) {
+		// Into the flying band (a vehicle sinking fast after a failure still gets a stop).
+		tail.position_m.z() = std::clamp(stop.z(), request.z_min_m, request.z_max_m);
+
+		if (!_stop.generate(head, tail, Eigen::Matrix3Xd(3, 0), {durations, 1})) {
 			return false;
 		}
 
@@ -450,7 +452,7 @@ trajectory::PolynomialTrajectory LocalPlanner::brake(const PlanRequest &request,
 bool LocalPlanner::violates(const trajectory::PolynomialTrajectory &t, uint64_t from_us, const LocalOccupancyGrid &grid, double *clearance_m) const
 {
 	const uint64_t end_us = t.start_us + static_cast<uint64_t>(t.total_duration_s() * 1e6);
-	const uint64_t step_us = static_cast<uint64_t>(_settings.check_step_s * 1e6);
+	const uint64_t step_us = std::max<uint64_t>(1, static_cast<uint64_t>(_settings.check_step_s * 1e6));
 	double nearest = _settings.cost.clearance_m;
 
 	// Past its end the trajectory holds its last point (a hover): that point is still checked.
