@@ -34,6 +34,10 @@ float32 time_global_search_us  # of the last global path search on the OctoMap [
 uint8 global_search_result  # its SearchResult
 uint16 global_path_points   # of the global path in use, 0: none (the goal is near or no path)
 uint8 front_end             # FRONT_END_*: which search gave the last guide path
+uint8 tracked_obstacles     # compact objects followed from frame to frame
+uint8 moving_obstacles      # of them, those that move: their sweep over PLN_MOV_HORIZON counts as occupied
+uint32 predicted_cells      # cells of the local grid occupied by those sweeps
+float32 time_tracking_us    # wall time of the last frame's tracking and marking [us]
 uint8 FRONT_END_KINODYNAMIC = 0
 uint8 FRONT_END_GEOMETRIC = 1
 uint8 STATE_IDLE = 0        # no mission

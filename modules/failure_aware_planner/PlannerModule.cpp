@@ -19,6 +19,9 @@ namespace
 constexpr uint32_t kInterval_us = 50000;  // 20 Hz: every 10 Hz LiDAR frame is mapped the tick it ends
 constexpr size_t kMaxFramePoints = 65536;
 constexpr double kDegToRad = M_PI / 180.0;
+/// Round a moving obstacle's sweep: its centroid is that of the side in view, and a person may
+/// turn within the look-ahead.
+constexpr double kMovingMargin_m = 0.1;
 using Command = vehicle_command_s;
 using Ack = vehicle_command_ack_s;
 
@@ -102,6 +105,15 @@ int PlannerModule::start(const CommandArgs &args, Console &console)
 
 	if (!_grid.configure(grid)) {
 		console.error("[planner] the local grid cannot be configured for PLN_CLEARANCE %.2f m", settings.cost.clearance_m);
+		return kCommandFailed;
+	}
+
+	_moving_horizon_s = param_get<ParamId::PLN_MOV_HORIZON>();
+	MovingObstacleSettings tracking;
+	tracking.min_speed_m_s = param_get<ParamId::PLN_MOV_MIN_SPD>();
+
+	if (!_tracker.configure(tracking)) {
+		console.error("[planner] the moving-obstacle tracker cannot be configured for PLN_MOV_MIN_SPD %.2f m/s", tracking.min_speed_m_s);
 		return kCommandFailed;
 	}
 
@@ -208,6 +220,7 @@ void PlannerModule::insert_frame(uint64_t now_us)
 	const FrameUpdate update = _grid.insert_frame(_frame_origin_m, _frame);
 	_map_changed = _map_changed || update.flips > 0;
 	_status.time_map_us = static_cast<float>(perf_counter_ns() - started) * 1e-3f;
+	predict_moving_obstacles(now_us, position);
 
 	// The global map takes a frame now and then; the path is searched only for a goal the
 	// local map cannot hold.
@@ -224,6 +237,62 @@ void PlannerModule::insert_frame(uint64_t now_us)
 
 	_frame.clear();
 	_frame_started = false;
+}
+
+void PlannerModule::predict_moving_obstacles(uint64_t now_us, const Eigen::Vector3d &position_m)
+{
+	if (_moving_horizon_s <= 0.0) {
+		return;
+	}
+
+	const uint64_t started = perf_counter_ns();
+	// The map as observed: the last frame's predictions would join a person to its own sweep.
+	_grid.set_predicted({});
+	const double res = _grid.settings().resolution_m;
+	const auto occupied_column = [&](double x_m, double y_m) {
+		for (double dz = -0.5; dz <= 0.5; dz += res) {
+			if (_grid.occupied({x_m, y_m, position_m.z() + dz})) {
+				return true;
+			}
+		}
+
+		return false;
+	};
+	_tracker.update(now_us, _frame, position_m, occupied_column);
+	size_t count = 0;
+
+	for (const TrackedObstacle &t : _tracker.tracks()) {
+		if (!t.moving || count == _predicted.size()) {
+			continue;
+		}
+
+		// From where it is to where it will be: a plan through its way is unsafe for the whole
+		// look-ahead, not only where the map last saw it. Down to the ground: the band cut its legs.
+		PredictedObstacle &p = _predicted[count];
+		p.from_m = t.position_m;
+		p.to_m = t.position_m + t.velocity_m_s * _moving_horizon_s;
+		p.radius_m = t.radius_m + kMovingMargin_m;
+		p.z_min_m = std::max(0.0, t.z_min_m - _tracker.settings().band_below_m);
+		p.z_max_m = t.z_max_m + _grid.settings().resolution_m;
+		MovingObstacle &m = _moving[count];
+		m.position_m = t.position_m;
+		m.velocity_m_s = t.velocity_m_s;
+		m.radius_m = p.radius_m;
+		m.z_min_m = p.z_min_m;
+		m.z_max_m = p.z_max_m;
+		count++;
+	}
+
+	_moving_count = count;
+	_moving_time_us = now_us;
+
+	const bool had = _status.predicted_cells > 0;
+	_status.predicted_cells = _grid.set_predicted({_predicted.data(), count});
+	// The tube is checked again while something moves near it, and once when it stopped.
+	_map_changed = _map_changed || count > 0 || had;
+	_status.tracked_obstacles = static_cast<uint8_t>(std::min<size_t>(_tracker.tracks().size(), 255));
+	_status.moving_obstacles = static_cast<uint8_t>(count);
+	_status.time_tracking_us = static_cast<float>(perf_counter_ns() - started) * 1e-3f;
 }
 
 void PlannerModule::take_global_path()
@@ -394,6 +463,14 @@ void PlannerModule::replan(uint64_t now_us, uint8_t reason)
 	request.z_min_m = _z_min_m;
 	request.z_max_m = _z_max_m;
 	request.global_path = {_global_path.data(), _global_path_size};
+	const double moved_s = static_cast<double>(now_us - std::min(now_us, _moving_time_us)) * 1e-6;
+
+	for (size_t i = 0; i < _moving_count; i++) {
+		_moving_now[i] = _moving[i];
+		_moving_now[i].position_m += moved_s * _moving[i].velocity_m_s;
+	}
+
+	request.moving = {_moving_now.data(), _moving_count};
 	const PlanOutcome out = _planner.plan(request, _grid);
 	_last_plan_us = now_us;
 	_map_changed = false;
@@ -427,12 +504,20 @@ void PlannerModule::replan(uint64_t now_us, uint8_t reason)
 	} else {
 		_status.rejected_plans += out.status == PlanStatus::check_failed ? 1 : 0;
 
-		// A new stop when braking starts, and again when something comes near the stop in force.
-		const bool brake_unsafe = _state == planner_status_s::STATE_BRAKING
-					  && (!_trajectory.valid() || _planner.violates(_trajectory, now_us, _grid));
+		// A new stop when braking starts, and again when something comes near the stop in force
+		// (a person walking up to it) and another stop is clearer: not every tick, so that a
+		// stop aside is flown and not begun again from the same place.
+		if (_state == planner_status_s::STATE_BRAKING) {
+			const StopQuality current = _trajectory.valid() ? _planner.stop_quality(_trajectory, now_us, request, _grid) : StopQuality{};
 
-		if (brake_unsafe) {
-			_trajectory = _planner.brake(request, _grid);
+			if (current.clearance_m < _planner.settings().tube_clearance_m) {
+				StopQuality quality;
+				const trajectory::PolynomialTrajectory stop = _planner.brake(request, _grid, &quality);
+
+				if (stop.valid() && quality.better_than(current)) {
+					_trajectory = stop;
+				}
+			}
 		}
 
 		if (_state != planner_status_s::STATE_BRAKING) {
@@ -577,6 +662,8 @@ int PlannerModule::status(Console &console)
 	console.print("global map: %u frames, %u leaves, last insertion %.1f ms, global path %u points (last search %s, %.1f ms)\n",
 		      s.octomap_frames, s.octomap_leaves, static_cast<double>(s.time_octomap_us) * 1e-3, s.global_path_points,
 		      to_string(static_cast<SearchResult>(s.global_search_result)), static_cast<double>(s.time_global_search_us) * 1e-3);
+	console.print("objects tracked %u, moving %u (%u cells of their sweep occupied), tracking %.0f us\n", s.tracked_obstacles,
+		      s.moving_obstacles, s.predicted_cells, static_cast<double>(s.time_tracking_us));
 	return kCommandOk;
 }
 

@@ -26,6 +26,7 @@
 #include "GlobalMapper.hpp"
 
 #include <map/LocalOccupancyGrid.hpp>
+#include <map/MovingObstacleTracker.hpp>
 #include <planning/LocalPlanner.hpp>
 #include <planning/MissionProgress.hpp>
 #include <planning/PoseHistory.hpp>
@@ -59,6 +60,8 @@ private:
 	void take_odometry();
 	void take_lidar();
 	void insert_frame(uint64_t now_us);
+	/// Tracks the frame's objects and marks the sweep of the moving ones in the local grid.
+	void predict_moving_obstacles(uint64_t now_us, const Eigen::Vector3d &position_m);
 	void take_global_path();
 	void publish_map_changes(uint64_t now_us);
 	void publish_path(uORB::Publication<planner_path_s> &pub, std::span<const Eigen::Vector3d> path, uint32_t sequence, uint64_t now_us);
@@ -74,6 +77,13 @@ private:
 	static Limits limits_from_params();
 
 	LocalOccupancyGrid _grid;
+	MovingObstacleTracker _tracker;
+	double _moving_horizon_s{1.0};  ///< 0: no tracking
+	std::array<PredictedObstacle, 16> _predicted;
+	std::array<MovingObstacle, 16> _moving;       ///< the same obstacles as the stop sees them, as of _moving_time_us
+	std::array<MovingObstacle, 16> _moving_now;   ///< and moved on to the request's start
+	size_t _moving_count{0};
+	uint64_t _moving_time_us{0};
 	GlobalMapper _mapper;
 	double _octomap_period_s{1.0};  ///< 0: no global map
 	uint64_t _last_offer_us{0};

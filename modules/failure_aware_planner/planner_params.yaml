@@ -44,15 +44,15 @@ parameters:
     reboot_required: true
   PLN_CLEARANCE:
     type: float
-    default: 0.3
+    default: 0.4
     min: 0.0
     max: 2.0
     unit: m
-    description: "Obstacle clearance C_o of the collision cost and of the inflated grid the guide path keeps to."
+    description: "Obstacle clearance C_o of the collision cost and of the inflated grid the guide path keeps to: the paper's 0.3 m plus 0.1 m for the tracking error of a vehicle spinning on three rotors (with 0.3 m a plan over an obstacle left 0.11-0.20 m between the contact sphere and it after a failure)."
     reboot_required: true
   PLN_CHECK_CLR:
     type: float
-    default: 0.15
+    default: 0.2
     min: 0.0
     max: 2.0
     unit: m
@@ -60,7 +60,7 @@ parameters:
     reboot_required: true
   PLN_TUBE_CLR:
     type: float
-    default: 0.25
+    default: 0.3
     min: 0.0
     max: 2.0
     unit: m
@@ -169,4 +169,20 @@ parameters:
     max: 60.0
     unit: s
     description: "A LiDAR frame goes into the global OctoMap (low-priority queue) at most this often; 0: no global map."
+    reboot_required: true
+  PLN_MOV_HORIZON:
+    type: float
+    default: 1.0
+    min: 0.0
+    max: 3.0
+    unit: s
+    description: "Look-ahead of a moving obstacle (a walking person, tracked in the LiDAR frames): the cells it sweeps at its speed over this time count as occupied; 0: the map only."
+    reboot_required: true
+  PLN_MOV_MIN_SPD:
+    type: float
+    default: 0.25
+    min: 0.05
+    max: 2.0
+    unit: m/s
+    description: "A tracked object moves above this speed (and stops below half of it)."
     reboot_required: true

@@ -165,9 +165,14 @@ class DaemonFixture(unittest.TestCase):
         self.assertIsNone(self.proc.poll(), self.boot_output)
 
     def tearDown(self):
-        if self.proc.poll() is None:
+        died = self.proc.poll() is not None
+        if not died:
             client('shutdown')
             self.proc.wait(timeout=HANG_LIMIT_S)
+        if died or self.proc.returncode != 0:
+            # What the daemon printed says why it ended (a sanitizer's report, an assertion).
+            sys.stderr.write(f'\ndaemon exited with {self.proc.returncode}:\n'
+                             + self.proc.stdout.read().decode(errors='replace')[-20000:] + '\n')
         self.proc.stdout.close()
         self.tmp.cleanup()
 

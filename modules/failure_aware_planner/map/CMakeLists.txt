@@ -1,11 +1,12 @@
 # SPDX-License-Identifier: MIT
-# The planner's maps: the local ring-buffer occupancy grid the planning loop queries, and the
-# persistent global OctoMap.
+# The planner's maps: the local ring-buffer occupancy grid the planning loop queries, the
+# persistent global OctoMap, and the tracker of what moves among the obstacles.
 find_package(octomap REQUIRED)
 
 add_library(planner_map STATIC
 	GlobalOctoMap.cpp
 	LocalOccupancyGrid.cpp
+	MovingObstacleTracker.cpp
 )
 target_include_directories(planner_map PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(planner_map PUBLIC Eigen3::Eigen octomap)
@@ -13,6 +14,7 @@ target_link_libraries(planner_map PUBLIC Eigen3::Eigen octomap)
 if(BUILD_TESTING AND NOT CMAKE_CROSSCOMPILING)
 	rfa_add_test(NAME test_planner_map
 		SRCS test/test_voxel_traversal.cpp test/test_local_occupancy_grid.cpp test/test_global_octomap.cpp
+		test/test_moving_obstacle_tracker.cpp
 		LIBS planner_map rfa_test_plant)
 endif()
 

@@ -100,6 +100,10 @@ bool LocalOccupancyGrid::configure(const LocalOccupancyGridSettings &settings)
 	_ray_cast.shrink_to_fit();
 	_seen.assign(cells / 64, 0);
 	_seen.shrink_to_fit();
+	_predicted.assign(cells / 64, 0);
+	_predicted.shrink_to_fit();
+	_predicted_addresses.clear();
+	_predicted_addresses.reserve(kMaxPredictedCells);
 	_hit.assign(settings.stop_near_sensor_m > 0.0 ? cells / 64 : 0, 0);   // only the stopping rays ask
 	_hit.shrink_to_fit();
 	const Eigen::Vector3i regions = _size / 8;
@@ -148,6 +152,8 @@ void LocalOccupancyGrid::forget_all()
 {
 	std::fill(_cells.begin(), _cells.end(), Cell{});
 	std::fill(_inflation.begin(), _inflation.end(), uint16_t{0});
+	std::fill(_predicted.begin(), _predicted.end(), uint64_t{0});
+	_predicted_addresses.clear();
 }
 
 void LocalOccupancyGrid::update_walk_offsets()
@@ -208,8 +214,8 @@ CellState LocalOccupancyGrid::cell_state(const Eigen::Vector3i &cell) const
 		return CellState::unknown;
 	}
 
-	const Cell &c = _cells[address(cell)];
-	return is_occupied(c) ? CellState::occupied : c.log_odds != kUnknown ? CellState::free : CellState::unknown;
+	const size_t a = address(cell);
+	return occupied_at(a) ? CellState::occupied : _cells[a].log_odds != kUnknown ? CellState::free : CellState::unknown;
 }
 
 bool LocalOccupancyGrid::cell_inflated(const Eigen::Vector3i &cell) const
@@ -714,6 +720,10 @@ void LocalOccupancyGrid::move_to(const Eigen::Vector3d &centre_m)
 	const Eigen::Vector3i target = cell_of(centre_m) - _size / 2;
 	const Eigen::Vector3i shift = target - _min_cell;
 
+	if (shift != Eigen::Vector3i::Zero()) {
+		clear_predicted();   // the slabs that leave take only observed cells' inflation with them
+	}
+
 	if ((shift.cwiseAbs().array() >= _size.array()).any()) {
 		// Nothing stays: clearing is cheaper than walking slabs.
 		forget_all();
@@ -789,7 +799,7 @@ bool LocalOccupancyGrid::blocks(const Eigen::Vector3i &cell, const SegmentCheck 
 
 	const size_t a = address(cell);
 
-	if (check.inflated ? _inflation[a] > 0 : is_occupied(_cells[a])) {
+	if (check.inflated ? _inflation[a] > 0 : occupied_at(a)) {
 		return true;
 	}
 
@@ -825,7 +835,7 @@ bool LocalOccupancyGrid::segment_collides(const Eigen::Vector3d &a_m, const Eige
 	return collides;
 }
 
-double LocalOccupancyGrid::nearest_occupied_distance(const Eigen::Vector3d &point_m, double search_radius_m) const
+double LocalOccupancyGrid::nearest_occupied_distance(const Eigen::Vector3d &point_m, double search_radius_m, bool observed_only) const
 {
 	if (!point_m.allFinite() || point_m.cwiseAbs().maxCoeff() > kMaxCoordinate_m) {
 		return 0.0;
@@ -838,7 +848,7 @@ double LocalOccupancyGrid::nearest_occupied_distance(const Eigen::Vector3d &poin
 	const double res = _settings.resolution_m;
 
 	for_each_cell(lo, hi, [&](const Eigen::Vector3i &cell, size_t a) {
-		if (is_occupied(_cells[a])) {
+		if (observed_only ? is_occupied(_cells[a]) : occupied_at(a)) {
 			const Eigen::Vector3d cell_lo = cell.cast<double>() * res;
 			const Eigen::Vector3d outside = (cell_lo - point_m).cwiseMax(point_m - cell_lo - Eigen::Vector3d::Constant(res)).cwiseMax(0.0);
 			nearest_m = std::min(nearest_m, outside.norm());
@@ -857,6 +867,56 @@ size_t LocalOccupancyGrid::occupied_cell_centres(std::vector<Eigen::Vector3f> &c
 		}
 	});
 	return centres_m.size();
+}
+
+void LocalOccupancyGrid::clear_predicted()
+{
+	for (const uint32_t a : _predicted_addresses) {
+		_predicted[a >> 6] &= ~(uint64_t{1} << (a & 63));
+		inflate_around(cell_at(a), -1);
+	}
+
+	_predicted_addresses.clear();
+}
+
+uint32_t LocalOccupancyGrid::set_predicted(std::span<const PredictedObstacle> obstacles)
+{
+	clear_predicted();
+	const double res = _settings.resolution_m;
+
+	for (const PredictedObstacle &o : obstacles) {
+		const bool finite = o.from_m.allFinite() && o.to_m.allFinite() && std::isfinite(o.radius_m) && std::isfinite(o.z_min_m)
+				    && std::isfinite(o.z_max_m);
+
+		if (!finite || o.radius_m < 0.0 || o.z_max_m < o.z_min_m || (o.to_m - o.from_m).norm() > 0.25 * _size.maxCoeff() * res) {
+			continue;
+		}
+
+		const Eigen::Vector2d lo2 = o.from_m.cwiseMin(o.to_m) - Eigen::Vector2d::Constant(o.radius_m);
+		const Eigen::Vector2d hi2 = o.from_m.cwiseMax(o.to_m) + Eigen::Vector2d::Constant(o.radius_m);
+		const Eigen::Vector3i lo = cell_of(Eigen::Vector3d(lo2.x(), lo2.y(), o.z_min_m));
+		const Eigen::Vector3i hi = cell_of(Eigen::Vector3d(hi2.x(), hi2.y(), o.z_max_m)) + Eigen::Vector3i::Ones();
+		const Eigen::Vector2d along = o.to_m - o.from_m;
+		const double length2 = along.squaredNorm();
+		const double radius2 = o.radius_m * o.radius_m;
+
+		for_each_cell(lo, hi, [&](const Eigen::Vector3i &cell, size_t a) {
+			if (_predicted_addresses.size() >= kMaxPredictedCells || is_predicted(a)) {
+				return;
+			}
+
+			const Eigen::Vector2d centre = (cell.head<2>().cast<double>() + Eigen::Vector2d::Constant(0.5)) * res;
+			const double s = length2 > 0.0 ? std::clamp((centre - o.from_m).dot(along) / length2, 0.0, 1.0) : 0.0;
+
+			if ((o.from_m + s * along - centre).squaredNorm() <= radius2) {
+				_predicted[a >> 6] |= uint64_t{1} << (a & 63);
+				_predicted_addresses.push_back(static_cast<uint32_t>(a));
+				inflate_around(cell, +1);
+			}
+		});
+	}
+
+	return predicted_cell_count();
 }
 
 }  // namespace rfa::planner

@@ -79,6 +79,15 @@ struct FrameUpdate {
 	uint32_t flips{0};             ///< cells that became occupied or stopped being occupied
 };
 
+/// Where a moving obstacle is expected to be (its sweep over the planner's look-ahead): the disc
+/// of radius_m swept from `from_m` to `to_m` (x, y), between z_min_m and z_max_m.
+struct PredictedObstacle {
+	Eigen::Vector2d from_m{Eigen::Vector2d::Zero()};
+	Eigen::Vector2d to_m{Eigen::Vector2d::Zero()};
+	double radius_m{0.0};
+	double z_min_m{0.0}, z_max_m{0.0};
+};
+
 /// How segment_collides() treats cells.
 struct SegmentCheck {
 	bool inflated{true};        ///< test the inflated view (clearance C_o) instead of the raw cells
@@ -133,10 +142,19 @@ public:
 	bool segment_collides(const Eigen::Vector3d &a_m, const Eigen::Vector3d &b_m, const SegmentCheck &check = {}) const;
 
 	/// Distance from `point_m` to the closest point of the nearest occupied cell, searching the
-	/// cells within `search_radius_m`; infinity if there is none.
-	double nearest_occupied_distance(const Eigen::Vector3d &point_m, double search_radius_m) const;
+	/// cells within `search_radius_m`; infinity if there is none. `observed_only` leaves the
+	/// predicted cells out.
+	double nearest_occupied_distance(const Eigen::Vector3d &point_m, double search_radius_m, bool observed_only = false) const;
 
-	/// Centres of every occupied cell of the window (flight report, top view). Allocates.
+	/// Marks the cells of `obstacles` occupied besides what the frames observed, until the next
+	/// call, a move_to() that moves the window, or clear(): the queries and the inflation count them like observed cells;
+	/// the log-odds, and so the frames' updates, do not. At most kMaxPredictedCells cells, the
+	/// obstacles given first first; returns how many were marked. Non-finite obstacles are skipped.
+	uint32_t set_predicted(std::span<const PredictedObstacle> obstacles);
+	uint32_t predicted_cell_count() const { return static_cast<uint32_t>(_predicted_addresses.size()); }
+	static constexpr size_t kMaxPredictedCells = 16384;
+
+	/// Centres of every observed occupied cell of the window (flight report, top view). Allocates.
 	size_t occupied_cell_centres(std::vector<Eigen::Vector3f> &centres_m) const;
 
 	/// Cell-level access, in world cell indices (floor(point / resolution)).
@@ -184,6 +202,10 @@ private:
 	}
 
 	bool is_occupied(const Cell &cell) const { return cell.log_odds > _occupied_milli; }
+	bool is_predicted(size_t address) const { return ((_predicted[address >> 6] >> (address & 63)) & 1u) != 0; }
+	/// Observed or predicted: what the queries count as occupied.
+	bool occupied_at(size_t address) const { return is_occupied(_cells[address]) || is_predicted(address); }
+	void clear_predicted();
 	/// What the rays of one frame share, and what they did.
 	struct RayPass {
 		Eigen::Vector3i origin_cell{0, 0, 0};
@@ -235,6 +257,8 @@ private:
 	std::vector<uint64_t> _seen;
 	std::vector<uint64_t> _hit;
 	std::vector<uint64_t> _ray_cast;      ///< per ray block, this frame only: a ray was cast to it
+	std::vector<uint64_t> _predicted;     ///< per cell, as _seen: marked by set_predicted()
+	std::vector<uint32_t> _predicted_addresses;
 	std::vector<Eigen::Vector3d> _ray_from;   ///< the frame's queued rays (sort_rays), in cells
 	std::vector<Eigen::Vector3d> _ray_to;
 	std::vector<uint32_t> _ray_key;           ///< their region

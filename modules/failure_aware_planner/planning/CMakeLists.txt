@@ -6,6 +6,7 @@ add_library(planner_planning STATIC
 	MissionProgress.cpp
 	ObstaclePlaneFinder.cpp
 	PoseHistory.cpp
+	StopPlanner.cpp
 )
 target_include_directories(planner_planning PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(planner_planning PUBLIC planner_map planner_search planner_minco planner_optim trajectory)

@@ -8,6 +8,7 @@
 #include <optim/NloptLbfgs.hpp>
 
 #include "GuidePath.hpp"
+#include "MincoToPolynomial.hpp"
 #include "ObstaclePlaneFinder.hpp"
 
 namespace rfa::planner
@@ -24,32 +25,6 @@ constexpr double kSampleInterval_s = 0.05;
 /// the optimiser moves the piece, few enough to keep the search cheap.
 constexpr double kPlaneSearchMargin_m = 0.4;
 constexpr double kPlaneMinAngle_rad = 45.0 * M_PI / 180.0;
-
-trajectory::PolynomialTrajectory to_polynomial(const MincoJerk &minco, uint64_t start_us, double yaw_rad)
-{
-	trajectory::PolynomialTrajectory t;
-	t.start_us = start_us;
-	t.piece_count = minco.piece_count();
-	t.yaw_rad = yaw_rad;
-
-	for (int i = 0; i < t.piece_count; i++) {
-		t.duration_s[static_cast<size_t>(i)] = minco.duration_s(i);
-		const Eigen::Matrix<double, MincoJerk::kCoefficients, 3> c = minco.piece(i);
-
-		for (int axis = 0; axis < 3; axis++) {
-			for (int n = 0; n < MincoJerk::kCoefficients; n++) {
-				t.coefficients[static_cast<size_t>(i)][static_cast<size_t>(axis)][static_cast<size_t>(n)] = c(n, axis);
-			}
-		}
-	}
-
-	return t;
-}
-
-bool finite(const BoundaryState &s)
-{
-	return s.position_m.allFinite() && s.velocity_m_s.allFinite() && s.acceleration_m_s2.allFinite();
-}
 
 }  // namespace
 
@@ -89,6 +64,10 @@ bool LocalPlanner::configure(const LocalPlannerSettings &settings)
 	}
 
 	_settings = settings;
+	StopSettings stop;
+	stop.static_reach_m = settings.cost.clearance_m;
+	stop.safe_m = settings.tube_clearance_m;
+	_stopper.set_settings(stop);
 	GridAstarSettings search;
 	search.max_nodes = 200000;
 	_astar.configure(search);
@@ -368,85 +347,15 @@ PlanOutcome LocalPlanner::plan(const PlanRequest &request, const LocalOccupancyG
 	return out;
 }
 
-trajectory::PolynomialTrajectory LocalPlanner::brake(const PlanRequest &request, const LocalOccupancyGrid &grid, double *clearance_m)
+trajectory::PolynomialTrajectory LocalPlanner::brake(const PlanRequest &request, const LocalOccupancyGrid &grid, StopQuality *quality)
 {
-	const BoundaryState &head = request.head;
-	trajectory::PolynomialTrajectory best;
-	double best_clearance = -1.0;
+	return _stopper.plan(request, grid, quality);
+}
 
-	if (!finite(head) || !request.limits.valid()) {
-		return best;
-	}
-
-	const double speed = head.velocity_m_s.norm();
-	const double a_max = request.limits.a_max_m_s2;
-	// Half the acceleration limit for the straight stop: a stop, not a manoeuvre; at least 0.5 s.
-	const double straight_s = std::max(0.5, 2.0 * speed / (0.5 * a_max));
-	const Eigen::Vector3d straight_stop = head.position_m + 0.5 * straight_s * head.velocity_m_s;
-	const double reach = _settings.cost.clearance_m;
-
-	// The straight stop first, then stop points this far round it in the 26 grid directions.
-	constexpr double kOffsets_m[] = {0.3, 0.6};
-	const auto clearance_of = [&](const MincoJerk &t) {
-		double nearest = reach;
-		const int samples = std::max(1, static_cast<int>(std::ceil(t.duration_s(0) / _settings.check_step_s)));
-
-		for (int j = 1; j <= samples; j++) {
-			nearest = std::min(nearest, grid.nearest_occupied_distance(t.derivative(0, t.duration_s(0) * j / samples, 0), reach));
-		}
-
-		return nearest;
-	};
-	const auto consider = [&](const Eigen::Vector3d &stop, double duration_s) {
-		BoundaryState tail;
-		tail.position_m = stop;
-		const double durations[1] = {duration_s};
-
-		// Into the flying band (a vehicle sinking fast after a failure still gets a stop).
-		tail.position_m.z() = std::clamp(stop.z(), request.z_min_m, request.z_max_m);
-
-		if (!_stop.generate(head, tail, Eigen::Matrix3Xd(3, 0), {durations, 1})) {
-			return false;
-		}
-
-		const double clearance = clearance_of(_stop);
-
-		if (clearance > best_clearance + 1e-3) {
-			best_clearance = clearance;
-			best = to_polynomial(_stop, request.start_us, request.yaw_rad);
-		}
-
-		return clearance >= _settings.tube_clearance_m;
-	};
-
-	if (!consider(straight_stop, straight_s)) {
-		// At the full limit the stop is half as long; round either stop point, the offsets take
-		// as long again as a rest-to-rest move of their length at half the limit.
-		for (const double stop_s : {0.5 * straight_s, straight_s}) {
-			const Eigen::Vector3d centre = head.position_m + 0.5 * stop_s * head.velocity_m_s;
-			consider(centre, stop_s);
-
-			for (const double offset : kOffsets_m) {
-				const double duration_s = stop_s + 2.0 * std::sqrt(offset / (0.5 * a_max));
-
-				for (int dx = -1; dx <= 1; dx++) {
-					for (int dy = -1; dy <= 1; dy++) {
-						for (int dz = -1; dz <= 1; dz++) {
-							if (dx != 0 || dy != 0 || dz != 0) {
-								consider(centre + offset * Eigen::Vector3d(dx, dy, dz).normalized(), duration_s);
-							}
-						}
-					}
-				}
-			}
-		}
-	}
-
-	if (clearance_m != nullptr) {
-		*clearance_m = best_clearance;
-	}
-
-	return best;
+StopQuality LocalPlanner::stop_quality(const trajectory::PolynomialTrajectory &t, uint64_t from_us, const PlanRequest &request,
+				       const LocalOccupancyGrid &grid) const
+{
+	return _stopper.quality(t, from_us, request, grid);
 }
 
 bool LocalPlanner::violates(const trajectory::PolynomialTrajectory &t, uint64_t from_us, const LocalOccupancyGrid &grid, double *clearance_m) const

@@ -15,25 +15,12 @@
 #include <minco/TrajectoryObjective.hpp>
 #include <trajectory/PolynomialTrajectory.hpp>
 
+#include "PlanRequest.hpp"
 #include "PlannerSettings.hpp"
+#include "StopPlanner.hpp"
 
 namespace rfa::planner
 {
-
-/// One planning request: where the trajectory starts (the reference being flown at start_us, or
-/// the vehicle when it strayed from it), where it goes, and the limits in force.
-struct PlanRequest {
-	uint64_t start_us{0};
-	BoundaryState head;
-	Eigen::Vector3d goal_m{Eigen::Vector3d::Zero()};
-	DynamicLimits limits;
-	double yaw_rad{0.0};
-	double z_min_m{0.3};  ///< the flying band the guide path keeps to
-	double z_max_m{3.0};
-	/// A guide to a goal beyond the local map (the global map's path), empty if none: the local
-	/// target is taken along it instead of along the straight line.
-	std::span<const Eigen::Vector3d> global_path{};
-};
 
 enum class PlanStatus : uint8_t {
 	planned,              ///< a checked trajectory to the goal or the local target
@@ -77,11 +64,13 @@ public:
 
 	PlanOutcome plan(const PlanRequest &request, const LocalOccupancyGrid &grid);
 
-	/// A stop to a hover when no safe plan exists: one piece from the head to rest. Straight
-	/// ahead while that keeps clear of the map; else, where something comes near (a person
-	/// walking up, a vehicle pushed off its path after a failure), to the stop point with the most
-	/// clearance among points round the straight one. `clearance_m`, if given, gets its clearance.
-	trajectory::PolynomialTrajectory brake(const PlanRequest &request, const LocalOccupancyGrid &grid, double *clearance_m = nullptr);
+	/// A stop to a hover when no safe plan exists (StopPlanner): straight ahead while that keeps
+	/// clear, else aside, away from the map and from where the moving obstacles will be.
+	/// `quality`, if given, gets how clear it keeps.
+	trajectory::PolynomialTrajectory brake(const PlanRequest &request, const LocalOccupancyGrid &grid, StopQuality *quality = nullptr);
+	/// The same measure for a trajectory being flown (a stop made earlier), from from_us on.
+	StopQuality stop_quality(const trajectory::PolynomialTrajectory &t, uint64_t from_us, const PlanRequest &request,
+				 const LocalOccupancyGrid &grid) const;
 
 	/// Whether `t` between from_us and its end (its end point if from_us is past it) comes nearer
 	/// an occupied cell than tube_clearance_m (an obstacle entered its tube): the module's replan
@@ -117,7 +106,7 @@ private:
 	std::vector<double> _durations_s;
 	std::vector<double> _x, _gradient;
 	std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>> _piece_segments;  ///< the guide edge part of each piece
-	MincoJerk _stop{1};
+	StopPlanner _stopper;
 };
 
 }  // namespace rfa::planner

@@ -222,12 +222,13 @@ TEST(LocalPlanner, TheBrakeTurnsAwayFromAnObstacleOnItsStraightStop)
 	PlanRequest r = request_to({6.0, 0.0, 1.0});
 	r.head.position_m = Eigen::Vector3d(2.4, -2.0, 1.0);
 	r.head.velocity_m_s = Eigen::Vector3d(1.0, 0.0, 0.0);
-	double clearance = 0.0;
-	const trajectory::PolynomialTrajectory stop = planner.brake(r, grid, &clearance);
+	StopQuality quality;
+	const trajectory::PolynomialTrajectory stop = planner.brake(r, grid, &quality);
 	ASSERT_TRUE(stop.valid());
 	const uint64_t end = stop.start_us + static_cast<uint64_t>(stop.total_duration_s() * 1e6);
 	EXPECT_LT(stop.evaluate(end).velocity.norm(), 1e-6);
-	EXPECT_GE(clearance, planner.settings().tube_clearance_m);
+	EXPECT_GE(quality.clearance_m, planner.settings().tube_clearance_m);
+	EXPECT_LT(quality.shortfall_m2s, 1e-4) << "within C_o of the wall for a moment at most";
 	EXPECT_GE(wall_clearance(stop), planner.settings().tube_clearance_m - 0.01);
 	EXPECT_LT(stop.evaluate(end).position.x(), 2.75) << "stopped short of the wall, not pressed into it";
 
@@ -236,6 +237,49 @@ TEST(LocalPlanner, TheBrakeTurnsAwayFromAnObstacleOnItsStraightStop)
 	const trajectory::PolynomialTrajectory free = planner.brake(r, grid);
 	const uint64_t free_end = free.start_us + static_cast<uint64_t>(free.total_duration_s() * 1e6);
 	EXPECT_LT(std::abs(free.evaluate(free_end).position.y() + 2.0), 1e-9);
+}
+
+TEST(LocalPlanner, AStopStepsAsideFromAPersonWalkingUpAndNotIntoItsWay)
+{
+	// Hovering in the open, a person 1.5 m away walks at 0.5 m/s straight at the vehicle.
+	const LocalOccupancyGrid grid = grid_with_wall();
+	LocalPlanner planner;
+	PlanRequest r = request_to({6.0, 0.0, 1.0});
+	r.head.position_m = Eigen::Vector3d(0.0, -2.0, 1.0);
+	MovingObstacle person;
+	person.position_m = {0.0, -0.5};
+	person.velocity_m_s = {0.0, -0.5};
+	person.radius_m = 0.35;
+	person.z_min_m = 0.0;
+	person.z_max_m = 1.8;
+	r.moving = {&person, 1};
+	StopQuality quality;
+	const trajectory::PolynomialTrajectory stop = planner.brake(r, grid, &quality);
+	ASSERT_TRUE(stop.valid());
+	const uint64_t end = stop.start_us + static_cast<uint64_t>(stop.total_duration_s() * 1e6);
+	const Eigen::Vector3d at = stop.evaluate(end).position;
+	EXPECT_GT(std::abs(at.x()), 0.5) << "aside, off the person's line";
+	EXPECT_GE(quality.clearance_m, 0.2);
+
+	// The hover in force is measured the same way: staying put is worse than the stop found.
+	trajectory::PolynomialTrajectory hover = stop;
+	hover.piece_count = 1;
+	hover.duration_s[0] = 0.5;
+	for (auto &axis : hover.coefficients[0]) {
+		axis.fill(0.0);
+	}
+	for (int i = 0; i < 3; i++) {
+		hover.coefficients[0][static_cast<size_t>(i)][0] = r.head.position_m[i];
+	}
+	const StopQuality staying = planner.stop_quality(hover, r.start_us, r, grid);
+	EXPECT_TRUE(quality.better_than(staying));
+	EXPECT_EQ(staying.clearance_m, 0.0) << "the person walks into the hover point";
+
+	// Walking away: the straight stop.
+	person.velocity_m_s = {0.0, 0.5};
+	const trajectory::PolynomialTrajectory straight = planner.brake(r, grid, &quality);
+	const uint64_t straight_end = straight.start_us + static_cast<uint64_t>(straight.total_duration_s() * 1e6);
+	EXPECT_LT((straight.evaluate(straight_end).position - r.head.position_m).norm(), 1e-9);
 }
 
 TEST(LocalPlanner, BadRequestsAreRefused)
