@@ -388,14 +388,17 @@ void PlannerModule::answer_commands(uint64_t now_us)
 		for (int i = 0; ack.result == Ack::RESULT_ACCEPTED && i < _uploaded.waypoint_count; i++) {
 			const Eigen::Vector3d w(_uploaded.x_m[i], _uploaded.y_m[i], _uploaded.z_m[i]);
 
-			// What the map has seen: unknown space is accepted and checked again when seen.
-			if (_grid.occupied_inflated(w)) {
+			// What the map has seen, not where a person may walk: unknown space is accepted and
+			// checked again when seen, and a waypoint the final check would pass is accepted.
+			const double clearance_m = _planner.settings().min_clearance_m;
+
+			if (!w.allFinite() || _grid.nearest_occupied_distance(w, clearance_m, true) < clearance_m) {
 				ack.result = Ack::RESULT_DENIED;
 				ack.reason = Ack::REASON_WAYPOINT_BLOCKED;
 				ack.result_param1 = i;
 				char text[sizeof(log_message_s::text)];
 				std::snprintf(text, sizeof(text), "planner: waypoint %d (%.2f, %.2f, %.2f) refused: within %.2f m of an obstacle", i + 1,
-					      w.x(), w.y(), w.z(), _planner.settings().cost.clearance_m);
+					      w.x(), w.y(), w.z(), clearance_m);
 				report(log_message_s::LEVEL_WARNING, text, now_us);
 			}
 		}

@@ -104,6 +104,20 @@ def poll_until(condition, deadline_s, what):
     raise AssertionError(f'{what} within {deadline_s} s')
 
 
+def arm():
+    """Arms once the pre-arm checks pass: a daemon just up on a loaded machine may not have fresh
+    odometry yet (COM_ARM_MAXAGE), and the commander rightly refuses until it has. Fails with the
+    last refusal after a hang limit."""
+    end = time.monotonic() + 30 * TIME_FACTOR
+    while True:
+        status, out = client('commander', 'arm')
+        if status == 0:
+            return
+        if time.monotonic() > end:
+            raise AssertionError('the vehicle does not arm: ' + out + client('commander', 'status')[1])
+        time.sleep(0.2)
+
+
 def request_reply(*args):
     with raw_request(*args) as sock:
         return read_reply(sock)
@@ -230,7 +244,7 @@ class DaemonTest(DaemonFixture):
 
     def test_module_status_while_flying(self):
         # Status commands read from other threads than the modules run on (ThreadSanitizer watches).
-        self.assertEqual(client('commander', 'arm')[0], 0, client('commander', 'status')[1])
+        arm()
         self.assertEqual(client('commander', 'takeoff', '1.0')[0], 0)
         self.assertEqual(client('sleep', '6')[0], 0)  # a 1 m climb at 0.5 m/s peak takes 4.4 s
         for command in (['sensors', 'status'], ['nmpc', 'status'], ['commander', 'status'], ['sim', 'status'],
@@ -267,7 +281,7 @@ class DaemonTest(DaemonFixture):
         self.assertIn('outside [0.1, 400] m', out, 'the range follows the parameter')
 
     def test_flight_critical_modules_do_not_stop_while_armed(self):
-        self.assertEqual(client('commander', 'arm')[0], 0, client('commander', 'status')[1])
+        arm()
         self.assertEqual(client('commander', 'takeoff', '1.0')[0], 0)
         self.assertEqual(client('sleep', '5')[0], 0)
         for module in ('nmpc', 'fdd', 'sensors', 'commander', 'sim'):
@@ -286,7 +300,7 @@ class DaemonTest(DaemonFixture):
     def test_parameter_changes_in_flight(self):
         # Accepted changes take effect on the module's next tick; a set the module's checks refuse is
         # reported with the failed check, and the module keeps flying its previous settings.
-        self.assertEqual(client('commander', 'arm')[0], 0, client('commander', 'status')[1])
+        arm()
         self.assertEqual(client('commander', 'takeoff', '1.0')[0], 0)
         self.assertEqual(client('sleep', '6')[0], 0)
         self.assertEqual(client('param', 'set', 'FDD_GAMMA_M', '0.3')[0], 0)

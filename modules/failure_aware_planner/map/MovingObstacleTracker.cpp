@@ -13,8 +13,10 @@ bool MovingObstacleSettings::valid() const
 	const auto positive = [](double v) { return std::isfinite(v) && v > 0.0; };
 	return positive(cell_m) && cells_per_side >= 8 && cells_per_side <= 1024 && std::isfinite(band_below_m) && std::isfinite(band_above_m)
 	       && band_above_m > -band_below_m && std::isfinite(z_floor_m) && positive(max_size_m) && min_points >= 1 && positive(map_cell_m)
-	       && max_size_m / map_cell_m <= 64.0 && positive(gate_m) && positive(min_speed_m_s)
-	       && min_frames >= 2 && min_frames <= MovingObstacleTracker::kHistory && max_missed_frames >= 0 && positive(max_speed_m_s)
+	       && max_size_m / map_cell_m <= 64.0 && positive(gate_m) && positive(min_speed_m_s) && std::isfinite(min_travel_m)
+	       && min_travel_m >= 0.0
+	       && min_frames >= 2 && min_frames <= MovingObstacleTracker::kHistory && max_missed_frames >= 0
+	       && max_coast_frames >= max_missed_frames && std::isfinite(coast_gate_growth_m) && coast_gate_growth_m >= 0.0 && positive(max_speed_m_s)
 	       && max_tracks >= 1 && max_tracks <= 1024;
 }
 
@@ -270,6 +272,38 @@ bool MovingObstacleTracker::part_of_structure(int32_t label, ColumnQuery map, co
 	return false;
 }
 
+bool MovingObstacleTracker::measure_near(const Eigen::Vector2d &predicted_m, double radius_m, Cluster &measured) const
+{
+	// The cells round the prediction, whatever cluster they belong to: a person next to a pillar
+	// or a table joins it into one cluster, but is still where it was going.
+	const double reach2 = (radius_m + _settings.cell_m) * (radius_m + _settings.cell_m);
+	const int n = _settings.cells_per_side;
+	measured = Cluster{};
+	measured.lo = Eigen::Vector2i::Constant(n);
+	measured.hi = Eigen::Vector2i::Constant(-1);
+	measured.z_min_m = std::numeric_limits<float>::infinity();
+	measured.z_max_m = -std::numeric_limits<float>::infinity();
+
+	for (const uint32_t c : _occupied_cells) {
+		const Eigen::Vector2d mean = (_cell_sum[c] / static_cast<float>(_cell_points[c])).cast<double>();
+
+		if ((mean - predicted_m).squaredNorm() > reach2) {
+			continue;
+		}
+
+		const Eigen::Vector2i xy(static_cast<int>(c % static_cast<uint32_t>(n)), static_cast<int>(c / static_cast<uint32_t>(n)));
+		measured.sum_m += _cell_sum[c].cast<double>();
+		measured.points += _cell_points[c];
+		measured.lo = measured.lo.cwiseMin(xy);
+		measured.hi = measured.hi.cwiseMax(xy);
+		measured.z_min_m = std::min(measured.z_min_m, _cell_z_min[c]);
+		measured.z_max_m = std::max(measured.z_max_m, _cell_z_max[c]);
+	}
+
+	const Eigen::Vector2i extent = measured.hi - measured.lo + Eigen::Vector2i::Ones();
+	return measured.points >= _settings.min_points && extent.maxCoeff() * _settings.cell_m <= _settings.max_size_m;
+}
+
 void MovingObstacleTracker::associate(double time_s, ColumnQuery map)
 {
 	const double cell = _settings.cell_m;
@@ -281,7 +315,7 @@ void MovingObstacleTracker::associate(double time_s, ColumnQuery map)
 		TrackedObstacle &track = _tracks[i];
 		// position_m is the estimate at the last frame, seen or coasted.
 		const Eigen::Vector2d predicted = track.position_m + track.velocity_m_s * (time_s - _previous_s);
-		double best_m = _settings.gate_m + 0.5 * track.radius_m;
+		double best_m = _settings.gate_m + 0.5 * track.radius_m + track.missed * _settings.coast_gate_growth_m;
 		int best = -1;
 
 		for (size_t k = 0; k < _cluster_count; k++) {
@@ -304,14 +338,18 @@ void MovingObstacleTracker::associate(double time_s, ColumnQuery map)
 			best = -1;
 		}
 
-		if (best < 0) {
+		Cluster measured;
+
+		if (best >= 0) {
+			measured = _clusters[static_cast<size_t>(best)];
+			_clusters[static_cast<size_t>(best)].taken = true;
+		} else if (!track.moving || !measure_near(predicted, track.radius_m, measured)) {
 			track.missed++;
 			track.position_m = predicted;   // coasts: a person passing behind a pillar keeps going
 			continue;
 		}
 
-		Cluster &c = _clusters[static_cast<size_t>(best)];
-		c.taken = true;
+		const Cluster &c = measured;
 		History &h = _history[i];
 		track.position_m = c.sum_m / c.points;
 		const Eigen::Vector2i extent = c.hi - c.lo + Eigen::Vector2i::Ones();
@@ -331,7 +369,7 @@ void MovingObstacleTracker::associate(double time_s, ColumnQuery map)
 	size_t kept = 0;
 
 	for (size_t i = 0; i < _track_count; i++) {
-		if (_tracks[i].missed > _settings.max_missed_frames) {
+		if (_tracks[i].missed > (_tracks[i].moving ? _settings.max_coast_frames : _settings.max_missed_frames)) {
 			continue;
 		}
 
@@ -358,6 +396,7 @@ void MovingObstacleTracker::associate(double time_s, ColumnQuery map)
 		track = TrackedObstacle{};
 		track.id = _next_id++;
 		track.position_m = c.sum_m / c.points;
+		track.first_seen_m = track.position_m;
 		const Eigen::Vector2i extent = c.hi - c.lo + Eigen::Vector2i::Ones();
 		track.radius_m = 0.5 * extent.maxCoeff() * cell;
 		track.z_min_m = c.z_min_m;
@@ -411,7 +450,8 @@ void MovingObstacleTracker::fit(TrackedObstacle &track, const History &h) const
 	}
 
 	track.velocity_m_s = velocity;
-	const bool counts = h.count >= _settings.min_frames;
+	track.travelled = track.travelled || (track.position_m - track.first_seen_m).norm() >= _settings.min_travel_m;
+	const bool counts = h.count >= _settings.min_frames && track.travelled;
 	track.moving = counts && speed >= (track.moving ? 0.5 : 1.0) * _settings.min_speed_m_s;
 }
 

@@ -43,9 +43,11 @@ struct MovingObstacleSettings {
 	double cell_m{0.2};
 	int cells_per_side{64};      ///< the footprint window, centred on the vehicle (12.8 m at 0.2 m)
 	/// The band of points, round the vehicle's height: what it could fly into. Points of a ceiling
-	/// or a floor would join every object under or over them into one cluster seen from above.
-	double band_below_m{1.0};
-	double band_above_m{0.5};
+	/// would join every object under them into one cluster seen from above: little above the
+	/// vehicle (a plan over the furniture climbs to 2.5 m under a 3 m ceiling), the height of a
+	/// person below it.
+	double band_below_m{2.0};
+	double band_above_m{0.2};
 	double z_floor_m{0.25};      ///< and above the ground
 	/// A cluster wider than this in x or y is structure (a wall, a table, a row of trees) and is
 	/// never tracked: what moves among the obstacles of a room or a forest is about a person's size.
@@ -61,7 +63,16 @@ struct MovingObstacleSettings {
 	/// drift of a static object's visible centroid as the vehicle flies past it (< 0.1 m/s).
 	double min_speed_m_s{0.25};
 	int min_frames{4};           ///< frames of a track before its velocity counts
+	/// ... and the distance it must have gone from where it was first seen: the centroid of a
+	/// crate jitters by a decimetre as the scan pattern samples other parts of it, which a fit
+	/// over 0.7 s reads as 0.3 m/s, but it stays where it is.
+	double min_travel_m{0.3};
 	int max_missed_frames{5};    ///< frames a track coasts on its velocity without a cluster
+	/// The same for a track that moves: a person walking past a pillar joins it into one cluster
+	/// larger than a person for up to a second, and keeps walking meanwhile.
+	int max_coast_frames{20};
+	/// A coasting track's gate grows by this a frame: a person turns a corner meanwhile.
+	double coast_gate_growth_m{0.05};
 	double max_speed_m_s{3.0};   ///< a faster fit is two objects confused, not a motion
 	int max_tracks{64};
 
@@ -78,6 +89,8 @@ struct TrackedObstacle {
 	double z_min_m{0.0}, z_max_m{0.0};
 	int frames{0};                   ///< frames it was seen in
 	int missed{0};                   ///< frames since it was last seen
+	Eigen::Vector2d first_seen_m{Eigen::Vector2d::Zero()};
+	bool travelled{false};           ///< has been min_travel_m from first_seen_m
 	bool moving{false};
 };
 
@@ -88,7 +101,8 @@ struct TrackedObstacle {
 ///
 /// Each frame: the points in the band are binned into footprint cells round the vehicle; clusters
 /// (8-connected) no larger than max_size_m are candidates; each track takes the nearest candidate
-/// within the gate of its prediction, the others start tracks. A track's velocity is the least-
+/// within the gate of its prediction (a moving track without one, the points round its
+/// prediction), the others start tracks. A track's velocity is the least-
 /// squares slope of its last kHistory centroids. No allocation after configure().
 class MovingObstacleTracker
 {
@@ -133,6 +147,8 @@ private:
 	/// Columns within corridor_radius_m of the corridor's positions (a track's history) are left out.
 	bool part_of_structure(int32_t label, ColumnQuery map, const History *corridor, double corridor_radius_m);
 	void associate(double time_s, ColumnQuery map);
+	/// The frame's points within radius_m (and a cell) of a moving track's prediction, as one cluster.
+	bool measure_near(const Eigen::Vector2d &predicted_m, double radius_m, Cluster &measured) const;
 	void fit(TrackedObstacle &track, const History &history) const;
 
 	MovingObstacleSettings _settings;

@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <limits>
+#include <random>
 #include <vector>
 
 #include <map/LocalOccupancyGrid.hpp>
@@ -78,13 +79,31 @@ TEST(MovingObstacleTracker, AWalkingBoxMovesAndTheWallAndThePillarDoNot)
 	EXPECT_NEAR(walker->velocity_m_s.y(), velocity.y(), 0.03);
 	EXPECT_LT((walker->position_m - (person - 0.1 * velocity)).norm(), 0.05);
 	EXPECT_NEAR(walker->radius_m, 0.35, 0.051);   // half the 0.6-0.8 m its cells cover
-	EXPECT_NEAR(walker->z_min_m, 0.3, 0.051);    // the band's part of it (0.25 to 1.7 m)
-	EXPECT_NEAR(walker->z_max_m, 1.7, 0.051);
+	// The band's part of it: from the floor's margin to 0.2 m above the vehicle at 1.2 m.
+	EXPECT_NEAR(walker->z_min_m, 0.3, 0.051);
+	EXPECT_NEAR(walker->z_max_m, 1.4, 0.051);
 	const TrackedObstacle *pillar = nearest_track(tracker, {2.0, -1.5});
 	ASSERT_NE(pillar, nullptr);
 	EXPECT_LT((pillar->position_m - Eigen::Vector2d(2.0, -1.5)).norm(), 0.05);
 	EXPECT_FALSE(pillar->moving);
 	EXPECT_EQ(tracker.tracks().size(), 2u) << "the wall is structure, never a track";
+}
+
+TEST(MovingObstacleTracker, AStaticObjectSeenInPartsDoesNotMove)
+{
+	// A 1 m crate of which each frame sees another part: its centroid jumps by up to 0.15 m.
+	MovingObstacleTracker tracker;
+	std::mt19937 random(7);
+	std::uniform_real_distribution<double> part(-0.15, 0.15);
+
+	for (int frame = 0; frame < 40; frame++) {
+		std::vector<Eigen::Vector3f> points;
+		add_box(points, {2.0 + part(random), 1.0 + part(random)}, {0.7, 0.7}, 1.0);
+		tracker.update(1'000'000 + 100'000 * static_cast<uint64_t>(frame), points, Eigen::Vector3d(0.0, 0.0, 1.2));
+		ASSERT_EQ(tracker.moving_count(), 0) << "frame " << frame;
+	}
+
+	EXPECT_EQ(tracker.tracks().size(), 1u);
 }
 
 TEST(MovingObstacleTracker, ATrackCoastsWhileItsObjectIsHiddenAndThenGoes)
@@ -103,10 +122,10 @@ TEST(MovingObstacleTracker, ATrackCoastsWhileItsObjectIsHiddenAndThenGoes)
 	ASSERT_EQ(tracker.moving_count(), 1);
 	const Eigen::Vector2d last_seen = tracker.tracks()[0].position_m;
 
-	for (int frame = 0; frame <= settings.max_missed_frames; frame++, time_us += 100'000) {
+	for (int frame = 0; frame <= settings.max_coast_frames; frame++, time_us += 100'000) {
 		tracker.update(time_us, {}, Eigen::Vector3d(0.0, 0.0, 1.0));
 
-		if (frame < settings.max_missed_frames) {
+		if (frame < settings.max_coast_frames) {
 			ASSERT_EQ(tracker.tracks().size(), 1u);
 			EXPECT_NEAR(tracker.tracks()[0].position_m.x(), last_seen.x() + 0.06 * (frame + 1), 0.02) << "coasting on its velocity";
 		}
