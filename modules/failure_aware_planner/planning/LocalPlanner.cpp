@@ -68,8 +68,10 @@ bool LocalPlanner::configure(const LocalPlannerSettings &settings)
 	stop.static_reach_m = settings.cost.clearance_m;
 	stop.safe_m = settings.tube_clearance_m;
 	_stopper.set_settings(stop);
+	// The geometric A* is the fallback where the kinodynamic one found nothing, often because
+	// there is no way: a budget it exhausts in 50-70 ms (forest, C_o 0.4 m) instead of 300 ms.
 	GridAstarSettings search;
-	search.max_nodes = 200000;
+	search.max_nodes = 50000;
 	_astar.configure(search);
 	_kinodynamic.configure(settings.kinodynamic);
 

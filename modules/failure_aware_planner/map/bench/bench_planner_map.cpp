@@ -37,6 +37,7 @@ constexpr size_t kPointsPerFrame = 20000;
 constexpr int kFrames = 60;
 constexpr int kOctoMapFrames = 8;
 constexpr int kSearchRepeats = 20;
+constexpr double kClearance_m = 0.4;  // C_o as the planner flies it (PLN_CLEARANCE)
 
 /// The thread's CPU time: the machine is shared, and a descheduled thread is no slower code.
 double cpu_ms()
@@ -228,6 +229,7 @@ void run(const Flight &flight)
 
 	for (const GridCase &c : cases) {
 		LocalOccupancyGridSettings s;
+		s.inflation_radius_m = kClearance_m;
 		s.ray_casting = c.ray_casting;
 		s.ray_block_cells = c.block_cells;
 		s.stop_near_sensor_m = c.stop_near_sensor_m;
@@ -409,9 +411,11 @@ int main()
 	}
 
 	std::printf("\n");
-	std::printf("| world | search (inflated local grid, C_o 0.3 m) | result | mean | p99 | expanded | path |\n");
+	std::printf("| world | search (inflated local grid, C_o %.1f m) | result | mean | p99 | expanded | path |\n", kClearance_m);
 	std::printf("|---|---|---|---|---|---|---|\n");
-	LocalOccupancyGrid grid;
+	LocalOccupancyGridSettings search_grid;
+	search_grid.inflation_radius_m = kClearance_m;
+	LocalOccupancyGrid grid(search_grid);
 
 	for (const Flight &f : flights) {
 		run_searches(f, grid);

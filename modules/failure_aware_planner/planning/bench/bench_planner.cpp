@@ -26,6 +26,10 @@ using rfa::planner::test::FrameSource;
 constexpr size_t kPointsPerFrame = 20000;
 constexpr int kFramesPerPlace = 8;  // turning on the spot: the map a vehicle has after a few sweeps
 constexpr int kRepeats = 5;
+// The clearances the planner flies with (PLN_CLEARANCE, PLN_CHECK_CLR, PLN_TUBE_CLR).
+constexpr double kClearance_m = 0.4;
+constexpr double kCheckClearance_m = 0.2;
+constexpr double kTubeClearance_m = 0.3;
 
 uint64_t thread_cpu_ns()
 {
@@ -34,8 +38,15 @@ uint64_t thread_cpu_ns()
 	return static_cast<uint64_t>(t.tv_sec) * 1000000000ull + static_cast<uint64_t>(t.tv_nsec);
 }
 
+LocalOccupancyGridSettings grid_settings()
+{
+	LocalOccupancyGridSettings s;
+	s.inflation_radius_m = kClearance_m;
+	return s;
+}
+
 struct Problem {
-	LocalOccupancyGrid grid;
+	LocalOccupancyGrid grid{grid_settings()};
 	PlanRequest request;
 };
 
@@ -95,6 +106,9 @@ double p99(std::vector<double> v)
 Row run(std::vector<Problem> &problems, FrontEnd front_end, OptimiserBackend backend, const DynamicLimits &limits)
 {
 	LocalPlannerSettings settings;
+	settings.cost.clearance_m = kClearance_m;
+	settings.min_clearance_m = kCheckClearance_m;
+	settings.tube_clearance_m = kTubeClearance_m;
 	settings.front_end = front_end;
 	settings.backend = backend;
 	LocalPlanner planner(settings, &thread_cpu_ns);
