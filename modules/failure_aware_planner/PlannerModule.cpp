@@ -389,8 +389,8 @@ void PlannerModule::answer_commands(uint64_t now_us)
 			const Eigen::Vector3d w(_uploaded.x_m[i], _uploaded.y_m[i], _uploaded.z_m[i]);
 
 			// What the map has seen, not where a person may walk: unknown space is accepted and
-			// checked again when seen, and a waypoint the final check would pass is accepted.
-			const double clearance_m = _planner.settings().min_clearance_m;
+			// checked again when seen. Within C_o of an obstacle the searches could not end there.
+			const double clearance_m = _planner.settings().cost.clearance_m;
 
 			if (!w.allFinite() || _grid.nearest_occupied_distance(w, clearance_m, true) < clearance_m) {
 				ack.result = Ack::RESULT_DENIED;
@@ -466,7 +466,8 @@ void PlannerModule::replan(uint64_t now_us, uint8_t reason)
 	request.z_min_m = _z_min_m;
 	request.z_max_m = _z_max_m;
 	request.global_path = {_global_path.data(), _global_path_size};
-	const double moved_s = static_cast<double>(now_us - std::min(now_us, _moving_time_us)) * 1e-6;
+	// Held at the look-ahead: without new frames a prediction says no more.
+	const double moved_s = std::min(static_cast<double>(now_us - std::min(now_us, _moving_time_us)) * 1e-6, _moving_horizon_s);
 
 	for (size_t i = 0; i < _moving_count; i++) {
 		_moving_now[i] = _moving[i];

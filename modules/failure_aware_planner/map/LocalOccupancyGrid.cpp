@@ -888,15 +888,19 @@ uint32_t LocalOccupancyGrid::set_predicted(std::span<const PredictedObstacle> ob
 		const bool finite = o.from_m.allFinite() && o.to_m.allFinite() && std::isfinite(o.radius_m) && std::isfinite(o.z_min_m)
 				    && std::isfinite(o.z_max_m);
 
-		if (!finite || o.radius_m < 0.0 || o.z_max_m < o.z_min_m || (o.to_m - o.from_m).norm() > 0.25 * _size.maxCoeff() * res) {
+		if (!finite || o.radius_m < 0.0 || o.z_max_m < o.z_min_m) {
 			continue;
 		}
 
-		const Eigen::Vector2d lo2 = o.from_m.cwiseMin(o.to_m) - Eigen::Vector2d::Constant(o.radius_m);
-		const Eigen::Vector2d hi2 = o.from_m.cwiseMax(o.to_m) + Eigen::Vector2d::Constant(o.radius_m);
+		// A sweep longer than a quarter of the window is cut there: beyond, the window moves first.
+		const double max_length_m = 0.25 * std::min(_size.x(), _size.y()) * res;
+		const Eigen::Vector2d sweep = o.to_m - o.from_m;
+		const Eigen::Vector2d to_m = sweep.norm() > max_length_m ? Eigen::Vector2d(o.from_m + sweep * (max_length_m / sweep.norm())) : o.to_m;
+		const Eigen::Vector2d lo2 = o.from_m.cwiseMin(to_m) - Eigen::Vector2d::Constant(o.radius_m);
+		const Eigen::Vector2d hi2 = o.from_m.cwiseMax(to_m) + Eigen::Vector2d::Constant(o.radius_m);
 		const Eigen::Vector3i lo = cell_of(Eigen::Vector3d(lo2.x(), lo2.y(), o.z_min_m));
 		const Eigen::Vector3i hi = cell_of(Eigen::Vector3d(hi2.x(), hi2.y(), o.z_max_m)) + Eigen::Vector3i::Ones();
-		const Eigen::Vector2d along = o.to_m - o.from_m;
+		const Eigen::Vector2d along = to_m - o.from_m;
 		const double length2 = along.squaredNorm();
 		const double radius2 = o.radius_m * o.radius_m;
 

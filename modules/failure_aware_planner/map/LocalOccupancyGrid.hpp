@@ -149,7 +149,8 @@ public:
 	/// Marks the cells of `obstacles` occupied besides what the frames observed, until the next
 	/// call, a move_to() that moves the window, or clear(): the queries and the inflation count them like observed cells;
 	/// the log-odds, and so the frames' updates, do not. At most kMaxPredictedCells cells, the
-	/// obstacles given first first; returns how many were marked. Non-finite obstacles are skipped.
+	/// obstacles given first first; returns how many were marked. Non-finite obstacles are skipped;
+	/// a sweep longer than a quarter of the window is cut to that length.
 	uint32_t set_predicted(std::span<const PredictedObstacle> obstacles);
 	uint32_t predicted_cell_count() const { return static_cast<uint32_t>(_predicted_addresses.size()); }
 	static constexpr size_t kMaxPredictedCells = 16384;
@@ -177,7 +178,8 @@ public:
 		       + (_seen.capacity() + _hit.capacity() + _ray_cast.capacity()) * sizeof(uint64_t)
 		       + (_offset_x.capacity() + _offset_y.capacity() + _offset_z.capacity() + _walk_offset.capacity() + _ray_cells.capacity()) * sizeof(uint32_t)
 		       + _ball_rows.capacity() * sizeof(BallRow) + (_ray_from.capacity() + _ray_to.capacity()) * sizeof(Eigen::Vector3d)
-		       + (_ray_key.capacity() + _ray_order.capacity() + _region_count.capacity()) * sizeof(uint32_t);
+		       + (_ray_key.capacity() + _ray_order.capacity() + _region_count.capacity()) * sizeof(uint32_t)
+		       + _predicted.capacity() * sizeof(uint64_t) + _predicted_addresses.capacity() * sizeof(uint32_t);
 	}
 	const LocalOccupancyGridSettings &settings() const { return _settings; }
 

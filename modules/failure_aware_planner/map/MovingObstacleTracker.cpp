@@ -8,6 +8,11 @@
 namespace rfa::planner
 {
 
+namespace
+{
+constexpr double kMaxStep_s = 0.5;
+}  // namespace
+
 bool MovingObstacleSettings::valid() const
 {
 	const auto positive = [](double v) { return std::isfinite(v) && v > 0.0; };
@@ -314,7 +319,8 @@ void MovingObstacleTracker::associate(double time_s, ColumnQuery map)
 	for (size_t i = 0; i < _track_count; i++) {
 		TrackedObstacle &track = _tracks[i];
 		// position_m is the estimate at the last frame, seen or coasted.
-		const Eigen::Vector2d predicted = track.position_m + track.velocity_m_s * (time_s - _previous_s);
+		// A gap in the frames is bridged by at most kMaxStep_s of the velocity.
+		const Eigen::Vector2d predicted = track.position_m + track.velocity_m_s * std::min(time_s - _previous_s, kMaxStep_s);
 		double best_m = _settings.gate_m + 0.5 * track.radius_m + track.missed * _settings.coast_gate_growth_m;
 		int best = -1;
 
@@ -333,9 +339,12 @@ void MovingObstacleTracker::associate(double time_s, ColumnQuery map)
 			}
 		}
 
+		bool structure = false;
+
 		if (best >= 0 && map && part_of_structure(best, map, &_history[i], track.radius_m + _settings.map_cell_m)) {
 			_clusters[static_cast<size_t>(best)].taken = true;   // no new track from it either
 			best = -1;
+			structure = true;   // and not the points round the prediction: they are the same
 		}
 
 		Cluster measured;
@@ -343,7 +352,7 @@ void MovingObstacleTracker::associate(double time_s, ColumnQuery map)
 		if (best >= 0) {
 			measured = _clusters[static_cast<size_t>(best)];
 			_clusters[static_cast<size_t>(best)].taken = true;
-		} else if (!track.moving || !measure_near(predicted, track.radius_m, measured)) {
+		} else if (structure || !track.moving || !measure_near(predicted, track.radius_m, measured)) {
 			track.missed++;
 			track.position_m = predicted;   // coasts: a person passing behind a pillar keeps going
 			continue;

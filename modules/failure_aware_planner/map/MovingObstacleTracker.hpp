@@ -68,8 +68,8 @@ struct MovingObstacleSettings {
 	/// over 0.7 s reads as 0.3 m/s, but it stays where it is.
 	double min_travel_m{0.3};
 	int max_missed_frames{5};    ///< frames a track coasts on its velocity without a cluster
-	/// The same for a track that moves: a person walking past a pillar joins it into one cluster
-	/// larger than a person for up to a second, and keeps walking meanwhile.
+	/// The same for a track that moves (2 s at 10 Hz): a person walking past a pillar joins it
+	/// into one cluster larger than a person for up to a second, and keeps walking meanwhile.
 	int max_coast_frames{20};
 	/// A coasting track's gate grows by this a frame: a person turns a corner meanwhile.
 	double coast_gate_growth_m{0.05};
@@ -143,7 +143,7 @@ private:
 	};
 
 	void find_clusters();
-	/// Whether the map's occupied columns joined to cluster `c` extend beyond max_size_m.
+	/// Whether the map's occupied columns joined to cluster `label` extend beyond max_size_m.
 	/// Columns within corridor_radius_m of the corridor's positions (a track's history) are left out.
 	bool part_of_structure(int32_t label, ColumnQuery map, const History *corridor, double corridor_radius_m);
 	void associate(double time_s, ColumnQuery map);

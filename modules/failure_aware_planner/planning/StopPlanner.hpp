@@ -37,10 +37,10 @@ struct StopQuality {
 };
 
 /// The stop to a hover when no plan is safe: a single min-jerk piece from the head to rest,
-/// straight ahead while that keeps C_o; else to the best point (StopQuality) among points up to
-/// 1 m round the straight stop, counting where each moving obstacle will be, so that a vehicle
-/// in the way of a person walking up steps aside, and not into its way. Ties go to the stop
-/// tried first (the straight one, the nearer offsets).
+/// straight ahead while that keeps safe_m (the tube clearance) of everything; else to the best
+/// point (StopQuality) among points up to 1 m round the straight stop, counting where each moving
+/// obstacle will be, so that a vehicle in the way of a person walking up steps aside, and not
+/// into its way. Ties go to the stop tried first (the straight one, the nearer offsets).
 class StopPlanner
 {
 public:

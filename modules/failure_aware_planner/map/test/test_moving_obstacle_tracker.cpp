@@ -290,8 +290,16 @@ TEST(LocalOccupancyGridPredicted, TheMarkedCellsAreBounded)
 	huge.z_min_m = -1.0;
 	huge.z_max_m = 1.0;
 	EXPECT_EQ(grid.set_predicted({&huge, 1}), LocalOccupancyGrid::kMaxPredictedCells);
-	huge.to_m = {100.0, 0.0};   // farther than a quarter of the window: not a prediction
-	EXPECT_EQ(grid.set_predicted({&huge, 1}), 0u);
+	// Farther than a quarter of the window (1.6 m): cut there.
+	PredictedObstacle fast;
+	fast.from_m = {-0.55, -0.45};
+	fast.to_m = {100.0, -0.45};
+	fast.radius_m = 0.1;
+	fast.z_min_m = 0.4;
+	fast.z_max_m = 0.6;
+	EXPECT_GT(grid.set_predicted({&fast, 1}), 0u);
+	EXPECT_EQ(grid.state({0.95, -0.45, 0.55}), CellState::occupied);
+	EXPECT_NE(grid.state({1.25, -0.45, 0.55}), CellState::occupied);
 }
 
 }  // namespace

@@ -278,6 +278,7 @@ TEST(LocalPlanner, AStopStepsAsideFromAPersonWalkingUpAndNotIntoItsWay)
 	// Walking away: the straight stop.
 	person.velocity_m_s = {0.0, 0.5};
 	const trajectory::PolynomialTrajectory straight = planner.brake(r, grid, &quality);
+	ASSERT_TRUE(straight.valid());
 	const uint64_t straight_end = straight.start_us + static_cast<uint64_t>(straight.total_duration_s() * 1e6);
 	EXPECT_LT((straight.evaluate(straight_end).position - r.head.position_m).norm(), 1e-9);
 }
