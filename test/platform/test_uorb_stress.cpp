@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 // Several publishers and subscribers on different threads: no torn message ever, and every
-// subscriber's received + lost accounts for every message it could have seen.
+// subscriber's received + lost accounts for every message it could have seen; blocking
+// subscriptions that come and go while a publisher calls them (a shell command waiting for its ack).
 #include <gtest/gtest.h>
 
 #include <atomic>
@@ -9,6 +10,7 @@
 
 #include <uORB/Publication.hpp>
 #include <uORB/Subscription.hpp>
+#include <uORB/SubscriptionBlocking.hpp>
 #include <uORB/topics/orb_test_large.hpp>
 #include <uORB/topics/orb_test_queue.hpp>
 
@@ -144,6 +146,50 @@ TEST(UorbStress, MillionSmallMessagesFourByFourThreads)
 TEST(UorbStress, LargeMessagesFourByFourThreads)
 {
 	stress(topic::orb_test_large, 200000);
+}
+
+// A publisher's thread calls every registered callback while other threads register blocking
+// subscriptions, wait on them and destroy them: a subscription must be out of the callback list
+// before any part of it is destroyed (ThreadSanitizer checks the object, vtable pointer included).
+TEST(UorbStress, BlockingSubscriptionsComeAndGoWhilePublished)
+{
+	constexpr int kWaiters = 3;
+	constexpr int kSubscriptionsPerWaiter = 2000;
+	uORB::Bus bus;
+	uORB::Publication<orb_test_queue_s> pub{topic::orb_test_queue, bus};
+	ASSERT_TRUE(pub.advertise());
+
+	std::atomic<int> waiters_done{0};
+	std::atomic<int> woken{0};
+	std::vector<std::thread> threads;
+
+	for (int w = 0; w < kWaiters; w++) {
+		threads.emplace_back([&] {
+			for (int i = 0; i < kSubscriptionsPerWaiter; i++) {
+				uORB::SubscriptionBlockingTyped<orb_test_queue_s> sub{topic::orb_test_queue, 0, bus};
+				EXPECT_TRUE(sub.register_callback());
+
+				if (sub.wait(std::chrono::milliseconds(10000))) {  // only a bound: woken at once
+					woken.fetch_add(1, std::memory_order_relaxed);
+				}
+			}
+
+			waiters_done.fetch_add(1, std::memory_order_release);
+		});
+	}
+
+	threads.emplace_back([&] {
+		for (uint64_t i = 1; waiters_done.load(std::memory_order_acquire) < kWaiters; i++) {
+			pub.publish(make<orb_test_queue_s>(0, i));
+		}
+	});
+
+	for (auto &thread : threads) {
+		thread.join();
+	}
+
+	// The publisher never stops while a waiter waits: every wait ends woken, none by its timeout.
+	EXPECT_EQ(woken.load(), kWaiters * kSubscriptionsPerWaiter);
 }
 
 }  // namespace

@@ -13,8 +13,10 @@ namespace uORB
 /// A subscription a shell thread can wait on (listener, a command waiting for its ack).
 /// The timeout is the operator's patience, measured on the host clock: in lockstep, time may
 /// not move at all while nothing steps the simulation. Not for work items: they never block.
-/// Untyped (any topic by its metadata); SubscriptionBlockingTyped<T> adds typed access.
-class SubscriptionBlocking : public SubscriptionCallback
+/// Untyped (any topic by its metadata); SubscriptionBlockingTyped<T> adds typed access around one.
+/// Final, like every class that implements call(): a derived class's destructor would rewrite the
+/// vtable pointer while a publisher still calls through it, before this destructor unregisters.
+class SubscriptionBlocking final : public SubscriptionCallback
 {
 public:
 	explicit SubscriptionBlocking(const orb_metadata *meta, uint8_t instance = 0, Bus &bus = Bus::global()) :
@@ -44,14 +46,19 @@ private:
 };
 
 template<typename T>
-class SubscriptionBlockingTyped final : public SubscriptionBlocking
+class SubscriptionBlockingTyped
 {
 public:
 	explicit SubscriptionBlockingTyped(Topic<T> topic, uint8_t instance = 0, Bus &bus = Bus::global()) :
-		SubscriptionBlocking(topic.meta, instance, bus) {}
+		_subscription(topic.meta, instance, bus) {}
 
-	bool update(T &dst) { return update_raw(&dst); }
-	bool copy(T &dst) { return copy_raw(&dst); }
+	bool register_callback() { return _subscription.register_callback(); }
+	bool wait(std::chrono::milliseconds timeout) { return _subscription.wait(timeout); }
+	bool update(T &dst) { return _subscription.update_raw(&dst); }
+	bool copy(T &dst) { return _subscription.copy_raw(&dst); }
+
+private:
+	SubscriptionBlocking _subscription;
 };
 
 }  // namespace uORB

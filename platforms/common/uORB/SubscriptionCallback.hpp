@@ -8,8 +8,9 @@ namespace uORB
 
 /// A subscription that is told on the publisher's thread when a new message arrives.
 /// call() must be short and must not block (schedule work, post a semaphore). A class that
-/// implements call() unregisters in its own destructor: by this one's, call() is pure again and its
-/// members are gone, while a publisher may be calling it (unregister_callback() waits for that).
+/// implements call() is final and unregisters in its own destructor: by this one's, call() is pure
+/// again and its members are gone, while a publisher may be calling it (unregister_callback() waits
+/// for that); a class derived from it would change the vtable pointer before that wait.
 class SubscriptionCallback : public SubscriptionBase
 {
 public:
