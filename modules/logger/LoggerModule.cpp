@@ -162,7 +162,7 @@ void LoggerModule::open_log(CreatedLog created, uint64_t now_us)
 	_opened_us = now_us;
 	_writing = true;
 	_collector.begin(*_writer, now_us, {
-		{"sys_name", "rfa"}, {"ver_sw", build_info::kGitRevision}, {"ver_sw_release", build_info::kVersion},
+		{"sys_name", "rfa"}, {"ver_sw", build_info::kGitHash}, {"ver_sw_release", build_info::kVersionCode},
 		{"ver_hw", build_info::kBoard}, {"sys_os_name", "Linux"}, {"sys_toolchain", build_info::kCompiler},
 		{"sys_build_type", build_info::kBuildType},
 	});

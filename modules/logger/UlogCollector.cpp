@@ -84,7 +84,7 @@ void UlogCollector::configure(const std::vector<ProfileEntry> &profile, ParamSto
 	_parameter_update_sub = std::make_unique<uORB::Subscription<parameter_update_s>>(topic::parameter_update, 0, bus);
 }
 
-void UlogCollector::begin(LogWriter &writer, uint64_t now_us, const std::vector<std::pair<std::string, std::string>> &info)
+void UlogCollector::begin(LogWriter &writer, uint64_t now_us, const InfoFields &info)
 {
 	_encoder.begin(writer, now_us, info, _formats);
 	write_parameters(writer, now_us, false);

@@ -42,7 +42,7 @@ public:
 	void configure(const std::vector<ProfileEntry> &profile, ParamStore &params, uORB::Bus &bus = uORB::Bus::global());
 
 	/// Starts a file: definitions with these info key/value pairs.
-	void begin(LogWriter &writer, uint64_t now_us, const std::vector<std::pair<std::string, std::string>> &info);
+	void begin(LogWriter &writer, uint64_t now_us, const InfoFields &info);
 	void collect(LogWriter &writer, uint64_t now_us);
 
 	/// Samples of interval-0 topics the bus overwrote before collect() read them, since begin().

@@ -7,6 +7,7 @@ Usage: test_ulog.py SOURCE_DIR BUILD_DIR
 """
 import json
 import os
+import re
 import random
 import resource
 import shutil
@@ -210,6 +211,15 @@ class SitlFlight(unittest.TestCase):
         for key in ('sys_name', 'ver_sw', 'ver_hw', 'sys_os_name'):
             self.assertIn(key, self.log.info)
         self.assertEqual(self.log.info['ver_hw'], 'rfa_sitl_default')
+        # As PX4 writes them: the commit's full hash, and the version as a uint32 0xMMmmpptt
+        # (type 0 for a development build, 255 for a release's tag).
+        self.assertRegex(self.log.info['ver_sw'], r'^([0-9a-f]{40}|unknown)$')
+        with open(os.path.join(ROOT, 'CMakeLists.txt')) as f:
+            major, minor, patch = (int(v) for v in re.search(r'project\(rfa VERSION (\d+)\.(\d+)\.(\d+)', f.read()).groups())
+        release = self.log.info['ver_sw_release']
+        self.assertIsInstance(release, int)
+        self.assertEqual(release >> 8, major << 16 | minor << 8 | patch)
+        self.assertIn(release & 0xFF, (0, 255))
         self.assertIn('FDD_GAMMA_P', self.log.params)
         self.assertTrue(any('rotor 0 propeller failed' in text for _, _, text in self.log.logged_messages),
                         self.log.logged_messages)

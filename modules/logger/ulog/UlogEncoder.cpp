@@ -12,8 +12,7 @@ int UlogEncoder::add_stream(std::string_view name, uint8_t instance)
 	return static_cast<int>(_streams.size()) - 1;
 }
 
-void UlogEncoder::begin(LogWriter &writer, uint64_t now_us, const std::vector<std::pair<std::string, std::string>> &info,
-			std::span<const Format> formats)
+void UlogEncoder::begin(LogWriter &writer, uint64_t now_us, const InfoFields &info, std::span<const Format> formats)
 {
 	_next_msg_id = 0;
 	_next_sync_us = now_us;
@@ -25,8 +24,8 @@ void UlogEncoder::begin(LogWriter &writer, uint64_t now_us, const std::vector<st
 	Message flags = flag_bits();
 	writer.add(flags, now_us);
 
-	for (const auto &[key, value] : info) {
-		Message m = ulog::info(key, value);
+	for (const InfoField &field : info) {
+		Message m = std::visit([&](const auto &value) { return ulog::info(field.key, value); }, field.value);
 		writer.add(m, now_us);
 	}
 

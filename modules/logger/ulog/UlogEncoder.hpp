@@ -7,12 +7,21 @@
 #include <string>
 #include <string_view>
 #include <utility>
+#include <variant>
 #include <vector>
 
 #include "LogWriter.hpp"
 
 namespace rfa::ulog
 {
+
+/// One 'I' message: a text ("char[N] key") or a 32-bit code ("uint32_t key", as PX4 writes
+/// ver_sw_release).
+struct InfoField {
+	std::string key;
+	std::variant<std::string, uint32_t> value;
+};
+using InfoFields = std::vector<InfoField>;
 
 /// The ULog side of a log file, without knowing where the data comes from: the definitions (flag
 /// bits, info, one format per message name, parameters), a subscription ('A') the first time a
@@ -33,9 +42,8 @@ public:
 	/// How many parameters the log tracks (their indices are 0..count-1).
 	void set_parameter_count(size_t count) { _logged_param_bits.assign(count, 0); }
 
-	/// Starts a file: flag bits, the info pairs and the formats. Streams are announced again.
-	void begin(LogWriter &writer, uint64_t now_us, const std::vector<std::pair<std::string, std::string>> &info,
-		   std::span<const Format> formats);
+	/// Starts a file: flag bits, the info fields and the formats. Streams are announced again.
+	void begin(LogWriter &writer, uint64_t now_us, const InfoFields &info, std::span<const Format> formats);
 
 	/// Writes parameter `index` if `changed_only` is false or its bits differ from the last written.
 	void parameter(LogWriter &writer, uint64_t now_us, size_t index, std::string_view name, bool is_float, uint32_t bits,

@@ -92,6 +92,16 @@ inline Message info(std::string_view key, std::string_view value)
 	return m;
 }
 
+/// 'I' with a 32-bit value: key "uint32_t name" (PX4's ver_sw_release, a version code).
+inline Message info(std::string_view key, uint32_t value)
+{
+	Message m('I');
+	char key_text[96];
+	const int n = std::snprintf(key_text, sizeof(key_text), "uint32_t %.*s", static_cast<int>(key.size()), key.data());
+	m.put<uint8_t>(static_cast<uint8_t>(n)).put_text(std::string_view(key_text, n)).put<uint32_t>(value);
+	return m;
+}
+
 /// 'P' parameter: "int32_t NAME" or "float NAME" and the value.
 inline Message parameter(std::string_view name, bool is_float, uint32_t bits)
 {

@@ -105,6 +105,32 @@ TEST(UlogEncoder, DefinitionsThenSubscriptionsAtFirstDataWithIdsInOrder)
 	EXPECT_EQ(msg_id_of(rs[10]), 0);
 }
 
+TEST(UlogEncoder, InfoAsTextOrAsAVersionCode)
+{
+	MemorySink sink;
+	UlogEncoder encoder;
+	{
+		LogWriter writer(sink, 64 * 1024);
+		writer.start(0);
+		encoder.begin(writer, 0, {{"sys_name", "rfa"}, {"ver_sw_release", uint32_t{0x01020300}}}, {});
+		writer.stop();
+	}
+
+	const std::vector<Record> rs = records(sink.bytes);
+	ASSERT_EQ(types_of(rs), "BII");
+	// key length, key, value: PX4's encodings of a string and of ver_sw_release.
+	const std::string text_key = "char[3] sys_name";
+	ASSERT_EQ(rs[1].payload.size(), 1 + text_key.size() + 3);
+	EXPECT_EQ(rs[1].payload[0], text_key.size());
+	EXPECT_EQ(std::string(rs[1].payload.begin() + 1, rs[1].payload.end()), text_key + "rfa");
+	const std::string code_key = "uint32_t ver_sw_release";
+	ASSERT_EQ(rs[2].payload.size(), 1 + code_key.size() + 4);
+	EXPECT_EQ(std::string(rs[2].payload.begin() + 1, rs[2].payload.begin() + 1 + static_cast<long>(code_key.size())), code_key);
+	uint32_t code = 0;
+	std::memcpy(&code, rs[2].payload.data() + 1 + code_key.size(), sizeof(code));
+	EXPECT_EQ(code, 0x01020300u);
+}
+
 TEST(UlogEncoder, OneSyncPerSecond)
 {
 	MemorySink sink;
