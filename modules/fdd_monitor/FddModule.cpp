@@ -75,6 +75,7 @@ DetectorSettings FddModule::detector_settings_from_params(const VehicleModel &ve
 	settings.motor_time_constant_tolerance = param_get<ParamId::FDD_MOT_TAU_TOL>();
 	settings.propeller_threshold = param_get<ParamId::FDD_GAMMA_P>();
 	settings.propeller_isolation = param_get<ParamId::FDD_PROP_ISO>();
+	settings.propeller_min_thrust_n = param_get<ParamId::FDD_PROP_MIN_T>();
 	settings.propeller_confirm_s = param_get<ParamId::FDD_PROP_CONF>();
 	settings.degraded_threshold = param_get<ParamId::FDD_DEGR_GAMMA>();
 	settings.degraded_confirm_s = param_get<ParamId::FDD_DEGR_CONF>();

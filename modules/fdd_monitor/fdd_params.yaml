@@ -58,6 +58,13 @@ parameters:
     max: 1.0
     unit: ''
     description: "Propeller isolation: a propeller loss (or partial loss) of rotor i is declared only while every other rotor's estimated thrust loss stays within this fraction of rotor i's. A model error in the yaw torque spreads over all four rotors alike (1: no isolation test)."
+  FDD_PROP_MIN_T:
+    type: float
+    default: 1.4
+    min: 0.0
+    max: 8.0
+    unit: N
+    description: "A rotor expected to lift less than this at its measured speed is not judged by the propeller observer (half a rotor's hover thrust): its loss fraction is then mostly model error, and a 180 deg yaw step that spins a pair down to idle read as a lost propeller. A rotor whose propeller goes is commanded up at once and judged then (0: every rotor judged)."
   FDD_PROP_CONF:
     type: float
     default: 0.02

@@ -91,6 +91,10 @@ bool DetectorSettings::valid(std::string *reason) const
 		return fail("the propeller isolation ratio must be in (0, 1]");
 	}
 
+	if (!(std::isfinite(propeller_min_thrust_n) && propeller_min_thrust_n >= 0.0)) {
+		return fail("the propeller detector's minimum expected thrust must be finite and not negative");
+	}
+
 	if (!(degraded_threshold < propeller_threshold)) {
 		return fail("the degraded threshold must stay below gamma_P");
 	}
@@ -322,7 +326,7 @@ bool FailureDetector::detect_propeller_loss(int i, const DetectorInput &in, bool
 	const DetectorSettings &s = _settings;
 	const RotorReport &r = _rotors[i];
 	// A rotor that turns as commanded but lifts (almost) nothing, alone.
-	const bool turning = r.motor_index > s.response_threshold;
+	const bool turning = r.motor_index > s.response_threshold && _observer.expected_thrust_n()[i] >= s.propeller_min_thrust_n;
 	const bool lost = turning && r.propeller_index > s.propeller_threshold && isolated_loss(i);
 
 	if (airborne && confirmed(_propeller_timer_s[i], lost, s.propeller_confirm_s)) {
@@ -337,7 +341,7 @@ void FailureDetector::detect_partial_loss(int i, const DetectorInput &in, bool a
 {
 	const DetectorSettings &s = _settings;
 	RotorReport &r = _rotors[i];
-	const bool turning = r.motor_index > s.response_threshold;
+	const bool turning = r.motor_index > s.response_threshold && _observer.expected_thrust_n()[i] >= s.propeller_min_thrust_n;
 
 	if (airborne && r.state == RotorState::ok
 	    && confirmed(_degraded_timer_s[i], turning && r.propeller_index > s.degraded_threshold && isolated_loss(i),

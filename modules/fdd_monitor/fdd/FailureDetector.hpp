@@ -31,6 +31,11 @@ struct DetectorSettings {
 	/// inertia) maps onto all four rotors alike, and on a rotor turning slowly in a yaw step it
 	/// reads as a lost propeller.
 	double propeller_isolation{0.5};
+	/// A rotor expected to lift less than this at its measured speed is not judged: its loss
+	/// fraction is then mostly the model's error (in a 180 deg yaw step the pair spun down to idle
+	/// reads as lost: the rotor inertia's reaction, 20 % off, is ten times kappa_t T). A rotor whose
+	/// propeller goes is commanded up at once, and judged then.
+	double propeller_min_thrust_n{1.4};
 	double observer_cutoff_hz{15.0};
 	double takeoff_angular_threshold_rad_s2{9.0};  ///< gamma_Q for alpha_x, alpha_y (at least)
 	/// gamma_Q is also at least this fraction of the angular acceleration a rotor lost at the

@@ -559,6 +559,26 @@ TEST(FailureDetector, YawStepsOfEverySizeDetectNothing)
 	}
 }
 
+TEST(FailureDetector, ARotorExpectedToLiftLittleIsJudgedOnceCommandedUp)
+{
+	// Rotor 0 at idle (its pair spun down in a yaw step) loses its propeller: at its measured speed it
+	// should lift 0.03 N, below FDD_PROP_MIN_T, so nothing is said; commanded back to hover thrust it
+	// is found within the propeller goal. A yaw step that spins a pair to idle on an airframe off its
+	// model (the SITL yaw manoeuvres with SIM_UNCERTAINTY 1) read as a lost propeller before.
+	PlantFeed feed(FlightPhase::flying, true);
+	feed.run_until_detection(0.2);
+	feed.command()[0] = 1500.0;
+	feed.run_until_detection(0.1);
+	feed.plant().motor(0).remove_propeller();
+	EXPECT_LT(feed.run_until_detection(0.1), 0.0) << "a rotor lifting almost nothing is not judged";
+	feed.command()[0] = kHoverRpm;
+	const double t = feed.run_until_detection(0.3);
+	EXPECT_GT(t, 0.0);
+	EXPECT_LE(t, 0.12);
+	EXPECT_EQ(feed.detector.failed_rotor(), 0);
+	EXPECT_EQ(feed.detector.rotors()[0].state, RotorState::propeller_failed);
+}
+
 TEST(FailureDetector, YawStepsOnAnAirframeOffItsModelDetectNothing)
 {
 	// The yaw torque is what a real airframe gets least right: kappa_t 20 % off per rotor, I_zz
@@ -574,6 +594,7 @@ TEST(FailureDetector, YawStepsOnAnAirframeOffItsModelDetectNothing)
 	auto yaw_steps_detect = [&](double isolation) {
 		DetectorSettings settings;
 		settings.propeller_isolation = isolation;
+		settings.propeller_min_thrust_n = 0.0;  // the isolation test alone: the slow pair judged too
 
 		for (const double step : {0.5, 0.7, 0.9}) {
 			for (const double sign : {1.0, -1.0}) {
