@@ -16,6 +16,8 @@ bool solve_ok
 float32[3] disturbance_force_n     # offset-free NMPC's force disturbance estimate, world frame [N] (0: off)
 float32[3] disturbance_torque_n_m  # torque disturbance estimate, body frame [N m]
 uint8 disturbance_state            # DISTURBANCE_*
+float32 cone_rad                   # on three rotors: the relaxed hover's cone of z_B round the spin axis at the first node [rad]
+float32 spin_gain_n_m_s            # on three rotors: the learnt gyroscopic gain across the spin beyond the model's [N m s] (SpinGainEstimator)
 uint8 MODE_NOMINAL = 0
 uint8 MODE_THREE_ROTORS = 1
 uint8 MODE_HOLD_LAST = 2

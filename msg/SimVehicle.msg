@@ -17,3 +17,4 @@ float32 rotor_inertia_kg_m2             # propeller and bell [kg m^2]
 float32[3] imu_misalignment_rad         # rotation vector, body to sensor axes [rad]
 float32[3] accel_scale
 float32[3] gyro_scale
+float32[4] three_rotor_cone_rad           # relaxed hover with rotor i lost: the body's cone round the spin axis [rad]; NaN: none exists

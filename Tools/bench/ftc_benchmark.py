@@ -11,7 +11,7 @@ side. Writes a Markdown table in the paper's layout and two CSV files (one line 
 row, method and uncertainty).
 
 Usage: ftc_benchmark.py BUILD_DIR [--seeds N] [--no-failure-runs N] [--jobs N]
-                        [--methods composite,fixeda,unifp] [--uncertainty 0,1] [--out DIR]
+                        [--methods composite,fixeda,unifp] [--uncertainty 0,1] [--rotors 0,1,2,3] [--out DIR]
 """
 import argparse
 import concurrent.futures
@@ -60,11 +60,12 @@ def run_scenario(rfa, scenario, seed, env_vars, method, uncertainty):
     return json.loads(lines[-1])
 
 
-def failure_job(row, method, seed):
+def failure_job(row, method, seed, rotor=0):
     name, scenario, unit, mode, (start, end), _ = row
-    rng = random.Random(f'{name}/{seed}')
+    # Rotor 0's instants are the paper's campaign's; the other rotors draw their own.
+    rng = random.Random(f'{name}/{seed}' if rotor == 0 else f'{name}/{seed}/rotor {rotor}')
     failure_time = round(rng.uniform(start, end), 3)
-    env = {'UNIT': unit, 'MODE': mode, 'ROTOR': 0, 'FAILURE_TIME_S': failure_time, 'FDD_MAX_S': 1e9,
+    env = {'UNIT': unit, 'MODE': mode, 'ROTOR': rotor, 'FAILURE_TIME_S': failure_time, 'FDD_MAX_S': 1e9,
            'STATE': 1 if unit == 'motor' else 2, 'SPEED': 2.0}
     return ('failure', name, method, seed, scenario, env)
 
@@ -97,6 +98,12 @@ def evaluate(kind, result):
         'altitude_drop_m': result['altitude_drop_m'],
         'max_spin_rad_s': result['max_spin_rad_s'],
         'rmse_after_m': after.get('rmse_m'),
+        # Whether the flown airframe has a relaxed hover with that rotor lost (sim status): no
+        # controller holds one that has none.
+        'three_rotor_hover': result.get('three_rotor_hover', True),
+        # Its cone: the gyroscopic gain across the spin nearly vanishes on some airframes, and the
+        # cone they need grows with it.
+        'three_rotor_cone_deg': result.get('three_rotor_cone_deg'),
     }
 
 
@@ -109,12 +116,17 @@ def summarise(records, passive=False):
         'fdd_mean_s': statistics.mean(times) if times and not passive else None,
         'fdd_max_s': max(times) if times and not passive else None,
         'sucr': 100.0 * sum(r['success'] for r in records) / n,
+        'holdable': sum(r['three_rotor_hover'] for r in records),
+        'sucr_holdable': (100.0 * sum(r['success'] for r in records if r['three_rotor_hover'])
+                          / max(sum(r['three_rotor_hover'] for r in records), 1)),
         'mdr': None if passive else 100.0 * sum(not r['detected'] for r in records) / n,
         'far': None if passive else 100.0 * sum(r['false_alarm'] for r in records) / n,
         'min_altitude_m': min(r['min_altitude_m'] for r in records),
         'altitude_drop_m': statistics.mean(r['altitude_drop_m'] for r in records),
         'max_spin_rad_s': max(r['max_spin_rad_s'] for r in records),
         'rmse_after_m': statistics.mean(rmses) if rmses else None,
+        'failed_cones_deg': sorted(r['three_rotor_cone_deg'] for r in records
+                                   if not r['success'] and r.get('three_rotor_cone_deg') is not None),
     }
 
 
@@ -130,6 +142,7 @@ def main():
     parser.add_argument('--jobs', type=int, default=os.cpu_count() or 1)
     parser.add_argument('--methods', default='composite,fixeda,unifp')
     parser.add_argument('--uncertainty', default='0,1', help='SIM_UNCERTAINTY values, each a set of columns')
+    parser.add_argument('--rotors', default='0', help='the rotors that fail, comma separated (the paper: 0)')
     parser.add_argument('--out', default=None)
     args = parser.parse_args()
     try:
@@ -138,6 +151,13 @@ def main():
         uncertainties = []
     if not uncertainties or any(not 0.0 <= u <= 2.0 for u in uncertainties):
         parser.error(f'--uncertainty takes values in [0, 2], comma separated (got {args.uncertainty})')
+
+    try:
+        rotors = sorted({int(r) for r in args.rotors.split(',') if r})
+    except ValueError:
+        rotors = []
+    if not rotors or any(not 0 <= r <= 3 for r in rotors):
+        parser.error(f'--rotors takes rotor numbers 0-3, comma separated (got {args.rotors})')
 
     methods = [m for m in args.methods.split(',') if m]
     unknown = [m for m in methods if m not in METHODS]
@@ -149,7 +169,7 @@ def main():
     out = args.out or os.path.join(args.build, 'bench', 'ftc')
     os.makedirs(out, exist_ok=True)
 
-    jobs = [failure_job(row, m, s) for row in ROWS for m in methods for s in range(1, args.seeds + 1)]
+    jobs = [failure_job(row, m, s, r) for row in ROWS for m in methods for s in range(1, args.seeds + 1) for r in rotors]
     jobs += [no_failure_job(m, s) for m in methods for s in range(1, args.no_failure_runs + 1)]
     yaw_runs = (args.no_failure_runs + 1) // 2
     jobs += [yaw_manoeuvre_job(m, s) for m in methods for s in range(1, yaw_runs + 1)]
@@ -164,14 +184,14 @@ def main():
             kind, name, method, seed, scenario, env, uncertainty = futures[future]
             record = evaluate(kind, future.result())
             record.update({'row': name, 'method': method, 'uncertainty': uncertainty, 'seed': seed,
-                           'failure_time_s': env.get('FAILURE_TIME_S', '')})
+                           'rotor': env.get('ROTOR', ''), 'failure_time_s': env.get('FAILURE_TIME_S', '')})
             records.append(record)
             if done % 10 == 0 or done == len(jobs):
                 elapsed = time.monotonic() - started
                 print(f'  {done}/{len(jobs)} runs, {elapsed:.0f} s, about {elapsed / done * (len(jobs) - done):.0f} s left',
                       flush=True)
 
-    records.sort(key=lambda r: (r['row'], r['method'], r['uncertainty'], r['seed']))
+    records.sort(key=lambda r: (r['row'], r['method'], r['uncertainty'], r['seed'], str(r['rotor'])))
     with open(os.path.join(out, 'ftc_runs.csv'), 'w', newline='') as f:
         writer = csv.DictWriter(f, fieldnames=list(records[0].keys()))
         writer.writeheader()
@@ -198,7 +218,11 @@ def main():
     lines = [f'| | metric | ' + ' | '.join(column_title(c) for c in columns) + ' |',
              '|---|---|' + '---|' * len(columns)]
     metrics = [('FDD time mean (s)', lambda s: fmt(s['fdd_mean_s'])), ('FDD time max (s)', lambda s: fmt(s['fdd_max_s'])),
-               ('SucR (%)', lambda s: fmt(s['sucr'], 1)), ('MDR (%)', lambda s: fmt(s['mdr'], 1)),
+               ('SucR (%)', lambda s: fmt(s['sucr'], 1)),
+               ('airframes with a relaxed hover', lambda s: f"{s['holdable']} of {s['runs']}"),
+               ('SucR of those (%)', lambda s: fmt(s['sucr_holdable'], 1)),
+               ('relaxed-hover cone of the failed runs (deg)',
+                lambda s: ', '.join(f'{c:.1f}' for c in s['failed_cones_deg']) or '-'), ('MDR (%)', lambda s: fmt(s['mdr'], 1)),
                ('FAR (%)', lambda s: fmt(s['far'], 1)), ('MiniA (m)', lambda s: fmt(s['min_altitude_m'])),
                ('altitude drop mean (m)', lambda s: fmt(s['altitude_drop_m'])),
                ('max spin (rad/s)', lambda s: fmt(s['max_spin_rad_s'], 1)),
@@ -208,7 +232,7 @@ def main():
         title = f'**{name}** ({summary[(name, columns[0])]["runs"]} runs each)'
         if not no_failure:
             title += f', goal FDD <= {goals[name]:.2f} s'
-        shown = [metrics[4]] + [metrics[2]] if no_failure else metrics
+        shown = [m for m in metrics if m[0] in ('FAR (%)', 'SucR (%)')][::-1] if no_failure else metrics
         for i, (label, value) in enumerate(shown):
             lines.append(f'| {title if i == 0 else ""} | {label} | ' + ' | '.join(value(summary[(name, c)]) for c in columns) + ' |')
     lines += ['', 'Paper, real flights (paper_results.md): altitude drop 0.55 m (1.0 m to 0.45 m) at a propeller strike while '

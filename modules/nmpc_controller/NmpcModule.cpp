@@ -136,11 +136,27 @@ void NmpcModule::apply_parameter_changes(uint64_t now_us)
 		// Switched either way: start from zero rather than from what was learnt before.
 		_observer.reset();
 		_solver.set_disturbance(Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero());
+		restart_spin_gain(_solver.failed_rotor());
 		_observer_enabled = enabled;
 	}
 
 	if (!_observer.set_params(observer_params_from_params())) {
 		_rejection.report("NMPC_DOB_* parameters are invalid, the previous ones stay", now_us);
+	}
+
+	const bool spin_enabled = param_get<params::ParamId::NMPC_SPIN_EST>() != 0;
+	SpinGainSettings spin = _spin_gain.settings();
+	spin.forgetting_time_s = param_get<params::ParamId::NMPC_SPIN_TAU>();
+
+	if (spin_enabled != _spin_gain_enabled || spin.forgetting_time_s != _spin_gain.settings().forgetting_time_s) {
+		// The fit restarts with the new setting; its failure stays.
+		_spin_gain_enabled = spin_enabled;
+
+		if (!_spin_gain.configure(spin)) {
+			_rejection.report("NMPC_SPIN_TAU is invalid, the previous one stays", now_us);
+		}
+
+		restart_spin_gain(_solver.failed_rotor());
 	}
 
 	// MPC_HORIZON, MPC_DT and MPC_SUBSTEPS need a restart (their reboot flag): the running shape stays.
@@ -183,6 +199,11 @@ int NmpcModule::status(Console &console)
 	console.print("disturbance estimate (%s): force %.3f %.3f %.3f N (world), torque %.4f %.4f %.4f N m (body)\n",
 		      disturbance_states[std::min<int>(_disturbance_state.load(), 2)], _disturbance[0].load(), _disturbance[1].load(),
 		      _disturbance[2].load(), _disturbance[3].load(), _disturbance[4].load(), _disturbance[5].load());
+	if (failed >= 0) {
+		console.print("relaxed hover: cone %.1f deg round the spin axis, learnt spin gain %.4f N m s (NMPC_SPIN_EST)\n",
+			      static_cast<double>(_cone_rad.load()) * 57.29578, static_cast<double>(_spin_gain_n_m_s.load()));
+	}
+
 	_rejection.print(console);
 
 	if (times.empty()) {
@@ -270,7 +291,35 @@ uint8_t NmpcModule::update_disturbance(const vehicle_odometry_s &odometry, uint8
 	const bool learn = airborne && source == nmpc_status_s::ODOMETRY_PRIMARY && thrust_measured;
 	const DisturbanceUpdate update = _observer.update(odometry.timestamp_sample, x0, commanded, learn);
 	_solver.set_disturbance(_observer.force_n(), _observer.torque_n_m());
+
+	// A stopped motor coasting down (freewheel) still lifts what the model takes as nothing: the fit
+	// starts once it has stopped.
+	const int failed = _solver.failed_rotor();
+	const bool coasting = failed >= 0 && _spin_wait_for_stop && x0[idx::t + failed] > kCoastingThrust_n;
+
+	if (coasting) {
+		_spin_sample_us = 0;
+
+	} else if (update == DisturbanceUpdate::updated && _spin_gain_enabled && failed >= 0) {
+		if (_spin_sample_us != 0 && odometry.timestamp_sample > _spin_sample_us) {
+			_spin_gain.update(static_cast<double>(odometry.timestamp_sample - _spin_sample_us) * 1e-6, _observer.raw_torque_n_m(),
+					  x0.segment<3>(idx::w));
+			const Eigen::Matrix2d gain = _spin_gain.rate_torque_n_m_s();
+			_solver.set_rate_torque(gain);
+			_observer.set_rate_torque(gain);
+		}
+
+		_spin_sample_us = odometry.timestamp_sample;
+	}
 	return update == DisturbanceUpdate::updated ? nmpc_status_s::DISTURBANCE_LEARNING : nmpc_status_s::DISTURBANCE_HELD;
+}
+
+void NmpcModule::restart_spin_gain(int failed_rotor)
+{
+	_spin_gain.start(_spin_gain_enabled ? failed_rotor : -1);
+	_spin_sample_us = 0;
+	_solver.set_rate_torque(Eigen::Matrix2d::Zero());
+	_observer.set_rate_torque(Eigen::Matrix2d::Zero());
 }
 
 void NmpcModule::update_references(uint64_t now_us, const vehicle_odometry_s &odometry)
@@ -294,6 +343,10 @@ void NmpcModule::update_references(uint64_t now_us, const vehicle_odometry_s &od
 		// The solver's model carries the disturbance estimate: the references hold against it.
 		_solver.reference(k) = flat_reference(flat, _solver.model(), failed, yaw);
 	}
+
+	// The turn from z_B to the spin axis: its angle is the cone.
+	const double axis_w = std::clamp(_solver.reference(0).axis[0], -1.0, 1.0);
+	_cone_rad.store(static_cast<float>(2.0 * std::acos(std::abs(axis_w))), std::memory_order_relaxed);
 }
 
 void NmpcModule::publish_motors(uint64_t now_us, uint64_t sample_us, const InputVector &thrust, bool armed_idle)
@@ -347,6 +400,7 @@ void NmpcModule::Run()
 		// A new flight learns its own disturbance (another payload, another battery).
 		_observer.reset();
 		_solver.set_disturbance(Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero());
+		restart_spin_gain(_solver.failed_rotor());
 	}
 
 	_was_armed = armed;
@@ -393,6 +447,8 @@ void NmpcModule::Run()
 		// A new failure configuration keeps the airframe part of the estimate and drops the yaw torque.
 		_observer.set_failed_rotor(failed);
 		_solver.set_disturbance(_observer.force_n(), _observer.torque_n_m());
+		restart_spin_gain(failed);
+		_spin_wait_for_stop = failed >= 0 && failure.state[failed] != rotor_failure_status_s::STATE_PROPELLER_FAILED;
 
 		_failed_rotor.store(failed);
 		_active = true;
@@ -454,6 +510,9 @@ void NmpcModule::Run()
 	status.mode = mode;
 	status.solve_ok = ok;
 	status.disturbance_state = disturbance_state;
+	status.spin_gain_n_m_s = static_cast<float>(_spin_gain.gain_n_m_s());
+	status.cone_rad = _cone_rad.load(std::memory_order_relaxed);
+	_spin_gain_n_m_s.store(status.spin_gain_n_m_s, std::memory_order_relaxed);
 	_disturbance_state.store(disturbance_state, std::memory_order_relaxed);
 
 	for (int i = 0; i < 3; i++) {

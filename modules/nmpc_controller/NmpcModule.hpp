@@ -23,6 +23,7 @@
 
 #include <nmpc/DisturbanceObserver.hpp>
 #include <nmpc/NmpcSolver.hpp>
+#include <nmpc/SpinGainEstimator.hpp>
 #include <trajectory/PolynomialTrajectory.hpp>
 #include <vehicle_model/VehicleModel.hpp>
 
@@ -59,6 +60,8 @@ private:
 	uint8_t update_disturbance(const vehicle_odometry_s &odometry, uint8_t source, const StateVector &x0,
 				   const InputVector &commanded, bool thrust_measured);
 	void update_references(uint64_t now_us, const vehicle_odometry_s &odometry);
+	/// The spin gain for `failed_rotor` (-1: none) from scratch: K = 0 in the solver and the observer.
+	void restart_spin_gain(int failed_rotor);
 	void publish_motors(uint64_t now_us, uint64_t sample_us, const InputVector &thrust, bool armed_idle);
 
 	static constexpr int kTimingSamples = 2000;
@@ -74,6 +77,11 @@ private:
 	bool _active{false};
 	DisturbanceObserver _observer;
 	bool _observer_enabled{true};
+	SpinGainEstimator _spin_gain;
+	bool _spin_gain_enabled{true};
+	uint64_t _spin_sample_us{0};  ///< the observer's last accepted sample on three rotors
+	bool _spin_wait_for_stop{false};  ///< a motor failure: the fit waits until the rotor has stopped
+	static constexpr double kCoastingThrust_n = 0.3;
 	bool _was_armed{false};
 	double _ground_z_m{0.0};  ///< odometry altitude while landed: where the ground is
 	uint8_t _last_source{nmpc_status_s::ODOMETRY_NONE};
@@ -90,6 +98,8 @@ private:
 	std::atomic<size_t> _timing_count{0};
 	std::array<std::atomic<float>, 6> _disturbance{};  ///< force [N] world, torque [N m] body
 	std::atomic<uint8_t> _disturbance_state{nmpc_status_s::DISTURBANCE_OFF};
+	std::atomic<float> _cone_rad{0.0f};        ///< the relaxed hover's cone at the first node
+	std::atomic<float> _spin_gain_n_m_s{0.0f};  ///< the learnt gain flown
 
 	uORB::Subscription<vehicle_odometry_s> _odometry_sub{topic::vehicle_odometry};
 	uORB::Subscription<vehicle_odometry_s> _inertial_sub{topic::vehicle_odometry_inertial};

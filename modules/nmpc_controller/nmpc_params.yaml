@@ -130,3 +130,20 @@ parameters:
     description: >-
       Bound on each body axis of the torque disturbance estimate (a 5 mm CoG offset makes 0.06 N m;
       one rotor at full thrust 0.39 N m in roll or pitch).
+  NMPC_SPIN_EST:
+    type: int32
+    default: 1
+    min: 0
+    max: 1
+    unit: ''
+    description: >-
+      On three rotors, learn the gyroscopic torque of the body rates across the spin beyond the
+      model's (the body's and the rotors' angular momentum nearly cancel, so a 10 % inertia error can
+      flip its sign) and fly the relaxed hover on it (1), or trust the model (0).
+  NMPC_SPIN_TAU:
+    type: float
+    default: 2.0
+    min: 0.2
+    max: 20.0
+    unit: s
+    description: Forgetting time of the spin-gain fit (recursive least squares).

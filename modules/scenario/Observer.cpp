@@ -45,6 +45,11 @@ void Observer::step()
 			_failures_seen = status.failures_injected;
 			metrics.failure({status.last_failure_time_s, unit_name(status.last_failure_unit),
 					 type_name(status.last_failure_type), status.last_failure_rotor});
+			sim_vehicle_s vehicle{};
+
+			if (_failures_seen == 1 && _sim_vehicle_sub.copy(vehicle) && status.last_failure_rotor < 4) {
+				metrics.three_rotor_hover(vehicle.three_rotor_cone_rad[status.last_failure_rotor]);
+			}
 		}
 
 		metrics.touchdown(status.impact_speed_m_s);

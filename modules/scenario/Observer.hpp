@@ -10,6 +10,7 @@
 #include <uORB/topics/planner_status.hpp>
 #include <uORB/topics/logger_status.hpp>
 #include <uORB/topics/rotor_failure_status.hpp>
+#include <uORB/topics/sim_vehicle.hpp>
 #include <uORB/topics/simulator_status.hpp>
 #include <uORB/topics/trajectory.hpp>
 #include <uORB/topics/vehicle_odometry.hpp>
@@ -42,6 +43,7 @@ private:
 	uORB::Subscription<trajectory_s> _trajectory_sub{topic::trajectory};
 	uORB::Subscription<vehicle_status_s> _vehicle_status_sub{topic::vehicle_status};
 	uORB::Subscription<simulator_status_s> _simulator_sub{topic::simulator_status};
+	uORB::Subscription<sim_vehicle_s> _sim_vehicle_sub{topic::sim_vehicle};
 	uORB::Subscription<vehicle_odometry_s> _truth_sub{topic::vehicle_odometry_groundtruth};
 	uORB::Subscription<vehicle_odometry_s> _estimate_sub{topic::vehicle_odometry};
 	uORB::Subscription<rotor_failure_status_s> _failure_sub{topic::rotor_failure_status};

@@ -78,6 +78,11 @@ sim_vehicle_s to_sim_vehicle(const Simulation &simulation)
 
 	v.yaw_damping_n_m_s = static_cast<float>(t.yaw_damping_n_m_s);
 	v.rotor_inertia_kg_m2 = static_cast<float>(t.rotor_inertia_kg_m2);
+
+	for (int i = 0; i < 4; i++) {
+		const RelaxedHover hover = three_rotor_hover(t, config.plant.vehicle.rotor_distance_m, i, config.plant.gravity_m_s2);
+		v.three_rotor_cone_rad[i] = hover.feasible ? static_cast<float>(hover.cone_rad) : NAN;
+	}
 	return v;
 }
 
@@ -292,6 +297,22 @@ int SimulatorModule::status(Console &console)
 	return kCommandOk;
 }
 
+void SimulatorModule::print_three_rotor_hover(Console &console, const sim_vehicle_s &v)
+{
+	console.print("  relaxed hover on three rotors, cone of z_B round the spin, with rotor");
+
+	for (int i = 0; i < 4; i++) {
+		const float cone = v.three_rotor_cone_rad[i];
+
+		if (std::isfinite(cone)) {
+			console.print(" %d lost: %.1f deg%s", i, static_cast<double>(cone) * 57.29578, i < 3 ? "," : "\n");
+
+		} else {
+			console.print(" %d lost: none%s", i, i < 3 ? "," : "\n");
+		}
+	}
+}
+
 void SimulatorModule::print_vehicle(Console &console)
 {
 	sim_vehicle_s v{};
@@ -305,6 +326,7 @@ void SimulatorModule::print_vehicle(Console &console)
 	if (v.exact) {
 		console.print("vehicle: the airframe model itself (SIM_UNCERTAINTY %.2f, seed %llu)\n", static_cast<double>(v.uncertainty),
 			      static_cast<unsigned long long>(v.seed));
+		print_three_rotor_hover(console, v);
 		return;
 	}
 
@@ -332,6 +354,7 @@ void SimulatorModule::print_vehicle(Console &console)
 		      v.imu_misalignment_rad[0] * 57.29578, v.imu_misalignment_rad[1] * 57.29578, v.imu_misalignment_rad[2] * 57.29578,
 		      relative(v.accel_scale[0], 1.0).c_str(), relative(v.accel_scale[1], 1.0).c_str(), relative(v.accel_scale[2], 1.0).c_str(),
 		      relative(v.gyro_scale[0], 1.0).c_str(), relative(v.gyro_scale[1], 1.0).c_str(), relative(v.gyro_scale[2], 1.0).c_str());
+	print_three_rotor_hover(console, v);
 }
 
 void SimulatorModule::run()

@@ -49,6 +49,7 @@ private:
 	void handle_commands();
 	void publish_sensors(const SensorOutputs &outputs);
 	void print_vehicle(Console &console);
+	static void print_three_rotor_hover(Console &console, const sim_vehicle_s &vehicle);
 	void publish_status(bool force);
 	void publish_lidar(std::span<const LidarReturn> returns);
 	std::array<double, 4> rotor_setpoints();

@@ -230,7 +230,7 @@ parameters:
     min: 0.0
     max: 2.0
     unit: ''
-    description: "Plant versus model: 0 = the plant is the controller's model (exact); 1 = a typical real vehicle: per-seed parameter spreads (mass +-5 %, CoG +-5 mm, inertia +-15 % common to the axes and +-5 % per axis, per rotor k_n +-8 %, kappa_t +-20 %, sigma +-30 %, max speed +-5 %, drag +-30 %, yaw damping +-30 %, rotor inertia +-20 %, IMU misalignment +-1 deg, accel scale +-2 %, gyro scale +-1 %, uniform) and the unmodelled effects (rotor drag SIM_RDRAG, inflow SIM_INFLOW, ground effect SIM_GND_EFF, battery sag SIM_BAT_R, rotor vibration SIM_VIB_ROTOR); values between scale the spreads, the effects act fully above 0."
+    description: "Plant versus model: 0 = the plant is the controller's model (exact); 1 = a typical real vehicle: per-seed parameter spreads (mass +-5 %, CoG +-2 mm in the rotor plane and +-5 mm in height, inertia +-15 % common to the axes and +-5 % per axis, per rotor k_n +-8 %, kappa_t +-20 %, sigma +-30 %, max speed +-5 %, drag +-30 %, yaw damping +-30 %, rotor inertia +-20 %, IMU misalignment +-1 deg, accel scale +-2 %, gyro scale +-1 %, uniform) and the unmodelled effects (rotor drag SIM_RDRAG, inflow SIM_INFLOW, ground effect SIM_GND_EFF, battery sag SIM_BAT_R, rotor vibration SIM_VIB_ROTOR); values between scale the spreads, the effects act fully above 0."
     reboot_required: true
   SIM_MASS_SCL:
     type: float

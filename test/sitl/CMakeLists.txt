@@ -65,6 +65,14 @@ rfa_add_scenario(sitl_fdd_hover_propeller_uncertain fdd_hover.rfa --seed 3 --set
 set_tests_properties(sitl_fdd_hover_propeller_uncertain PROPERTIES ENVIRONMENT
 	"RFA_UNIT=propeller;RFA_MODE=off;RFA_STATE=2;RFA_FDD_MAX_S=0.12;RFA_ROTOR=0")
 
+# The centre of gravity 2 mm towards the rotor that is lost (the exact plant otherwise): the two
+# rotors beside it cannot hold that torque and its opposite pushes the wrong way, so the relaxed
+# hover spins on a cone (the NMPC's reference, vehicle_model/RelaxedHover.hpp); a level spin crashed here.
+rfa_add_scenario(sitl_fdd_hover_cog_towards_lost_rotor fdd_hover.rfa --seed 4
+	--set SIM_COG_X=0.001414 --set SIM_COG_Y=0.001414)
+set_tests_properties(sitl_fdd_hover_cog_towards_lost_rotor PROPERTIES ENVIRONMENT
+	"RFA_UNIT=propeller;RFA_MODE=off;RFA_STATE=2;RFA_FDD_MAX_S=0.12;RFA_ROTOR=2")
+
 add_test(NAME sitl_determinism COMMAND ${RFA_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_determinism.py $<TARGET_FILE:rfa>
 	${scenarios}/failure_hover.rfa)
 set_tests_properties(sitl_determinism PROPERTIES LABELS sitl TIMEOUT 900)
@@ -72,9 +80,13 @@ set_tests_properties(sitl_determinism PROPERTIES LABELS sitl TIMEOUT 900)
 # No failure, manoeuvres that drive the rotors hard against each other (yaw steps, gotos with heading
 # changes): the detector must stay silent.
 rfa_add_scenario(sitl_fdd_yaw_manoeuvres fdd_yaw_manoeuvres.rfa --seed 2)
+# The same on an airframe off its model: the 180 deg step spins a pair to idle, which read as a lost
+# propeller before FDD_PROP_MIN_T.
+rfa_add_scenario(sitl_fdd_yaw_manoeuvres_uncertain fdd_yaw_manoeuvres.rfa --seed 1 --set SIM_UNCERTAINTY=1)
+set_tests_properties(sitl_fdd_yaw_manoeuvres_uncertain PROPERTIES ENVIRONMENT "RFA_WIND_M_S=0.5;RFA_GUST_M_S=0.5")
 
 # Long flights that repeat the code paths of shorter ones: the ASan tree leaves them out (Makefile).
-set_tests_properties(sitl_fdd_yaw_manoeuvres sitl_fdd_no_failure sitl_determinism sitl_headline_uncertain
+set_tests_properties(sitl_fdd_yaw_manoeuvres sitl_fdd_yaw_manoeuvres_uncertain sitl_fdd_no_failure sitl_determinism sitl_headline_uncertain
 	sitl_lemniscate_1ms_uncertain sitl_hover_uncertain sitl_fdd_hover_motor_uncertain sitl_fdd_hover_propeller_uncertain
 	sitl_failure_hover_rotor1 sitl_failure_hover_rotor2 sitl_failure_hover_rotor3
 	sitl_failure_lemniscate_rotor1 sitl_failure_lemniscate_rotor2 sitl_failure_lemniscate_rotor3

@@ -1,7 +1,7 @@
 # SPDX-License-Identifier: MIT
 # The airframe's physical description (DESIGN.md section 5) and rotor geometry, used by the
 # simulator, the controllers and failure detection. `vehicle_model_params` reads VEH_* (modules only).
-add_library(vehicle_model STATIC RotorGeometry.cpp VehicleModel.cpp)
+add_library(vehicle_model STATIC RotorGeometry.cpp VehicleModel.cpp RelaxedHover.cpp)
 target_include_directories(vehicle_model PUBLIC ${RFA_LIB_INCLUDE})
 target_link_libraries(vehicle_model PUBLIC Eigen3::Eigen)
 

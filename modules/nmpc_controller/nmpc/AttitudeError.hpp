@@ -50,4 +50,12 @@ std::array<S, 4> attitude_residual(const std::array<S, 4> &q, const std::array<d
 	return {x * d - y * e, y * d + x * e, x * x + y * y, e};
 }
 
+/// q (x) r: the attitude of a body-fixed frame turned by r from the body (Hamilton, w x y z).
+template<typename S>
+std::array<S, 4> compose(const std::array<S, 4> &q, const std::array<double, 4> &r)
+{
+	return {q[0] * r[0] - q[1] * r[1] - q[2] * r[2] - q[3] * r[3], q[0] * r[1] + q[1] * r[0] + q[2] * r[3] - q[3] * r[2],
+		q[0] * r[2] - q[1] * r[3] + q[2] * r[0] + q[3] * r[1], q[0] * r[3] + q[1] * r[2] - q[2] * r[1] + q[3] * r[0]};
+}
+
 }  // namespace rfa::nmpc

@@ -85,6 +85,14 @@ public:
 	/// the force and the roll and pitch torque (the same airframe), drops the yaw torque, and the
 	/// next sample only anchors.
 	void set_failed_rotor(int rotor);
+	/// The learnt roll and pitch torque per body rate the prediction carries (SpinGainEstimator);
+	/// ignored if not finite.
+	void set_rate_torque(const Eigen::Matrix2d &rate_torque_n_m_s)
+	{
+		if (rate_torque_n_m_s.allFinite()) {
+			_model.rate_torque_n_m_s = rate_torque_n_m_s;
+		}
+	}
 	int failed_rotor() const { return _failed_rotor; }
 
 	/// One measured state (thrust states: measured rotor thrusts [N]) at `sample_us` with the rotor

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "FlatReference.hpp"
 
+#include <vehicle_model/RelaxedHover.hpp>
+
 #include <algorithm>
 
 #include <Eigen/Geometry>
@@ -39,14 +41,14 @@ StageReference flat_reference(const trajectory::FlatState &flat, const ModelPara
 	r.rate = Eigen::Vector3d(-h.dot(y_b), h.dot(x_b), 0.0);
 
 	if (failed_rotor >= 0 && failed_rotor < 4) {
-		constexpr int kOpposite[4] = {1, 0, 3, 2};  // DESIGN.md section 5
-		const int opposite = kOpposite[failed_rotor];
-
-		for (int i = 0; i < 4; i++) {
-			r.thrust[i] = (i == failed_rotor || i == opposite) ? 0.0 : thrust / 2.0;
-		}
-
-		r.rate.setZero();
+		// The steady spin of the disturbed model: its rotor thrusts, its body rates and the spin axis
+		// the attitude cost holds along the force (the body z axis on a cone round it).
+		const RelaxedHover hover = relaxed_hover(m, m.torque_disturbance_n_m, failed_rotor, thrust, 0.6, m.rate_torque_n_m_s);
+		r.thrust = hover.thrust_n;
+		r.rate = hover.rate_rad_s;
+		const Eigen::Vector3d &n = hover.axis;
+		const Eigen::Quaterniond turn = Eigen::Quaterniond(1.0 + n.z(), -n.y(), n.x(), 0.0).normalized();
+		r.axis = {turn.w(), turn.x(), turn.y(), turn.z()};
 
 	} else {
 		// M_t's rows are orthogonal (DESIGN.md section 5): t_i = T/4 + sum_j tau_j s_ij / (4 l_j) for the

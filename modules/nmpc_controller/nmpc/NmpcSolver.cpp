@@ -186,6 +186,17 @@ bool NmpcSolver::set_disturbance(const Eigen::Vector3d &force_n, const Eigen::Ve
 	return true;
 }
 
+bool NmpcSolver::set_rate_torque(const Eigen::Matrix2d &rate_torque_n_m_s)
+{
+	if (!rate_torque_n_m_s.allFinite()) {
+		return false;
+	}
+
+	_model.rate_torque_n_m_s = rate_torque_n_m_s;
+	_prepared = false;
+	return true;
+}
+
 void NmpcSolver::initialise(const StateVector &x0, const InputVector &u)
 {
 	InputVector input = u;
@@ -273,14 +284,16 @@ void NmpcSolver::residual(int node, const StateVector &x, Eigen::Matrix<double, 
 
 	using D4 = Dual<4>;
 	const std::array<D4, 4> q{D4(x[idx::q], 0), D4(x[idx::q + 1], 1), D4(x[idx::q + 2], 2), D4(x[idx::q + 3], 3)};
-	const std::array<D4, 4> attitude = attitude_residual(q, ref.attitude);
+	const bool turned = ref.axis[0] != 1.0;
+	const std::array<D4, 4> attitude = attitude_residual(turned ? compose(q, ref.axis) : q, ref.attitude);
 
 	for (int i = 0; i < 4; i++) {
 		r[3 + i] = attitude[i].v;
 	}
 
 	for (int i = 0; i < 3; i++) {
-		const double rate = x[idx::w + i];
+		// On three rotors the bound is on the rates beyond the relaxed hover's: its cone is no manoeuvre.
+		const double rate = x[idx::w + i] - (_failed_rotor >= 0 ? ref.rate[i] : 0.0);
 		const double limit = _settings.rate_max_rad_s[i];
 		r[17 + i] = rate > limit ? rate - limit : (rate < -limit ? rate + limit : 0.0);
 	}

@@ -53,6 +53,9 @@ struct StageReference {
 	Eigen::Vector3d position{Eigen::Vector3d::Zero()};
 	Eigen::Vector3d velocity{Eigen::Vector3d::Zero()};
 	std::array<double, 4> attitude{1, 0, 0, 0};  ///< w x y z
+	/// The body-fixed frame whose attitude the cost compares with `attitude`, as a turn from the
+	/// body (w x y z): none, or on three rotors the one whose z is the relaxed hover's spin axis.
+	std::array<double, 4> axis{1, 0, 0, 0};
 	Eigen::Vector3d rate{Eigen::Vector3d::Zero()};
 	Eigen::Vector4d thrust{Eigen::Vector4d::Zero()};
 	Eigen::Vector4d input{Eigen::Vector4d::Zero()};
@@ -114,6 +117,9 @@ public:
 	/// The disturbance the prediction carries over the whole horizon from the next prepare() on
 	/// (force world frame [N], torque body frame [N m]); refused, changing nothing, if not finite.
 	bool set_disturbance(const Eigen::Vector3d &force_n, const Eigen::Vector3d &torque_n_m);
+	/// The learnt roll and pitch torque per body rate (ModelParams::rate_torque_n_m_s) from the next
+	/// prepare() on; refused, changing nothing, if not finite.
+	bool set_rate_torque(const Eigen::Matrix2d &rate_torque_n_m_s);
 	/// The prediction model, with its current disturbance.
 	const ModelParams &model() const { return _model; }
 

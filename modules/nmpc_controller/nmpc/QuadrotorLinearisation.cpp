@@ -108,8 +108,9 @@ StageJacobian stage_jacobian(const Eigen::Matrix<double, kRigid, 1> &x, const Ei
 		}
 	}
 
-	J.ww << 0, ((iyy - izz) * wz - h_z) / ixx, (iyy - izz) * wy / ixx,
-	     ((izz - ixx) * wz + h_z) / iyy, 0, (izz - ixx) * wx / iyy,
+	const Eigen::Matrix2d &K = m.rate_torque_n_m_s;
+	J.ww << K(0, 0) / ixx, ((iyy - izz) * wz - h_z + K(0, 1)) / ixx, (iyy - izz) * wy / ixx,
+	     ((izz - ixx) * wz + h_z + K(1, 0)) / iyy, K(1, 1) / iyy, (izz - ixx) * wx / iyy,
 	     (ixx - iyy) * wy / izz, (ixx - iyy) * wx / izz, -m.yaw_damping_n_m_s / izz;
 
 	for (int i = 0; i < 4; i++) {

@@ -39,6 +39,9 @@ struct ModelParams : RigidBodyParams {
 
 	Eigen::Vector3d force_disturbance_n{Eigen::Vector3d::Zero()};     ///< world frame
 	Eigen::Vector3d torque_disturbance_n_m{Eigen::Vector3d::Zero()};  ///< body frame
+	/// Roll and pitch torque per roll and pitch rate beyond the model's gyroscopic torque [N m s],
+	/// learnt on three rotors (SpinGainEstimator.hpp): torque_xy += K w_xy.
+	Eigen::Matrix2d rate_torque_n_m_s{Eigen::Matrix2d::Zero()};
 
 	/// The rigid body's invariants and finite disturbances.
 	bool valid(std::string *reason = nullptr) const
@@ -47,7 +50,7 @@ struct ModelParams : RigidBodyParams {
 			return false;
 		}
 
-		if (!force_disturbance_n.allFinite() || !torque_disturbance_n_m.allFinite()) {
+		if (!force_disturbance_n.allFinite() || !torque_disturbance_n_m.allFinite() || !rate_torque_n_m_s.allFinite()) {
 			if (reason != nullptr) {
 				*reason = "the disturbance must be finite";
 			}
@@ -121,9 +124,10 @@ std::array<S, kNx> rigid_body_derivative(const std::array<S, kNx> &x, const std:
 		}
 	}
 
-	// Euler: I w' = tau - w x I w - w x h
-	dx[idx::w] = (tau_x + (iyy - izz) * wy * wz - wy * h_z) / ixx;
-	dx[idx::w + 1] = (tau_y + (izz - ixx) * wz * wx + wx * h_z) / iyy;
+	// Euler: I w' = tau - w x I w - w x h (+ K w_xy, the learnt rest)
+	const Eigen::Matrix2d &K = m.rate_torque_n_m_s;
+	dx[idx::w] = (tau_x + (iyy - izz) * wy * wz - wy * h_z + K(0, 0) * wx + K(0, 1) * wy) / ixx;
+	dx[idx::w + 1] = (tau_y + (izz - ixx) * wz * wx + wx * h_z + K(1, 0) * wx + K(1, 1) * wy) / iyy;
 	dx[idx::w + 2] = (tau_z + (ixx - iyy) * wx * wy + reaction_z) / izz;
 	return dx;
 }

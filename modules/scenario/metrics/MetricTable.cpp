@@ -58,6 +58,14 @@ constexpr Metric kMetrics[] = {
 		[](const ScenarioMetrics & m) { return m.altitude_drop_m(); }, SummaryFormat::kFixed, 4
 	},
 	{
+		"three_rotor_hover", "", "1 if the flown airframe has a relaxed hover with the first failed rotor lost (sim status: its cone), 0 if none exists (no controller can hold it); 1 without a failure",
+		[](const ScenarioMetrics & m) { return flag(m.three_rotor_hover_exists()); }, SummaryFormat::kFlag, 0
+	},
+	{
+		"three_rotor_cone_deg", "deg", "the cone of z_B round the spin axis in that relaxed hover (0: a level spin); null in the summary without a failure or without a relaxed hover",
+		[](const ScenarioMetrics & m) { return m.three_rotor_cone_deg(); }, SummaryFormat::kFixed, 1
+	},
+	{
 		"min_clearance_m", "m", "smallest gap between the vehicle's contact sphere (0.15 m) and an obstacle, the ground aside, at 100 Hz; null in the summary when none came within 2 m",
 		[](const ScenarioMetrics & m) { return m.min_clearance_m(); }, SummaryFormat::kFixed, 3
 	},

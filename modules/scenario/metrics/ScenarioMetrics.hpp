@@ -57,6 +57,9 @@ public:
 
 	/// The body sphere's gap to the nearest obstacle (the simulator's, infinity when far).
 	void clearance(double gap_m) { _min_clearance_m = std::min(_min_clearance_m, gap_m); }
+	/// The flown airframe's relaxed-hover cone with the first failed rotor lost (sim_vehicle), NaN
+	/// when it has none: whether any controller could hold it on three rotors.
+	void three_rotor_hover(double cone_rad) { _three_rotor_cone_rad = cone_rad; }
 
 	/// The planner's mission: its waypoints reached and, once complete, its time.
 	void mission(int waypoints_reached, double mission_time_s)
@@ -97,6 +100,13 @@ public:
 	bool crashed() const { return _crashed; }
 	double max_touchdown_speed_m_s() const { return _max_touchdown_speed_m_s; }
 	double min_clearance_m() const { return _min_clearance_m; }
+	/// 1 without a failure or when a relaxed hover exists, 0 when it does not.
+	bool three_rotor_hover_exists() const { return !std::isnan(_three_rotor_cone_rad); }
+	/// Its cone [deg]; infinite without a failure or without a relaxed hover.
+	double three_rotor_cone_deg() const
+	{
+		return std::isfinite(_three_rotor_cone_rad) ? _three_rotor_cone_rad * 57.29577951308232 : std::numeric_limits<double>::infinity();
+	}
 	int waypoints_reached() const { return _waypoints_reached; }
 	double mission_time_s() const { return _mission_time_s; }
 	bool collided() const { return _collided; }
@@ -129,6 +139,7 @@ private:
 	bool _crashed{false};
 	double _max_touchdown_speed_m_s{0.0};
 	double _min_clearance_m{std::numeric_limits<double>::infinity()};
+	double _three_rotor_cone_rad{std::numeric_limits<double>::infinity()};
 	int _waypoints_reached{0};
 	double _mission_time_s{std::numeric_limits<double>::infinity()};
 	bool _collided{false};

@@ -1,6 +1,12 @@
 // SPDX-License-Identifier: MIT
 #include "VehicleDeviation.hpp"
 
+#include <algorithm>
+
+#include <Eigen/Geometry>
+
+#include <vehicle_model/RotorGeometry.hpp>
+
 #include "Random.hpp"
 
 namespace rfa::sim
@@ -73,7 +79,9 @@ VehicleDeviation draw_deviation(double uncertainty, uint64_t seed, const Uncerta
 	auto vector_scale = [&](double half_width) { return Eigen::Vector3d(Eigen::Vector3d::Ones() + vector_offset(half_width)); };
 
 	d.mass_scale = scale(s.mass);
-	d.cog_offset_m = vector_offset(s.cog_m);
+	d.cog_offset_m.x() = offset(s.cog_horizontal_m);
+	d.cog_offset_m.y() = offset(s.cog_horizontal_m);
+	d.cog_offset_m.z() = offset(s.cog_vertical_m);
 	const double inertia_common = scale(s.inertia);
 	d.inertia_scale = inertia_common * vector_scale(s.inertia_axis);
 
@@ -111,6 +119,42 @@ VehicleTruth flown_vehicle(const VehicleModel &m, double rotor_inertia_kg_m2, co
 	t.yaw_damping_n_m_s = m.yaw_damping_n_m_s * d.yaw_damping_scale;
 	t.rotor_inertia_kg_m2 = rotor_inertia_kg_m2 * d.rotor_inertia_scale;
 	return t;
+}
+
+RelaxedHover three_rotor_hover(const VehicleTruth &t, double rotor_distance_m, int failed_rotor, double gravity_m_s2)
+{
+	if (failed_rotor < 0 || failed_rotor > 3) {
+		RelaxedHover none;
+		none.feasible = false;
+		return none;
+	}
+
+	const int opposite = RotorGeometry::kOpposite[failed_rotor];
+	RigidBodyParams body;
+	body.mass_kg = t.mass_kg;
+	body.inertia_kg_m2 = t.inertia_kg_m2;
+	body.rotor_distance_m = rotor_distance_m;
+	body.yaw_damping_n_m_s = t.yaw_damping_n_m_s;
+	body.rotor_inertia_kg_m2 = t.rotor_inertia_kg_m2;
+	body.gravity_m_s2 = gravity_m_s2;
+	double kappa = 0.0, kn = 0.0, thrust_max = 1e9;
+
+	for (int i = 0; i < 4; i++) {
+		if (i != failed_rotor && i != opposite) {
+			const RotorTruth &r = t.rotors[i];
+			kappa += 0.5 * r.yaw_torque_coefficient_m;
+			kn += 0.5 * r.thrust_coefficient_n_rpm2;
+			thrust_max = std::min(thrust_max, r.thrust_coefficient_n_rpm2 * r.rpm_max * r.rpm_max);
+		}
+	}
+
+	body.yaw_torque_coefficient_m = kappa;
+	body.thrust_coefficient_n_rpm2 = kn;
+	body.rotor_thrust_max_n = thrust_max;
+	// The thrust acts at r_i - c from the CoG: beyond the rotors' own torque, -c x T z_B.
+	const double weight_n = t.mass_kg * gravity_m_s2;
+	const Eigen::Vector3d cog_torque = -t.cog_offset_m.cross(Eigen::Vector3d(0.0, 0.0, weight_n));
+	return relaxed_hover(body, cog_torque, failed_rotor, weight_n);
 }
 
 }  // namespace rfa::sim

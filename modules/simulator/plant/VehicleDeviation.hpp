@@ -6,6 +6,7 @@
 
 #include <Eigen/Core>
 
+#include <vehicle_model/RelaxedHover.hpp>
 #include <vehicle_model/VehicleModel.hpp>
 
 namespace rfa::sim
@@ -40,7 +41,11 @@ struct VehicleDeviation {
 /// identified model (relative unless the name says otherwise).
 struct UncertaintySpread {
 	double mass{0.05};
-	double cog_m{0.005};
+	/// CoG: a vehicle meant to fly on three rotors is balanced on its diagonals, which finds the
+	/// centre within about 2 mm in the rotor plane (about 3 mm towards a lost rotor leaves no hover
+	/// for any controller: RelaxedHover.hpp); the height of the CoG is not balanced that way.
+	double cog_horizontal_m{0.002};
+	double cog_vertical_m{0.005};
 	/// Inertia: one error common to the three axes (how far the identification is off) and a
 	/// smaller one per axis; independent 15 % per axis would make I_zz - I_xx, the gyroscopic
 	/// coupling a spinning three-rotor flight lives on, anything from 0 to twice the model's.
@@ -81,5 +86,11 @@ struct VehicleTruth {
 };
 
 VehicleTruth flown_vehicle(const VehicleModel &model, double rotor_inertia_kg_m2, const VehicleDeviation &deviation);
+
+/// The relaxed hover the flown airframe has with rotor `failed_rotor` lost (RelaxedHover.hpp): the
+/// torque of its CoG offset under its weight, the pair's mean kappa_t and k_n, the weaker one's top
+/// thrust. No controller holds an airframe that has none (`feasible` false): a CoG a few millimetres
+/// towards the lost rotor, or a spin at which the rotors' momentum cancels the body's.
+RelaxedHover three_rotor_hover(const VehicleTruth &truth, double rotor_distance_m, int failed_rotor, double gravity_m_s2);
 
 }  // namespace rfa::sim

@@ -44,8 +44,8 @@ TEST(VehicleDeviation, TheDrawOrderIsFixed)
 	// the same numbers from any compiler, so a seed names one vehicle everywhere.
 	rfa::sim::Random random(1);
 	const double mass = 1.0 + random.uniform(-1.0, 1.0) * 0.05;
-	const double cog_x = random.uniform(-1.0, 1.0) * 0.005;
-	const double cog_y = random.uniform(-1.0, 1.0) * 0.005;
+	const double cog_x = random.uniform(-1.0, 1.0) * 0.002;
+	const double cog_y = random.uniform(-1.0, 1.0) * 0.002;
 	const VehicleDeviation d = draw_deviation(1.0, 1);
 	EXPECT_EQ(d.mass_scale, mass);
 	EXPECT_EQ(d.cog_offset_m.x(), cog_x);
@@ -55,13 +55,14 @@ TEST(VehicleDeviation, TheDrawOrderIsFixed)
 TEST(VehicleDeviation, DrawsStayWithinTheirDocumentedSpreads)
 {
 	const UncertaintySpread spread;
-	double max_mass = 0.0, max_kn = 0.0, max_cog = 0.0, sum_kn = 0.0;
+	double max_mass = 0.0, max_kn = 0.0, max_cog_horizontal = 0.0, max_cog_vertical = 0.0, sum_kn = 0.0;
 	constexpr int kSeeds = 2000;
 
 	for (int seed = 1; seed <= kSeeds; seed++) {
 		const VehicleDeviation d = draw_deviation(1.0, static_cast<uint64_t>(seed));
 		max_mass = std::max(max_mass, std::abs(d.mass_scale - 1.0));
-		max_cog = std::max(max_cog, d.cog_offset_m.cwiseAbs().maxCoeff());
+		max_cog_horizontal = std::max(max_cog_horizontal, d.cog_offset_m.head<2>().cwiseAbs().maxCoeff());
+		max_cog_vertical = std::max(max_cog_vertical, std::abs(d.cog_offset_m.z()));
 		// The axes share most of the inertia error: their ratios stay within the per-axis spread.
 		EXPECT_LE(std::abs(d.inertia_scale.z() / d.inertia_scale.x() - 1.0), 2.0 * spread.inertia_axis / (1.0 - spread.inertia_axis));
 		EXPECT_LE(d.inertia_scale.maxCoeff(), (1.0 + spread.inertia) * (1.0 + spread.inertia_axis));
@@ -77,7 +78,10 @@ TEST(VehicleDeviation, DrawsStayWithinTheirDocumentedSpreads)
 	EXPECT_GT(max_mass, 0.98 * spread.mass);
 	EXPECT_LE(max_kn, spread.thrust_coefficient);
 	EXPECT_GT(max_kn, 0.98 * spread.thrust_coefficient);
-	EXPECT_LE(max_cog, spread.cog_m);
+	EXPECT_LE(max_cog_horizontal, spread.cog_horizontal_m);
+	EXPECT_GT(max_cog_horizontal, 0.98 * spread.cog_horizontal_m);
+	EXPECT_LE(max_cog_vertical, spread.cog_vertical_m);
+	EXPECT_GT(max_cog_vertical, 0.98 * spread.cog_vertical_m);
 	EXPECT_NEAR(sum_kn / (4 * kSeeds), 0.0, 0.003);
 
 	// Half the uncertainty: the same draw at half the distance from the model.
@@ -146,6 +150,40 @@ TEST(VehicleDeviation, CogOffsetMakesTheThrustATorque)
 	EXPECT_NEAR(d.angular_acceleration.x() * inertia.x(), expected_torque.x(), 1e-9);  // -4 T c_y
 	EXPECT_NEAR(d.angular_acceleration.y() * inertia.y(), expected_torque.y(), 1e-9);  // +4 T c_x
 	EXPECT_NEAR(expected_torque.x(), 4.0 * thrust_n * 0.003, 1e-12);
+}
+
+TEST(VehicleDeviation, ThreeRotorHoverOfTheFlownAirframe)
+{
+	const rfa::VehicleModel model;
+	const double r_d = model.rotor_distance_m;
+	// The model itself: a level spin with any rotor lost.
+	const VehicleTruth exact = flown_vehicle(model, 6e-6, VehicleDeviation{});
+
+	for (int rotor = 0; rotor < 4; rotor++) {
+		const rfa::RelaxedHover hover = three_rotor_hover(exact, r_d, rotor, 9.80665);
+		EXPECT_TRUE(hover.feasible) << rotor;
+		EXPECT_NEAR(hover.cone_rad, 0.0, 1e-9) << rotor;
+	}
+
+	// The CoG 2 mm and 5 mm towards rotor 0 at (a, -a): a cone of about 20 deg, then none; with rotor 1
+	// lost instead its opposite, rotor 0, holds the torque and the spin stays level.
+	for (const double offset_m : {0.002, 0.005}) {
+		VehicleDeviation d;
+		d.cog_offset_m = offset_m * Eigen::Vector3d(1, -1, 0).normalized();
+		const VehicleTruth truth = flown_vehicle(model, 6e-6, d);
+		const rfa::RelaxedHover towards = three_rotor_hover(truth, r_d, 0, 9.80665);
+		const rfa::RelaxedHover away = three_rotor_hover(truth, r_d, 1, 9.80665);
+		EXPECT_EQ(towards.feasible, offset_m < 0.003) << offset_m;
+		EXPECT_TRUE(away.feasible);
+		EXPECT_NEAR(away.cone_rad, 0.0, 1e-9);
+		EXPECT_GT(away.thrust_n[0], 0.0) << "rotor 0 lifts its side";
+
+		if (towards.feasible) {
+			EXPECT_NEAR(towards.cone_rad * 57.29578, 20.5, 2.0);
+		}
+	}
+
+	EXPECT_FALSE(three_rotor_hover(exact, r_d, 4, 9.80665).feasible);
 }
 
 TEST(VehicleDeviation, YawTorqueAndInertiaPerRotorAndAxis)

@@ -81,15 +81,21 @@ TEST(NmpcModel, HandDerivedSensitivitiesEqualAutodiff)
 	};
 	const Case cases[] = {{flying_state(), u, 1}, {flying_state(), u, 3}, {spinning, u_failed, 1}, {hover, u, 2}};
 
-	for (const Case &c : cases) {
-		StateVector next_hand, next_ad;
-		StateMatrix A_hand, A_ad;
-		InputMatrix B_hand, B_ad;
-		linearise_step(c.x, c.u, 0.05, c.substeps, m, next_hand, A_hand, B_hand);
-		linearise_step_autodiff(c.x, c.u, 0.05, c.substeps, m, next_ad, A_ad, B_ad);
-		EXPECT_LT((next_hand - next_ad).lpNorm<Eigen::Infinity>(), 1e-13);
-		EXPECT_LT((A_hand - A_ad).lpNorm<Eigen::Infinity>(), 1e-11) << "substeps " << c.substeps;
-		EXPECT_LT((B_hand - B_ad).lpNorm<Eigen::Infinity>(), 1e-11) << "substeps " << c.substeps;
+	// With a learnt rate torque too (three rotors, SpinGainEstimator).
+	ModelParams learnt = m;
+	learnt.rate_torque_n_m_s << 0.001, -0.004, 0.003, 0.002;
+
+	for (const ModelParams &model : {m, learnt}) {
+		for (const Case &c : cases) {
+			StateVector next_hand, next_ad;
+			StateMatrix A_hand, A_ad;
+			InputMatrix B_hand, B_ad;
+			linearise_step(c.x, c.u, 0.05, c.substeps, model, next_hand, A_hand, B_hand);
+			linearise_step_autodiff(c.x, c.u, 0.05, c.substeps, model, next_ad, A_ad, B_ad);
+			EXPECT_LT((next_hand - next_ad).lpNorm<Eigen::Infinity>(), 1e-13);
+			EXPECT_LT((A_hand - A_ad).lpNorm<Eigen::Infinity>(), 1e-11) << "substeps " << c.substeps;
+			EXPECT_LT((B_hand - B_ad).lpNorm<Eigen::Infinity>(), 1e-11) << "substeps " << c.substeps;
+		}
 	}
 }
 
@@ -180,6 +186,27 @@ TEST(NmpcModel, TiltPrioritisedErrorSeparatesTiltAndYaw)
 
 	EXPECT_NEAR(flipped[0], 1.0, 1e-12);
 	EXPECT_NEAR(flipped[3], 0.0, 1e-12);
+}
+
+TEST(NmpcModel, AnAxisTurnComparesThatAxisWithTheReference)
+{
+	auto quat = [](const Eigen::Quaterniond & q) { return std::array<double, 4> {q.w(), q.x(), q.y(), q.z()}; };
+	// The body tilted 20 deg with its spin axis n (20 deg from z_B) vertical: no tilt error through the
+	// turn that takes z_B to n, whatever the heading; 20 deg of it without.
+	const Eigen::Vector3d n = Eigen::AngleAxisd(0.35, Eigen::Vector3d(1, 1, 0).normalized()) * Eigen::Vector3d::UnitZ();
+	const Eigen::Quaterniond turn = Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), n);
+
+	for (double yaw : {0.0, 1.0, -2.0}) {
+		const Eigen::Quaterniond body = Eigen::Quaterniond(Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()))
+						* Eigen::Quaterniond::FromTwoVectors(n, Eigen::Vector3d::UnitZ());
+		ASSERT_TRUE((body * n).isApprox(Eigen::Vector3d::UnitZ(), 1e-12));
+		const auto turned = attitude_residual(compose(quat(body), quat(turn)), quat(Eigen::Quaterniond::Identity()));
+		EXPECT_NEAR(turned[0], 0.0, 1e-12) << yaw;
+		EXPECT_NEAR(turned[1], 0.0, 1e-12) << yaw;
+		EXPECT_NEAR(turned[2], 0.0, 1e-12) << yaw;
+		const auto plain = attitude_residual(quat(body), quat(Eigen::Quaterniond::Identity()));
+		EXPECT_NEAR(std::hypot(plain[0], plain[1]), std::sin(0.35 / 2), 1e-12) << yaw;
+	}
 }
 
 TEST(NmpcModel, AttitudeJacobianMatchesFiniteDifferences)
