@@ -110,6 +110,164 @@ class RoundTrip(unittest.TestCase):
                     self.assertRegex(field, r'^(u?int(8|16|32|64)_t|float|double|bool|char)(\[\d+\])? \w+$')
 
 
+class LogBuilder:
+    """A ULog written message by message, as a test needs it (the format of ../shared/reference/ulog.md)."""
+
+    def __init__(self, version=1, flags=True):
+        self.data = bytearray(b'ULog\x01\x12\x35' + bytes([version]) + struct.pack('<Q', 1000))
+        if flags:
+            self.message('B', bytes(40))
+
+    def message(self, kind, payload):
+        self.data += struct.pack('<HB', len(payload), ord(kind)) + payload
+        return len(self.data) - len(payload) - 3  # its offset
+
+    def format(self, text):
+        return self.message('F', text.encode())
+
+    def info(self, key, value):
+        key = key.encode()
+        return self.message('I', bytes([len(key)]) + key + value)
+
+    def subscribe(self, multi_id, msg_id, name):
+        return self.message('A', struct.pack('<BH', multi_id, msg_id) + name.encode())
+
+    def sample(self, msg_id, payload):
+        return self.message('D', struct.pack('<H', msg_id) + payload)
+
+    def text(self, level, timestamp_us, text, tag=None):
+        if tag is None:
+            return self.message('L', struct.pack('<BQ', level, timestamp_us) + text.encode())
+        return self.message('C', struct.pack('<BHQ', level, tag, timestamp_us) + text.encode())
+
+    def write(self, directory, name='built.ulg'):
+        path = os.path.join(directory, name)
+        with open(path, 'wb') as f:
+            f.write(self.data)
+        return path
+
+
+def two_topics(builder, samples=20):
+    """'a' (uint64 timestamp, float x) as msg_id 1 and 'b' (timestamp, int32 n) as 2, interleaved."""
+    builder.format('a:uint64_t timestamp;float x;')
+    builder.format('b:uint64_t timestamp;int32_t n;')
+    builder.info('char[6] sys_name', b'tested')
+    builder.message('P', bytes([9]) + b'float P_A' + struct.pack('<f', 1.5))
+    builder.subscribe(0, 1, 'a')
+    builder.subscribe(0, 2, 'b')
+    for k in range(samples):
+        builder.sample(1, struct.pack('<Qf', 2000 + k, 0.5 * k))
+        builder.sample(2, struct.pack('<Qi', 2000 + k, -k))
+    return builder
+
+
+class ReaderCases(unittest.TestCase):
+    """Small logs written here, each with one thing PX4's readers must cope with."""
+
+    def setUp(self):
+        self.tmp = tempfile.mkdtemp()
+
+    def tearDown(self):
+        shutil.rmtree(self.tmp)
+
+    def test_version_0_without_flag_bits(self):
+        log = ULog(two_topics(LogBuilder(version=0, flags=False)).write(self.tmp))
+        self.assertEqual(log.errors, [])
+        self.assertEqual(log.version, 0)
+        self.assertEqual(log.info['sys_name'], 'tested')
+        self.assertEqual(log.params['P_A'], 1.5)
+        self.assertEqual(log.topic('a')['x'].tolist(), [0.5 * k for k in range(20)])
+        self.assertEqual(log.topic('b')['n'].tolist(), [-k for k in range(20)])
+
+    def test_a_corrupt_format_loses_only_itself(self):
+        builder = LogBuilder()
+        builder.format('c:uint64_t timestamp;uint8_t y;')
+        victim = len(builder.data)
+        two_topics(builder)
+        builder.subscribe(0, 3, 'c')
+        for k in range(5):
+            builder.sample(3, struct.pack('<QB', 3000 + k, k))
+        damaged = bytearray(builder.data)
+        damaged[victim + 3 + 4] = 0xFF  # inside 'a:uint64_t ...': no longer ASCII
+        log = ULog(self.write(damaged))
+        self.assertEqual([offset for offset, _ in log.errors][0], victim, log.errors)
+        self.assertNotIn('a', log.formats)
+        self.assertIsNone(log.topic('a'), 'its data is skipped')
+        self.assertEqual(log.skipped_data, 20)
+        self.assertEqual(log.topic('b')['n'].tolist(), [-k for k in range(20)], 'the other definitions stay')
+        self.assertEqual(log.topic('c')['y'].tolist(), list(range(5)))
+        self.assertEqual(log.info['sys_name'], 'tested')
+        self.assertEqual(log.params['P_A'], 1.5)
+        self.assertEqual(len(log.errors), 2, 'the format and its subscription, not each sample')
+
+    def test_a_corrupt_size_loses_the_messages_until_the_stream_looks_right_again(self):
+        builder = two_topics(LogBuilder(), samples=40)
+        offsets = message_offsets(bytes(builder.data))
+        victim = offsets[-30]
+        damaged = bytearray(builder.data)
+        damaged[victim] ^= 0x40  # its size
+        log = ULog(self.write(damaged))
+        self.assertEqual(log.errors[0][0], victim)
+        read = len(log.topic('a')['timestamp']) + len(log.topic('b')['timestamp'])
+        self.assertGreaterEqual(read, 80 - 2, 'no sync message in this log: found again by its headers')
+
+    def test_tagged_messages_keep_their_tag(self):
+        builder = two_topics(LogBuilder(), samples=2)
+        builder.text(ord('6'), 2500, 'plain')
+        builder.text(ord('4'), 2600, 'from 7', tag=7)
+        builder.text(ord('3'), 2700, 'from 9', tag=9)
+        builder.text(ord('6'), 2800, 'again 7', tag=7)
+        log = ULog(builder.write(self.tmp))
+        self.assertEqual(log.errors, [])
+        self.assertEqual(log.logged_messages, [(6, 2500, 'plain')])
+        self.assertEqual(log.logged_messages_tagged, {7: [(4, 2600, 'from 7'), (6, 2800, 'again 7')], 9: [(3, 2700, 'from 9')]})
+
+    def test_nested_columns_and_padding_named_as_pyulog_names_them(self):
+        builder = LogBuilder()
+        builder.format('report:uint32_t rpm;uint8_t state;uint8_t[3] _padding0;')
+        builder.format('status:uint64_t timestamp;uint8_t count;uint8_t[3] _padding0;report[2] esc;'
+                       'report one;float[1] single;uint8_t[4] _padding1;')
+        builder.subscribe(0, 5, 'status')
+        esc = b''.join(struct.pack('<IB3x', 1000 * (k + 1), k) for k in range(3))
+        builder.sample(5, struct.pack('<QB3x', 2000, 3) + esc + struct.pack('<f4x', 2.5))
+        builder.sample(5, struct.pack('<QB3x', 2010, 3) + esc + struct.pack('<f', 3.5))  # the tail padding left out
+        log = ULog(builder.write(self.tmp))
+        self.assertEqual(log.errors, [])
+        columns = log.topic('status')
+        self.assertEqual(list(columns), ['timestamp', 'count', '_padding0[0]', '_padding0[1]', '_padding0[2]',
+                                         'esc[0].rpm', 'esc[0].state', 'esc[0]._padding0[0]', 'esc[0]._padding0[1]',
+                                         'esc[0]._padding0[2]', 'esc[1].rpm', 'esc[1].state', 'esc[1]._padding0[0]',
+                                         'esc[1]._padding0[1]', 'esc[1]._padding0[2]', 'one.rpm', 'one.state',
+                                         'one._padding0[0]', 'one._padding0[1]', 'one._padding0[2]', 'single'])
+        self.assertEqual(columns['esc[1].rpm'].tolist(), [2000, 2000])
+        self.assertEqual(columns['one.state'].tolist(), [2, 2])
+        self.assertEqual(columns['single'].tolist(), [2.5, 3.5])
+
+    def test_default_parameters_by_type(self):
+        builder = two_topics(LogBuilder(), samples=1)
+        key = b'float P_A'
+        builder.message('Q', bytes([1, len(key)]) + key + struct.pack('<f', 1.0))
+        builder.message('Q', bytes([2, len(key)]) + key + struct.pack('<f', 2.0))
+        log = ULog(builder.write(self.tmp))
+        self.assertEqual(log.errors, [])
+        self.assertEqual(log.param_defaults, {0: {'P_A': 1.0}, 1: {'P_A': 2.0}}, 'bit 0: system, bit 1: airframe')
+
+    def test_a_format_that_nests_itself(self):
+        builder = LogBuilder()
+        builder.format('loop:uint64_t timestamp;loop inner;')
+        builder.subscribe(0, 1, 'loop')
+        builder.sample(1, bytes(16))
+        log = ULog(builder.write(self.tmp))
+        self.assertIn('nests itself', log.errors[0][1])
+        self.assertEqual(log.topic_names(), [])
+
+    def write(self, data):
+        path = os.path.join(self.tmp, 'damaged.ulg')
+        with open(path, 'wb') as f:
+            f.write(bytes(data))
+        return path
+
+
 class DamagedFiles(unittest.TestCase):
     @classmethod
     def setUpClass(cls):
@@ -155,6 +313,33 @@ class DamagedFiles(unittest.TestCase):
         total = sum(len(self.whole.topic(n, i)['timestamp']) for n, i in self.whole.topic_names())
         self.assertLess(read, total)
         self.assertGreater(read, total // 3, 'resumes at the next sync message')
+
+    def test_randomly_corrupted_copies_read_without_an_exception(self):
+        # 200 copies, each with 1 to 8 bytes changed anywhere after the file header: the reader
+        # never raises, and what it recovers is counted. A definition changed loses its topic; a
+        # change among the data loses at most the few messages round it.
+        total = sum(len(self.whole.topic(n, i)['timestamp']) for n, i in self.whole.topic_names())
+        first_data = next(o for o in message_offsets(self.data) if chr(self.data[o + 2]) == 'D')
+        rng = random.Random(11)
+        recovered, clean = [], 0
+        for copy in range(200):
+            damaged = bytearray(self.data)
+            changed = [rng.randrange(16, len(damaged)) for _ in range(rng.randint(1, 8))]
+            for offset in changed:
+                damaged[offset] = rng.randrange(256)
+            try:
+                log = ULog(self.write(bytes(damaged)))
+                rows = sum(len(log.topic(n, i)['timestamp']) for n, i in log.topic_names())
+            except Exception as e:  # noqa: BLE001 - any exception is the failure this test looks for
+                self.fail(f'copy {copy}: {type(e).__name__}: {e}')
+            recovered.append(rows / total)
+            clean += not log.errors
+            if min(changed) >= first_data:
+                self.assertGreaterEqual(rows, total - 3 * len(changed), f'copy {copy}: bytes {sorted(changed)}, {log.errors}')
+        recovered.sort()
+        print(f'\n200 corrupted copies: median {100 * recovered[100]:.1f} %, 10th percentile {100 * recovered[20]:.1f} %, '
+              f'worst {100 * recovered[0]:.1f} % of {total} samples recovered, {clean} read without an error', file=sys.stderr)
+        self.assertGreater(recovered[100], 0.98)
 
     def test_not_a_ulog(self):
         with self.assertRaises(ULogError):
