@@ -13,7 +13,7 @@ target_link_libraries(ulog_collector PUBLIC ulog_writer uorb_msgs rfa_param_stor
 
 rfa_add_params(logger_params.yaml)
 rfa_add_module(NAME logger COMMAND logger REGISTER rfa_register_logger
-	SRCS LoggerModule.cpp LogFile.cpp DEPENDS ulog_collector rfa_build_info)
+	SRCS LoggerModule.cpp LogFile.cpp SystemIdentity.cpp DEPENDS ulog_collector rfa_build_info)
 
 if(BUILD_TESTING AND NOT CMAKE_CROSSCOMPILING)
 	rfa_add_test(NAME test_ulog_writer SRCS ulog/test/test_log_writer.cpp ulog/test/test_ulog_encoder.cpp LIBS ulog_writer)

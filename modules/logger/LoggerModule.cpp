@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "LoggerModule.hpp"
 
+#include "SystemIdentity.hpp"
+
 #include <algorithm>
 #include <climits>
 #include <cstdint>
@@ -164,7 +166,8 @@ void LoggerModule::open_log(CreatedLog created, uint64_t now_us)
 	_collector.begin(*_writer, now_us, {
 		{"sys_name", "rfa"}, {"ver_sw", build_info::kGitHash}, {"ver_sw_release", build_info::kVersionCode},
 		{"ver_hw", build_info::kBoard}, {"sys_os_name", "Linux"}, {"sys_toolchain", build_info::kCompiler},
-		{"sys_build_type", build_info::kBuildType},
+		{"sys_build_type", build_info::kBuildType}, {"sys_uuid", system_uuid(build_info::kBoard)},
+		{"time_ref_utc", static_cast<int32_t>(param_get<params::ParamId::SDLOG_UTC_OFFSET>() * 60)},
 	});
 	_next_status_us = 0;
 }

@@ -88,6 +88,12 @@ void UlogCollector::begin(LogWriter &writer, uint64_t now_us, const InfoFields &
 {
 	_encoder.begin(writer, now_us, info, _formats);
 	write_parameters(writer, now_us, false);
+
+	for (size_t i = 0; i < _params->size(); i++) {
+		const ParamInfo &p = _params->info(i);
+		_encoder.parameter_defaults(writer, now_us, p.name, p.type == ParamType::float32, _params->value(i).bits,
+					    p.default_value.bits, _params->default_value(i).bits);
+	}
 	_lost_samples = 0;
 	_loss_episodes = 0;
 

@@ -406,6 +406,16 @@ class SitlFlight(unittest.TestCase):
         self.assertEqual(release >> 8, major << 16 | minor << 8 | patch)
         self.assertIn(release & 0xFF, (0, 255))
         self.assertIn('FDD_GAMMA_P', self.log.params)
+        self.assertRegex(self.log.info['sys_uuid'], r'^[0-9a-f]{32}$')
+        self.assertEqual(self.log.info['time_ref_utc'], 0, 'SDLOG_UTC_OFFSET 0, in seconds')
+        # Defaults only of the parameters that differ from them, as PX4 writes them (bit 0 the
+        # system's, bit 1 the airframe's): the scenario turns failure injection on.
+        self.assertEqual(self.log.param_defaults[0]['SYS_FAILURE_EN'], 0)
+        self.assertEqual(self.log.param_defaults[1]['SYS_FAILURE_EN'], 0)
+        self.assertEqual(self.log.params['SYS_FAILURE_EN'], 1)
+        for defaults in self.log.param_defaults.values():
+            for name in defaults:
+                self.assertTrue(any(self.log.params[name] != d[name] for d in self.log.param_defaults.values() if name in d), name)
         self.assertTrue(any('rotor 0 propeller failed' in text for _, _, text in self.log.logged_messages),
                         self.log.logged_messages)
         self.assertEqual(self.log.errors, [])

@@ -47,6 +47,28 @@ void UlogEncoder::parameter(LogWriter &writer, uint64_t now_us, size_t index, st
 	writer.add(m, now_us);
 }
 
+void UlogEncoder::parameter_defaults(LogWriter &writer, uint64_t now_us, std::string_view name, bool is_float,
+				     uint32_t value_bits, uint32_t system_bits, uint32_t airframe_bits)
+{
+	constexpr uint8_t kSystem = 1U << 0;
+	constexpr uint8_t kAirframe = 1U << 1;
+
+	if (value_bits == system_bits && value_bits == airframe_bits) {
+		return;
+	}
+
+	if (system_bits == airframe_bits) {
+		Message m = ulog::parameter_default(kSystem | kAirframe, name, is_float, system_bits);
+		writer.add(m, now_us);
+		return;
+	}
+
+	Message system = ulog::parameter_default(kSystem, name, is_float, system_bits);
+	writer.add(system, now_us);
+	Message airframe = ulog::parameter_default(kAirframe, name, is_float, airframe_bits);
+	writer.add(airframe, now_us);
+}
+
 void UlogEncoder::sample(LogWriter &writer, uint64_t now_us, int stream, const void *payload, size_t size_no_padding)
 {
 	if (stream < 0 || stream >= static_cast<int>(_streams.size())) {

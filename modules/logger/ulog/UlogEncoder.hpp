@@ -15,11 +15,11 @@
 namespace rfa::ulog
 {
 
-/// One 'I' message: a text ("char[N] key") or a 32-bit code ("uint32_t key", as PX4 writes
-/// ver_sw_release).
+/// One 'I' message: a text ("char[N] key"), a 32-bit code ("uint32_t key", as PX4 writes
+/// ver_sw_release) or a signed 32-bit number ("int32_t key": time_ref_utc).
 struct InfoField {
 	std::string key;
-	std::variant<std::string, uint32_t> value;
+	std::variant<std::string, uint32_t, int32_t> value;
 };
 using InfoFields = std::vector<InfoField>;
 
@@ -44,6 +44,11 @@ public:
 
 	/// Starts a file: flag bits, the info fields and the formats. Streams are announced again.
 	void begin(LogWriter &writer, uint64_t now_us, const InfoFields &info, std::span<const Format> formats);
+
+	/// Writes the defaults of a parameter whose value differs from them ('Q'): one message when
+	/// the system's and the airframe's default agree, one each when they do not; nothing at its default.
+	void parameter_defaults(LogWriter &writer, uint64_t now_us, std::string_view name, bool is_float, uint32_t value_bits,
+				uint32_t system_bits, uint32_t airframe_bits);
 
 	/// Writes parameter `index` if `changed_only` is false or its bits differ from the last written.
 	void parameter(LogWriter &writer, uint64_t now_us, size_t index, std::string_view name, bool is_float, uint32_t bits,

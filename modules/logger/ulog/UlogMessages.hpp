@@ -65,12 +65,14 @@ inline void file_header(uint8_t out[16], uint64_t start_us)
 	std::memcpy(out + 8, &start_us, 8);
 }
 
-/// 'B': flag bits, first after the header; no compatibility flags, nothing appended.
+/// 'B': flag bits, first after the header: compatibility flag DEFAULT_PARAMETERS (the 'Q'
+/// messages follow the parameters), nothing appended.
 inline Message flag_bits()
 {
 	Message m('B');
-	const uint8_t zeros[40] = {};
-	m.put_bytes(zeros, sizeof(zeros));
+	uint8_t flags[40] = {};
+	flags[0] = 1;  // compat_flags[0] bit 0: DEFAULT_PARAMETERS
+	m.put_bytes(flags, sizeof(flags));
 	return m;
 }
 
@@ -99,6 +101,28 @@ inline Message info(std::string_view key, uint32_t value)
 	char key_text[96];
 	const int n = std::snprintf(key_text, sizeof(key_text), "uint32_t %.*s", static_cast<int>(key.size()), key.data());
 	m.put<uint8_t>(static_cast<uint8_t>(n)).put_text(std::string_view(key_text, n)).put<uint32_t>(value);
+	return m;
+}
+
+/// 'I' with a signed 32-bit value: key "int32_t name" (PX4's time_ref_utc, seconds from UTC).
+inline Message info(std::string_view key, int32_t value)
+{
+	Message m('I');
+	char key_text[96];
+	const int n = std::snprintf(key_text, sizeof(key_text), "int32_t %.*s", static_cast<int>(key.size()), key.data());
+	m.put<uint8_t>(static_cast<uint8_t>(n)).put_text(std::string_view(key_text, n)).put<int32_t>(value);
+	return m;
+}
+
+/// 'Q' default parameter: which defaults it is (bit 0 the system's, bit 1 the airframe's, PX4's
+/// "current setup"), then as 'P'.
+inline Message parameter_default(uint8_t default_types, std::string_view name, bool is_float, uint32_t bits)
+{
+	Message m('Q');
+	char key_text[64];
+	const int n = std::snprintf(key_text, sizeof(key_text), "%s %.*s", is_float ? "float" : "int32_t",
+				    static_cast<int>(name.size()), name.data());
+	m.put<uint8_t>(default_types).put<uint8_t>(static_cast<uint8_t>(n)).put_text(std::string_view(key_text, n)).put<uint32_t>(bits);
 	return m;
 }
 

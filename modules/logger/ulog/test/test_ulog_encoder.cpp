@@ -131,6 +131,44 @@ TEST(UlogEncoder, InfoAsTextOrAsAVersionCode)
 	EXPECT_EQ(code, 0x01020300u);
 }
 
+TEST(UlogEncoder, SignedInfoAndDefaultParametersAsPx4WritesThem)
+{
+	MemorySink sink;
+	UlogEncoder encoder;
+	{
+		LogWriter writer(sink, 64 * 1024);
+		writer.start(0);
+		encoder.begin(writer, 0, {{"time_ref_utc", int32_t{-3600}}}, {});
+		encoder.parameter_defaults(writer, 0, "AT_DEFAULT", true, 7, 7, 7);          // nothing
+		encoder.parameter_defaults(writer, 0, "CHANGED", false, 5, 3, 3);            // one, both bits
+		encoder.parameter_defaults(writer, 0, "AIRFRAME_SET", false, 9, 3, 9);       // two
+		writer.stop();
+	}
+
+	const std::vector<Record> rs = records(sink.bytes);
+	ASSERT_EQ(types_of(rs), "BIQQQ");
+	EXPECT_EQ(rs[0].payload[0], 1) << "compat flag DEFAULT_PARAMETERS";
+	const std::string key = "int32_t time_ref_utc";
+	ASSERT_EQ(rs[1].payload.size(), 1 + key.size() + 4);
+	int32_t offset_s = 0;
+	std::memcpy(&offset_s, rs[1].payload.data() + 1 + key.size(), sizeof(offset_s));
+	EXPECT_EQ(offset_s, -3600);
+
+	// default types (bit 0 system, bit 1 airframe), key length, key, value.
+	auto check = [](const Record &r, uint8_t types, const std::string &k, int32_t value) {
+		ASSERT_EQ(r.payload.size(), 2 + k.size() + 4);
+		EXPECT_EQ(r.payload[0], types);
+		EXPECT_EQ(r.payload[1], k.size());
+		EXPECT_EQ(std::string(r.payload.begin() + 2, r.payload.begin() + 2 + static_cast<long>(k.size())), k);
+		int32_t v = 0;
+		std::memcpy(&v, r.payload.data() + 2 + k.size(), sizeof(v));
+		EXPECT_EQ(v, value);
+	};
+	check(rs[2], 3, "int32_t CHANGED", 3);
+	check(rs[3], 1, "int32_t AIRFRAME_SET", 3);
+	check(rs[4], 2, "int32_t AIRFRAME_SET", 9);
+}
+
 TEST(UlogEncoder, OneSyncPerSecond)
 {
 	MemorySink sink;
