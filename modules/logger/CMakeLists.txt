@@ -6,10 +6,15 @@ target_include_directories(ulog_writer PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 find_package(Threads REQUIRED)
 target_link_libraries(ulog_writer PUBLIC Threads::Threads)
 
+# PX4's topics derived from ours for the log (plain library: message structs in, ULog records out).
+add_library(px4_log_views STATIC px4/Px4Topics.cpp)
+target_include_directories(px4_log_views PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(px4_log_views PUBLIC uorb_msgs trajectory_message)
+
 # Module side: the profile, subscriptions and parameters handed to the encoder.
 add_library(ulog_collector STATIC UlogCollector.cpp)
 target_include_directories(ulog_collector PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(ulog_collector PUBLIC ulog_writer uorb_msgs rfa_param_store)
+target_link_libraries(ulog_collector PUBLIC ulog_writer uorb_msgs rfa_param_store px4_log_views)
 
 rfa_add_params(logger_params.yaml)
 rfa_add_module(NAME logger COMMAND logger REGISTER rfa_register_logger
@@ -17,6 +22,8 @@ rfa_add_module(NAME logger COMMAND logger REGISTER rfa_register_logger
 
 if(BUILD_TESTING AND NOT CMAKE_CROSSCOMPILING)
 	rfa_add_test(NAME test_ulog_writer SRCS ulog/test/test_log_writer.cpp ulog/test/test_ulog_encoder.cpp LIBS ulog_writer)
+
+	rfa_add_test(NAME test_px4_log_views SRCS px4/test/test_px4_topics.cpp LIBS px4_log_views)
 
 	rfa_add_test(NAME test_ulog_collector SRCS test/test_ulog_collector.cpp LIBS ulog_collector rfa_params)
 

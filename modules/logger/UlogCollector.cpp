@@ -50,35 +50,95 @@ bool read_profile(const std::string &path, std::vector<ProfileEntry> &entries, s
 	return true;
 }
 
+const std::string &UlogCollector::describe(const logger::px4::View &view)
+{
+	std::string &fields = _view_fields.emplace_back();
+	logger::px4::RecordWriter record(fields);
+	const trajectory_s none{};
+	logger::px4::ViewContext context;
+	context.trajectory = &none;
+	view.write(record, _sample.get(), context);
+	_view_record.resize(std::max(_view_record.size(), record.size()));
+	return fields;
+}
+
 void UlogCollector::configure(const std::vector<ProfileEntry> &profile, ParamStore &params, uORB::Bus &bus)
 {
 	_params = &params;
 	_topics.clear();
 	_formats.clear();
+	_view_fields.clear();
+	_view_record.clear();
 	_encoder = UlogEncoder{};
 	size_t largest = sizeof(log_message_s);
 
 	for (const ProfileEntry &entry : profile) {
+		largest = std::max<size_t>(largest, entry.meta->o_size);
+	}
+
+	_sample = std::make_unique<uint8_t[]>(largest);
+	std::fill_n(_sample.get(), largest, uint8_t{0});  // what the views are described from
+
+	for (const logger::px4::NestedFormat &nested : logger::px4::nested_formats()) {
+		std::string &fields = _view_fields.emplace_back();
+		logger::px4::RecordWriter record(fields);
+		nested.describe(record);
+		_formats.push_back({nested.name, fields});
+	}
+
+	const auto has_format = [&](std::string_view name) {
+		return std::any_of(_formats.begin(), _formats.end(), [&](const UlogEncoder::Format &f) { return f.name == name; });
+	};
+
+	for (const ProfileEntry &entry : profile) {
+		const std::string_view name = entry.meta->o_name;
+		const logger::px4::View *replacing = nullptr;
+
+		for (const logger::px4::View &view : logger::px4::views()) {
+			if (view.source == name && view.replaces_source) {
+				replacing = &view;
+			}
+		}
+
 		for (uint8_t instance = 0; instance < kMaxInstances; instance++) {
 			Logged t;
 			t.subscription = std::make_unique<uORB::SubscriptionBase>(entry.meta, instance, bus);
 			t.interval_us = entry.interval_us;
-			t.stream = _encoder.add_stream(entry.meta->o_name, instance);
+			t.stream = _encoder.add_stream(name, instance);
+			t.replacing_view = replacing;
+
+			for (const logger::px4::View &view : logger::px4::views()) {
+				if (instance == 0 && view.source == name && !view.replaces_source) {
+					t.derived.push_back({&view, _encoder.add_stream(view.name, 0)});
+
+					if (!has_format(view.name)) {
+						_formats.push_back({view.name, describe(view)});
+					}
+				}
+			}
+
 			_topics.push_back(std::move(t));
 		}
 
 		// One format per topic name: vehicle_odometry and vehicle_odometry_groundtruth share a type and
 		// are told apart by name, as in PX4's logs.
-		const auto same_name = [&](const UlogEncoder::Format &f) { return f.name == entry.meta->o_name; };
-
-		if (std::none_of(_formats.begin(), _formats.end(), same_name)) {
-			_formats.push_back({entry.meta->o_name, entry.meta->o_fields});
+		if (!has_format(name)) {
+			_formats.push_back({entry.meta->o_name, replacing != nullptr ? std::string_view(describe(*replacing)) : entry.meta->o_fields});
 		}
-
-		largest = std::max<size_t>(largest, entry.meta->o_size);
 	}
 
-	_sample = std::make_unique<uint8_t[]>(largest);
+	const int kn = params.find("VEH_KN");
+	const int rpm_max = params.find("VEH_RPM_MAX");
+
+	if (kn >= 0 && rpm_max >= 0) {
+		const double top_rpm = params.get_float(rpm_max);
+		_view_context.rotor_thrust_max_n = params.get_float(kn) * top_rpm * top_rpm;
+	}
+
+	_trajectory = trajectory_s{};
+	_view_context.trajectory = &_trajectory;
+	_trajectory_sub = std::make_unique<uORB::Subscription<trajectory_s>>(topic::trajectory, 0, bus);
+
 	_encoder.set_parameter_count(params.size());
 	_log_message_sub = std::make_unique<uORB::Subscription<log_message_s>>(topic::log_message, 0, bus);
 	_parameter_update_sub = std::make_unique<uORB::Subscription<parameter_update_s>>(topic::parameter_update, 0, bus);
@@ -99,9 +159,11 @@ void UlogCollector::begin(LogWriter &writer, uint64_t now_us, const InfoFields &
 
 	// Catch up: what was published while no file was open is no loss of this file. The latest
 	// sample of each topic starts the file (after the parameters: those are the definitions).
+	_trajectory_sub->copy(_trajectory);
+
 	for (Logged &t : _topics) {
 		if (t.subscription->copy_raw(_sample.get())) {
-			_encoder.sample(writer, now_us, t.stream, _sample.get(), t.subscription->meta()->o_size_no_padding);
+			log_sample(writer, now_us, t);
 		}
 
 		t.next_due_us = t.interval_us == 0 ? 0 : now_us + t.interval_us;
@@ -142,8 +204,33 @@ void UlogCollector::write_parameters(LogWriter &writer, uint64_t now_us, bool ch
 	}
 }
 
+void UlogCollector::write_view(LogWriter &writer, uint64_t now_us, const logger::px4::View &view, int stream)
+{
+	logger::px4::RecordWriter record(_view_record.data(), _view_record.size());
+
+	if (view.write(record, _sample.get(), _view_context) && record.fits()) {
+		_encoder.sample(writer, now_us, stream, _view_record.data(), record.size());
+	}
+}
+
+void UlogCollector::log_sample(LogWriter &writer, uint64_t now_us, const Logged &topic)
+{
+	if (topic.replacing_view != nullptr) {
+		write_view(writer, now_us, *topic.replacing_view, topic.stream);
+
+	} else {
+		_encoder.sample(writer, now_us, topic.stream, _sample.get(), topic.subscription->meta()->o_size_no_padding);
+	}
+
+	for (const Derived &d : topic.derived) {
+		write_view(writer, now_us, *d.view, d.stream);
+	}
+}
+
 void UlogCollector::collect(LogWriter &writer, uint64_t now_us)
 {
+	_trajectory_sub->update(_trajectory);  // before the NMPC ticks it was flown in
+
 	for (Logged &t : _topics) {
 		for (;;) {
 			bool got = false;
@@ -163,7 +250,7 @@ void UlogCollector::collect(LogWriter &writer, uint64_t now_us)
 				break;
 			}
 
-			_encoder.sample(writer, now_us, t.stream, _sample.get(), t.subscription->meta()->o_size_no_padding);
+			log_sample(writer, now_us, t);
 
 			if (t.interval_us != 0) {
 				break;

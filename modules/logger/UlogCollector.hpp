@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
+#include <deque>
 #include <memory>
 #include <string>
 #include <utility>
@@ -10,9 +11,12 @@
 #include <uORB/Subscription.hpp>
 #include <uORB/topics/log_message.hpp>
 #include <uORB/topics/parameter_update.hpp>
+#include <uORB/topics/trajectory.hpp>
 
 #include <ulog/LogWriter.hpp>
 #include <ulog/UlogEncoder.hpp>
+
+#include "px4/Px4Topics.hpp"
 
 namespace rfa::ulog
 {
@@ -30,6 +34,9 @@ bool read_profile(const std::string &path, std::vector<ProfileEntry> &entries, s
 /// the definitions (formats of the profile's topics, every parameter), then per call of collect()
 /// every new sample of the profile's topics (each instance, at its interval), logged strings and
 /// changed parameters. Subscriptions are made at configure(); collect() does not allocate.
+///
+/// Beside our topics, the PX4 topics derived from them (px4/Px4Topics.hpp): each sample of a
+/// source topic logs its views too, and a view that replaces its source is logged in its place.
 ///
 /// A topic logged at every message (interval 0) that the bus overwrites before collect() reads it
 /// loses samples: they are counted (the subscription's generation gap) and the first loss of each
@@ -51,8 +58,15 @@ public:
 	uint32_t loss_episodes() const { return _loss_episodes; }
 
 private:
+	struct Derived {
+		const logger::px4::View *view;
+		int stream;
+	};
+
 	struct Logged {
 		std::unique_ptr<uORB::SubscriptionBase> subscription;
+		const logger::px4::View *replacing_view{nullptr};  ///< logged instead of the raw message
+		std::vector<Derived> derived;                       ///< logged beside it (instance 0)
 		uint32_t interval_us{0};
 		uint64_t next_due_us{0};
 		int stream{-1};          ///< the encoder's handle
@@ -61,12 +75,20 @@ private:
 	};
 
 	void write_parameters(LogWriter &writer, uint64_t now_us, bool changed_only);
+	void log_sample(LogWriter &writer, uint64_t now_us, const Logged &topic);
+	void write_view(LogWriter &writer, uint64_t now_us, const logger::px4::View &view, int stream);
+	const std::string &describe(const logger::px4::View &view);
 	void account_losses(LogWriter &writer, uint64_t now_us, Logged &topic);
 
 	ParamStore *_params{nullptr};
 	std::vector<Logged> _topics;
 	std::vector<UlogEncoder::Format> _formats;
 	std::unique_ptr<uint8_t[]> _sample;
+	std::deque<std::string> _view_fields;  ///< the field strings _formats point into (a deque keeps them in place)
+	std::vector<uint8_t> _view_record;
+	logger::px4::ViewContext _view_context;
+	trajectory_s _trajectory{};
+	std::unique_ptr<uORB::Subscription<trajectory_s>> _trajectory_sub;
 	UlogEncoder _encoder;
 	std::unique_ptr<uORB::Subscription<log_message_s>> _log_message_sub;
 	std::unique_ptr<uORB::Subscription<parameter_update_s>> _parameter_update_sub;

@@ -5,7 +5,9 @@ a SITL flight's log, and the flight report's figures.
 
 Usage: test_ulog.py SOURCE_DIR BUILD_DIR
 """
+import bisect
 import json
+import math
 import os
 import re
 import random
@@ -75,9 +77,14 @@ class RoundTrip(unittest.TestCase):
         self.assertEqual([[int(large['timestamp'][k]), int(large['sequence'][k]), int(large['payload[0]'][k]),
                            int(large['payload[124]'][k])] for k in range(len(large['timestamp']))], self.expected['large'])
         status = self.log.topic('vehicle_status')
-        self.assertEqual([[int(status['timestamp'][k]), int(status['arming_state'][k]), int(status['nav_state'][k]),
+        # PX4's vehicle_status: our states under rfa_*, PX4's enumerations under PX4's names.
+        self.assertEqual([[int(status['timestamp'][k]), int(status['rfa_arming_state'][k]), int(status['rfa_nav_state'][k]),
                            int(status['flight_phase'][k]), int(status['failsafe'][k])] for k in range(len(status['timestamp']))],
                          self.expected['status'])
+        px4_arming = {0: 1, 1: 2}
+        px4_nav = {0: 4, 1: 17, 2: 4, 3: 4, 4: 14, 5: 18, 6: 3}
+        self.assertEqual([[int(a), int(n)] for a, n in zip(status['arming_state'], status['nav_state'])],
+                         [[px4_arming[row[1]], px4_nav[row[2]]] for row in self.expected['status']])
         self.assertTrue(all(status['armed_time_us'] == 500))
 
     def test_timestamps_monotonic_and_no_padding_columns(self):
@@ -316,10 +323,12 @@ class DamagedFiles(unittest.TestCase):
 
     def test_randomly_corrupted_copies_read_without_an_exception(self):
         # 200 copies, each with 1 to 8 bytes changed anywhere after the file header: the reader
-        # never raises, and what it recovers is counted. A definition changed loses its topic; a
-        # change among the data loses at most the few messages round it.
+        # never raises, and what it recovers is counted. A definition or subscription changed loses
+        # its topic; a change in data messages loses at most the few messages round it.
         total = sum(len(self.whole.topic(n, i)['timestamp']) for n, i in self.whole.topic_names())
-        first_data = next(o for o in message_offsets(self.data) if chr(self.data[o + 2]) == 'D')
+        offsets = message_offsets(self.data)
+        kind_at = [chr(self.data[offsets[bisect.bisect_right(offsets, b) - 1] + 2]) for b in range(offsets[0], len(self.data))]
+        kind_at = ['H'] * offsets[0] + kind_at
         rng = random.Random(11)
         recovered, clean = [], 0
         for copy in range(200):
@@ -334,7 +343,7 @@ class DamagedFiles(unittest.TestCase):
                 self.fail(f'copy {copy}: {type(e).__name__}: {e}')
             recovered.append(rows / total)
             clean += not log.errors
-            if min(changed) >= first_data:
+            if all(kind_at[b] == 'D' for b in changed):
                 self.assertGreaterEqual(rows, total - 3 * len(changed), f'copy {copy}: bytes {sorted(changed)}, {log.errors}')
         recovered.sort()
         print(f'\n200 corrupted copies: median {100 * recovered[100]:.1f} %, 10th percentile {100 * recovered[20]:.1f} %, '
@@ -420,6 +429,56 @@ class SitlFlight(unittest.TestCase):
                         self.log.logged_messages)
         self.assertEqual(self.log.errors, [])
         self.assertEqual(self.log.dropouts, [])
+
+    def test_px4_topics_in_px4_frames_and_names(self):
+        odometry = self.log.topic('vehicle_odometry')
+        position = self.log.topic('vehicle_local_position')
+        attitude = self.log.topic('vehicle_attitude')
+        rates = self.log.topic('vehicle_angular_velocity')
+        for px4 in (position, attitude, rates):
+            self.assertEqual(px4['timestamp'].tolist(), odometry['timestamp'].tolist(), 'one sample per odometry sample')
+        # NED from ENU, FRD from FLU.
+        self.assertEqual(position['x'].tolist(), odometry['position_m[1]'].tolist())
+        self.assertEqual(position['y'].tolist(), odometry['position_m[0]'].tolist())
+        self.assertEqual(position['z'].tolist(), (-odometry['position_m[2]']).tolist())
+        self.assertEqual(position['vz'].tolist(), (-odometry['velocity_m_s[2]']).tolist())
+        self.assertEqual(rates['xyz[2]'].tolist(), (-odometry['angular_velocity_rad_s[2]']).tolist())
+        hover = len(odometry['timestamp']) // 3  # before the failure, hovering facing east
+        self.assertAlmostEqual(float(position['heading'][hover]), math.pi / 2, delta=0.05)
+        w, x, y, z = (float(attitude[f'q[{i}]'][hover]) for i in range(4))
+        self.assertAlmostEqual(math.atan2(2 * (w * z + x * y), 1 - 2 * (y * y + z * z)), math.pi / 2, delta=0.05)
+        # The setpoint at the control rate: one per NMPC tick, where the vehicle hovers (1 m up: z -1).
+        setpoint = self.log.topic('trajectory_setpoint')
+        self.assertEqual(setpoint['timestamp'].tolist(), self.log.topic('nmpc_status')['timestamp'].tolist())
+        self.assertAlmostEqual(float(setpoint['position[2]'][len(setpoint['timestamp']) // 3]), -1.0, delta=1e-3)
+        # Normalised thrust (PX4's control) beside ours, NaN for the motors the airframe has not.
+        motors = self.log.topic('actuator_motors')
+        k = len(motors['timestamp']) // 3
+        self.assertTrue(0.2 < float(motors['control[0]'][k]) < 0.6, 'a hovering rotor: about 0.35 of its thrust')
+        self.assertTrue(math.isnan(float(motors['control[4]'][k])))
+        self.assertIn('rpm_setpoint[0]', motors)
+        esc = self.log.topic('esc_status')
+        for i in range(4):
+            self.assertTrue((abs(esc[f'esc[{i}].esc_rpm'] - esc[f'rpm[{i}]']) <= 0.5).all())
+            self.assertTrue((esc[f'esc[{i}].actuator_function'] == 101 + i).all())
+        self.assertTrue((esc['esc_count'] == 4).all())
+        status = self.log.topic('vehicle_status')
+        self.assertEqual(set(status['arming_state'].tolist()), {1, 2}, 'PX4: 1 disarmed, 2 armed')
+        self.assertIn(17, status['nav_state'].tolist(), 'PX4 AUTO_TAKEOFF')
+
+    def test_pyulog_tools_run_clean(self):
+        tools = {name: shutil.which(name) for name in ('ulog_info', 'ulog_params', 'ulog_messages', 'ulog2csv')}
+        if not all(tools.values()):
+            self.skipTest('pyulog is not installed here (its ulog_info, ulog_params, ulog_messages, ulog2csv)')
+        csv_dir = os.path.join(self.tmp, 'csv')
+        os.makedirs(csv_dir, exist_ok=True)
+        for name, path in tools.items():
+            command = [path, self.summary['log']] + (['-o', csv_dir] if name == 'ulog2csv' else [])
+            result = subprocess.run(command, capture_output=True, text=True, timeout=300)
+            self.assertEqual(result.returncode, 0, f'{name}: {result.stderr}')
+            self.assertNotIn('Traceback', result.stderr, name)
+            self.assertNotIn('corrupt', (result.stdout + result.stderr).lower(), name)
+        self.assertTrue(any(f.endswith('vehicle_local_position_0.csv') for f in os.listdir(csv_dir)))
 
     def test_every_topic_logged_at_every_message_is_complete(self):
         # esc_status comes at 1 kHz and the logger runs at 200 Hz: a queue shorter than 5 lost 1 in 5.
