@@ -4,9 +4,12 @@
 
 Figures: top view and 3D trajectory (reference and flown; failure and detection marked), position
 error, rotor rpm commanded vs measured, rotor thrusts, FDD indices M_i and P_i with their
-thresholds, attitude and body rates (the spin), altitude, NMPC solve-time histogram; for a flight
-of the planner, the top view over the map it built (occupied cells, waypoints, guide and global
-paths, planned and flown) and its replan times.
+thresholds, the failure window (failure -0.1 s to +0.4 s: indices, rpm and rates, the detection
+latency written on it), the per-rotor thrust-loss estimate, attitude (yaw unwrapped on its own axis)
+and body rates (the spin), altitude, NMPC solve-time histogram; for a flight of the planner, the top
+view over the map it built (occupied cells, waypoints, guide and global paths, planned and flown) and
+its replan times. Every figure as PNG and SVG, one legend each; index.html states the run's headline
+figures above them.
 """
 import argparse
 import html
@@ -22,6 +25,12 @@ sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), '..'
 from ulog import ULog, ULogError  # noqa: E402
 
 ROTOR_COLOURS = ['tab:red', 'tab:blue', 'tab:green', 'tab:orange']
+RATE_COLOURS = ['tab:cyan', 'tab:olive', 'tab:brown']  # body rates x, y, z: never a rotor's colour
+# One style each, in every figure: the reference, the failure's instant and the detection's.
+REFERENCE = dict(color='k', linestyle='--', linewidth=1.0)
+FAILURE = dict(color='0.25', linestyle='-', linewidth=1.4)
+DETECTION = dict(color='tab:purple', linestyle=(0, (1, 1)), linewidth=1.8)
+WINDOW_BEFORE_S, WINDOW_AFTER_S = 0.1, 0.4
 
 
 def seconds(columns):
@@ -88,16 +97,33 @@ class Report:
                 text += f"; detected rotor {rotor} at {detection_s:.3f} s"
         return failure_s, detection_s, text
 
-    def mark(self, ax):
+    def mark(self, ax, origin_s=0.0, scale=1.0):
+        """The failure and detection instants as vertical lines (time axis (t - origin) * scale)."""
         if self.failure_s is not None:
-            ax.axvline(self.failure_s, color='k', linestyle='--', linewidth=1, label='failure')
+            ax.axvline((self.failure_s - origin_s) * scale, label='failure', **FAILURE)
         if self.detection_s is not None:
-            ax.axvline(self.detection_s, color='m', linestyle=':', linewidth=1.5, label='detection')
+            ax.axvline((self.detection_s - origin_s) * scale, label='detection', **DETECTION)
 
     def save(self, fig, name, title):
-        path = os.path.join(self.out, name)
+        """PNG and SVG, with one legend for the whole figure (each label once, in drawing order)."""
+        handles, labels = [], []
+        for ax in fig.axes:
+            for handle, label in zip(*ax.get_legend_handles_labels()):
+                if label not in labels and not label.startswith('_'):
+                    handles.append(handle)
+                    labels.append(label)
+            if ax.get_legend() is not None:
+                ax.get_legend().remove()
         fig.tight_layout()
+        if labels:
+            columns = min(len(labels), 5)
+            rows = (len(labels) + columns - 1) // columns
+            fig.subplots_adjust(bottom=fig.subplotpars.bottom + (0.22 * rows + 0.1) / fig.get_figheight())
+            fig.legend(handles, labels, loc='lower center', ncol=columns, fontsize=8, bbox_to_anchor=(0.5, 0.0),
+                       frameon=False)
+        path = os.path.join(self.out, name)
         fig.savefig(path, dpi=110)
+        fig.savefig(os.path.splitext(path)[0] + '.svg')
         plt.close(fig)
         self.figures.append((name, title))
 
@@ -123,7 +149,7 @@ class Report:
                 ax.plot(p[k, 0], p[k, 1], style, markersize=10, color='k', label=label)
 
         fig, ax = plt.subplots(figsize=(7, 6))
-        ax.plot(ref[:, 0], ref[:, 1], 'k--', linewidth=1, label='reference')
+        ax.plot(ref[:, 0], ref[:, 1], label='reference', **REFERENCE)
         ax.plot(p[:, 0], p[:, 1], color='tab:blue', linewidth=1.2, label='flown')
         marker(ax, self.failure_s, 'x', 'failure')
         marker(ax, self.detection_s, 'o', 'detection')
@@ -136,7 +162,7 @@ class Report:
 
         fig = plt.figure(figsize=(8, 6))
         ax = fig.add_subplot(projection='3d')
-        ax.plot(ref[:, 0], ref[:, 1], ref[:, 2], 'k--', linewidth=1, label='reference')
+        ax.plot(ref[:, 0], ref[:, 1], ref[:, 2], label='reference', **REFERENCE)
         ax.plot(p[:, 0], p[:, 1], p[:, 2], color='tab:blue', linewidth=1.2, label='flown')
         marker(ax, self.failure_s, 'x', 'failure', True)
         marker(ax, self.detection_s, 'o', 'detection', True)
@@ -158,7 +184,7 @@ class Report:
         self.save(fig, 'position_error.png', 'Position error')
 
         fig, ax = plt.subplots(figsize=(9, 4))
-        ax.plot(t, ref[:, 2], 'k--', linewidth=1, label='reference')
+        ax.plot(t, ref[:, 2], label='reference', **REFERENCE)
         ax.plot(t, p[:, 2], color='tab:blue', label='flown')
         self.mark(ax)
         ax.set_xlabel('time [s]')
@@ -175,8 +201,8 @@ class Report:
         kn = self.log.params.get('VEH_KN', 1.41e-8)
         fig, axes = plt.subplots(4, 1, figsize=(9, 9), sharex=True)
         for i, ax in enumerate(axes):
-            ax.plot(seconds(motors), motors[f'rpm_setpoint[{i}]'], color='k', linewidth=1, label='commanded')
-            ax.plot(seconds(esc), esc[f'rpm[{i}]'], color=ROTOR_COLOURS[i], linewidth=1, label='measured')
+            ax.plot(seconds(motors), motors[f'rpm_setpoint[{i}]'], label='commanded', **REFERENCE)
+            ax.plot(seconds(esc), esc[f'rpm[{i}]'], color=ROTOR_COLOURS[i], linewidth=1, label=f'rotor {i} measured')
             self.mark(ax)
             ax.set_ylabel(f'rotor {i} [rpm]')
             ax.legend(loc='upper right', fontsize=7)
@@ -186,9 +212,9 @@ class Report:
 
         fig, axes = plt.subplots(4, 1, figsize=(9, 9), sharex=True)
         for i, ax in enumerate(axes):
-            ax.plot(seconds(motors), motors[f'thrust_setpoint_n[{i}]'], color='k', linewidth=1, label='commanded')
+            ax.plot(seconds(motors), motors[f'thrust_setpoint_n[{i}]'], label='commanded', **REFERENCE)
             ax.plot(seconds(esc), kn * esc[f'rpm[{i}]'] ** 2, color=ROTOR_COLOURS[i], linewidth=1,
-                    label='k_n w^2 (measured speed)')
+                    label=f'rotor {i}: k_n w^2 (measured speed)')
             self.mark(ax)
             ax.set_ylabel(f'rotor {i} [N]')
             ax.legend(loc='upper right', fontsize=7)
@@ -224,20 +250,122 @@ class Report:
     def attitude(self):
         truth, t, _ = self.flown()
         roll, pitch, yaw = euler_deg([truth[f'q[{i}]'] for i in range(4)])
-        fig, (top, bottom) = plt.subplots(2, 1, figsize=(9, 7), sharex=True)
-        top.plot(t, roll, label='roll')
-        top.plot(t, pitch, label='pitch')
-        top.plot(t, yaw, label='yaw', linewidth=0.8)
-        top.set_ylabel('attitude [deg]')
+        # Yaw on its own axis and unwrapped: spinning at 11 rad/s it winds through thousands of
+        # degrees, which would flatten roll and pitch (or saw-tooth over them, wrapped).
+        yaw_turns = np.unwrap(np.radians(yaw)) / (2 * np.pi)
+        fig, (top, middle, bottom) = plt.subplots(3, 1, figsize=(9, 9), sharex=True)
+        top.plot(t, roll, label='roll', color='tab:blue')
+        top.plot(t, pitch, label='pitch', color='tab:orange')
+        top.set_ylabel('roll, pitch [deg]')
         top.set_title('Attitude and body rates')
+        middle.plot(t, yaw_turns, label='yaw (unwrapped)', color='tab:green')
+        middle.set_ylabel('yaw [turns]')
         for i, axis in enumerate('xyz'):
-            bottom.plot(t, truth[f'angular_velocity_rad_s[{i}]'], label=f'w_{axis}' + (' (spin)' if axis == 'z' else ''))
+            bottom.plot(t, truth[f'angular_velocity_rad_s[{i}]'], color=RATE_COLOURS[i],
+                        label=f'w_{axis}' + (' (spin)' if axis == 'z' else ''))
         bottom.set_ylabel('body rate [rad/s]')
         bottom.set_xlabel('time [s]')
-        for ax in (top, bottom):
+        for ax in (top, middle, bottom):
             self.mark(ax)
-            ax.legend(loc='upper right', fontsize=7)
-        self.save(fig, 'attitude_rates.png', 'Attitude and body rates (the spin)')
+        self.save(fig, 'attitude_rates.png', 'Attitude (yaw unwrapped) and body rates (the spin)')
+
+    def failure_window(self):
+        """The paper's close-up: failure -0.1 s to +0.4 s, in ms from the failure."""
+        fdd = self.log.topic('rotor_failure_status')
+        motors = self.log.topic('actuator_motors')
+        esc = self.log.topic('esc_status')
+        if self.failure_s is None or fdd is None or motors is None or esc is None:
+            return
+        truth, t, _ = self.flown()
+        f = self.failure_s
+
+        def window(columns_t):
+            return (columns_t >= f - WINDOW_BEFORE_S) & (columns_t <= f + WINDOW_AFTER_S)
+
+        def ms(columns_t):
+            return (columns_t - f) * 1e3
+
+        fig, axes = plt.subplots(4, 1, figsize=(9, 11), sharex=True)
+        tf = seconds(fdd)
+        w = window(tf)
+        for i in range(4):
+            axes[0].plot(ms(tf[w]), fdd[f'motor_index[{i}]'][w], color=ROTOR_COLOURS[i], label=f'rotor {i}')
+            axes[1].plot(ms(tf[w]), fdd[f'propeller_index[{i}]'][w], color=ROTOR_COLOURS[i])
+        axes[0].axhline(self.log.params.get('FDD_GAMMA_M', 0.2), color='0.5', linestyle='-.', linewidth=1, label='threshold')
+        axes[1].axhline(self.log.params.get('FDD_GAMMA_P', 0.8), color='0.5', linestyle='-.', linewidth=1)
+        axes[0].set_ylabel('M_i [-]')
+        axes[0].set_ylim(-0.05, 1.5)
+        axes[1].set_ylabel('P_i [-]')
+        axes[1].set_ylim(-0.5, 1.5)
+        tm, te = seconds(motors), seconds(esc)
+        for i in range(4):
+            axes[2].plot(ms(tm[window(tm)]), motors[f'rpm_setpoint[{i}]'][window(tm)], color=ROTOR_COLOURS[i],
+                         linestyle='--', linewidth=1)
+            axes[2].plot(ms(te[window(te)]), esc[f'rpm[{i}]'][window(te)], color=ROTOR_COLOURS[i], linewidth=1.2)
+        axes[2].plot([], [], color='0.4', linestyle='--', linewidth=1, label='commanded rpm (dashed)')
+        axes[2].set_ylabel('rotor speed [rpm]')
+        wt = window(t)
+        for i, axis in enumerate('xyz'):
+            axes[3].plot(ms(t[wt]), truth[f'angular_velocity_rad_s[{i}]'][wt], color=RATE_COLOURS[i], label=f'w_{axis}')
+        axes[3].set_ylabel('body rate [rad/s]')
+        axes[3].set_xlabel('time from the failure [ms]')
+        for ax in axes:
+            self.mark(ax, f, 1e3)
+            ax.set_xlim(-WINDOW_BEFORE_S * 1e3, WINDOW_AFTER_S * 1e3)
+        if self.detection_s is not None:
+            latency_ms = (self.detection_s - f) * 1e3
+            axes[0].annotate(f'detected {latency_ms:.0f} ms after the failure', xy=(latency_ms, 1.3),
+                             xytext=(latency_ms + 25, 1.3), fontsize=9, color=DETECTION['color'],
+                             arrowprops=dict(arrowstyle='->', color=DETECTION['color']))
+        else:
+            axes[0].text(0.02, 0.9, 'not detected in the window', transform=axes[0].transAxes, fontsize=9)
+        axes[0].set_title('Failure window: indices, rotor speeds and body rates')
+        self.save(fig, 'failure_window.png', 'Failure window (-0.1 s to +0.4 s) with the detection latency')
+
+    def thrust_loss(self):
+        """The per-rotor estimate of the thrust lost (the paper's propeller-failure flight, Fig. B)."""
+        fdd = self.log.topic('rotor_failure_status')
+        if fdd is None or 'thrust_loss_estimate[0]' not in fdd:
+            return
+        t = seconds(fdd)
+        fig, axes = plt.subplots(4, 1, figsize=(9, 8), sharex=True, sharey=True)
+        for i, ax in enumerate(axes):
+            ax.plot(t, 100 * fdd[f'thrust_loss_estimate[{i}]'], color=ROTOR_COLOURS[i], label=f'rotor {i}')
+            ax.set_ylabel(f'rotor {i} [%]')
+            ax.set_ylim(-10, 110)
+            self.mark(ax)
+        axes[0].set_title('Estimated thrust loss per rotor')
+        axes[-1].set_xlabel('time [s]')
+        self.save(fig, 'thrust_loss.png', 'Per-rotor thrust-loss estimate')
+
+    def headline(self):
+        """The run's figures that the paper reports, from the log (truth where the log has it)."""
+        truth, t, p = self.flown()
+        ref = reference_positions(self.log, t)
+        rows = []
+        if self.failure_s is not None:
+            after = t >= self.failure_s
+            if self.detection_s is not None:
+                rows.append(('detection latency', f'{(self.detection_s - self.failure_s) * 1e3:.0f} ms'))
+            else:
+                rows.append(('detection latency', 'not detected'))
+            rows.append(('largest spin rate after the failure',
+                         f'{np.abs(truth["angular_velocity_rad_s[2]"][after]).max():.1f} rad/s' if after.any() else '/'))
+            drop = ref[after, 2] - p[after, 2]
+            drop = drop[np.isfinite(drop)]
+            rows.append(('altitude lost after the failure (below the reference)', f'{max(0.0, drop.max()):.3f} m' if len(drop) else '/'))
+            error = np.linalg.norm(p[after] - ref[after], axis=1)
+            error = error[np.isfinite(error)]
+            if len(error):
+                rows.append(('position RMSE from the failure to the end of the log', f'{np.sqrt(np.mean(error ** 2)):.3f} m'))
+                rows.append(('largest position error after the failure', f'{error.max():.3f} m'))
+        else:
+            error = np.linalg.norm(p - ref, axis=1)
+            error = error[np.isfinite(error)]
+            if len(error):
+                rows.append(('position RMSE', f'{np.sqrt(np.mean(error ** 2)):.3f} m'))
+        rows.append(('flight time in the log', f'{t[-1] - t[0]:.1f} s'))
+        return rows
 
     def solve_time(self):
         status = self.log.topic('nmpc_status')
@@ -340,7 +468,7 @@ class Report:
             n = min(int(global_paths['point_count'][k]), 64)
             ax.plot([global_paths[f'x_m[{i}]'][k] for i in range(n)], [global_paths[f'y_m[{i}]'][k] for i in range(n)],
                     color='tab:green', linestyle='-.', linewidth=1, label='global path (OctoMap)')
-        ax.plot(ref[:, 0], ref[:, 1], 'k--', linewidth=1, label='planned (published trajectories)')
+        ax.plot(ref[:, 0], ref[:, 1], label='planned (published trajectories)', **REFERENCE)
         ax.plot(p[:, 0], p[:, 1], color='tab:blue', linewidth=1.3, label='flown')
         mission = self.log.topic('planner_mission')
         if mission is not None and len(mission['timestamp']):
@@ -380,11 +508,14 @@ class Report:
         rows = '\n'.join(f'<h2>{html.escape(title)}</h2>\n<img src="{name}" alt="{html.escape(title)}">'
                          for name, title in self.figures)
         info = ', '.join(f'{html.escape(k)}: {html.escape(str(v))}' for k, v in sorted(self.log.info.items()))
+        headline = ''.join(f'<tr><td>{html.escape(name)}</td><td><b>{html.escape(value)}</b></td></tr>'
+                           for name, value in self.headline())
         messages = '\n'.join(f'<li>{t * 1e-6:.3f} s: {html.escape(text)}</li>' for _, t, text in self.log.logged_messages)
         page = (f'<!DOCTYPE html>\n<html><head><meta charset="utf-8"><title>rfa flight report</title>\n'
                 f'<style>body{{font-family:sans-serif;max-width:1000px;margin:auto}}img{{max-width:100%}}</style>'
                 f'</head><body>\n<h1>Flight report: {html.escape(os.path.basename(self.log.path))}</h1>\n'
-                f'<p>{html.escape(self.failure_text or "no failure in this log")}</p>\n<p>{info}</p>\n'
+                f'<p>{html.escape(self.failure_text or "no failure in this log")}</p>\n'
+                f'<table>{headline}</table>\n<p>{info}</p>\n'
                 f'<ul>{messages}</ul>\n{rows}\n</body></html>\n')
         with open(os.path.join(self.out, 'index.html'), 'w') as f:
             f.write(page)
@@ -410,6 +541,8 @@ def main():
     report.planning()
     report.rotors()
     report.fdd()
+    report.failure_window()
+    report.thrust_loss()
     report.attitude()
     report.solve_time()
     report.index()

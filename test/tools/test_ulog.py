@@ -507,7 +507,8 @@ class SitlFlight(unittest.TestCase):
                                  self.summary['log'], '-o', out], capture_output=True, text=True)
         self.assertEqual(result.returncode, 0, result.stderr)
         figures = ['top_view.png', 'trajectory_3d.png', 'position_error.png', 'rotor_rpm.png', 'rotor_thrust.png',
-                   'fdd_indices.png', 'attitude_rates.png', 'altitude.png', 'nmpc_solve_time.png', 'nmpc_disturbance.png']
+                   'fdd_indices.png', 'failure_window.png', 'thrust_loss.png', 'attitude_rates.png', 'altitude.png',
+                   'nmpc_solve_time.png', 'nmpc_disturbance.png']
         index = read(os.path.join(out, 'index.html'), 'r')
         for figure in figures:
             path = os.path.join(out, figure)
@@ -515,7 +516,13 @@ class SitlFlight(unittest.TestCase):
             with open(path, 'rb') as f:
                 self.assertEqual(f.read(8), b'\x89PNG\r\n\x1a\n', figure)
             self.assertIn(f'src="{figure}"', index)
+            svg = read(os.path.splitext(path)[0] + '.svg', 'r')
+            self.assertIn('<svg', svg[:1000], figure)
         self.assertIn('detected rotor 0', index)
+        # The headline figures, as the summary measured them (same log, same definitions where shared).
+        latency_ms = round(self.summary['fdd_time_s'] * 1e3)
+        self.assertRegex(index, rf'detection latency</td><td><b>({latency_ms - 1}|{latency_ms}|{latency_ms + 1}) ms')
+        self.assertIn(f'{self.summary["max_spin_rad_s"]:.1f} rad/s', index)
 
 
 def run_scenario(text, log_dir, preexec_fn=None):
