@@ -4,6 +4,7 @@
 #   make run                  set up, build, fly the headline SITL scenario headless
 #   make test                 set up, build, run every test (plus sanitizer trees and fuzzers)
 #   make bench                benchmarks
+#   make campaign             the long validation campaign (FAR, MDR, SucR with confidence bounds)
 #   make <vendor>_<model>_<label>   any board in boards/
 #   make clean | distclean
 
@@ -15,7 +16,7 @@ SITL := build/rfa_sitl_default
 JOBS ?= $(shell nproc)
 FUZZ_SECONDS ?= 5
 
-.PHONY: all deps run test test_asan test_tsan test_fuzz bench clean distclean $(BOARD_TARGETS)
+.PHONY: all deps run test test_asan test_tsan test_fuzz bench campaign clean distclean $(BOARD_TARGETS)
 all: rfa_sitl_default
 
 deps:
@@ -69,6 +70,10 @@ test_fuzz: deps
 
 bench: rfa_sitl_default
 	@Tools/bench/run_benchmarks.sh $(SITL)
+
+campaign: rfa_sitl_default
+	@/usr/bin/python3 Tools/bench/validation_campaign.py $(SITL)
+	@/usr/bin/python3 Tools/plot/campaign_report.py $(SITL)/bench/campaign/campaign_runs.csv -o $(SITL)/bench/campaign/report
 
 clean:
 	@for d in build/*/; do [ -f $$d/build.ninja ] && ninja -C $$d clean >/dev/null; done; true

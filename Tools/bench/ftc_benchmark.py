@@ -2,20 +2,24 @@
 # SPDX-License-Identifier: MIT
 """The paper's FTC benchmark (Tests #1-#4) plus coasting motors and a no-failure campaign.
 
-Every run is one `rfa scenario` in lockstep (deterministic for its seed); runs go in parallel on
-the cores available. The failure instant of each run is drawn uniformly from the row's window,
+Every run is one `rfa scenario` in lockstep (deterministic for its seed); runs go through Dask
+distributed (campaign.py): a local cluster on the cores available, or `--scheduler ADDRESS` for a
+cluster whose workers have the same build at the same path. Each run's row is appended to
+ftc_runs.csv as it finishes, so that a benchmark stopped and started again flies only what is
+missing (for the same build: another binary starts it again; `--fresh` does too). The failure instant of each run is drawn uniformly from the row's window,
 from a generator seeded by row and seed, so that a table is reproducible. Every row runs against
 the exact plant (SIM_UNCERTAINTY 0: the plant is the controller's model) and against typical
 airframes drawn per seed (SIM_UNCERTAINTY 1: parameter spreads and unmodelled effects), side by
 side. Writes a Markdown table in the paper's layout and two CSV files (one line per run, one per
 row, method and uncertainty).
 
-Usage: ftc_benchmark.py BUILD_DIR [--seeds N] [--no-failure-runs N] [--jobs N]
-                        [--methods composite,fixeda,unifp] [--uncertainty 0,1] [--rotors 0,1,2,3] [--out DIR]
+Usage: ftc_benchmark.py BUILD_DIR [--seeds N] [--no-failure-runs N] [--jobs N] [--scheduler ADDRESS]
+                        [--methods composite,fixeda,unifp] [--uncertainty 0,1] [--rotors 0,1,2,3]
+                        [--rows 1,2,...] [--serial] [--fresh] [--out DIR]
 """
 import argparse
-import concurrent.futures
 import csv
+import hashlib
 import json
 import os
 import random
@@ -23,6 +27,9 @@ import statistics
 import subprocess
 import sys
 import time
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from campaign import run_campaign  # noqa: E402
 
 SCENARIOS = os.path.join(os.path.dirname(os.path.abspath(__file__)), '..', '..', 'test', 'sitl', 'scenarios')
 
@@ -107,6 +114,42 @@ def evaluate(kind, result):
     }
 
 
+# The per-run CSV's columns and how each reads back.
+def _optional_float(text):
+    return None if text in ('', 'None') else float(text)
+
+
+FIELDS = {
+    'row': str, 'method': str, 'uncertainty': float, 'seed': int, 'rotor': str, 'failure_time_s': str,
+    'detected': lambda t: t == 'True', 'fdd_time_s': _optional_float, 'detected_type': str,
+    'false_alarm': lambda t: t == 'True', 'success': lambda t: t == 'True', 'crashed': lambda t: t == 'True',
+    'min_altitude_m': float, 'altitude_drop_m': float, 'max_spin_rad_s': float, 'rmse_after_m': _optional_float,
+    'three_rotor_hover': lambda t: t == 'True', 'three_rotor_cone_deg': _optional_float,
+}
+
+
+def fly(rfa, job):
+    """One run of the benchmark and its row (on a Dask worker)."""
+    kind, name, method, seed, scenario, env, uncertainty = job
+    record = evaluate(kind, run_scenario(rfa, scenario, seed, env, method, uncertainty))
+    record.update({'row': name, 'method': method, 'uncertainty': uncertainty, 'seed': seed,
+                   'rotor': env.get('ROTOR', ''), 'failure_time_s': env.get('FAILURE_TIME_S', '')})
+    return record
+
+
+def job_key(job):
+    kind, name, method, seed, _, env, uncertainty = job
+    return f"{kind}|{name}|{method}|{seed}|{env.get('ROTOR', '')}|{uncertainty:g}"
+
+
+def build_id(rfa):
+    digest = hashlib.sha256()
+    with open(rfa, 'rb') as f:
+        for chunk in iter(lambda: f.read(1 << 20), b''):
+            digest.update(chunk)
+    return digest.hexdigest()
+
+
 def summarise(records, passive=False):
     times = [r['fdd_time_s'] for r in records if r['fdd_time_s'] is not None]
     rmses = [r['rmse_after_m'] for r in records if r['success'] and r['rmse_after_m'] is not None]
@@ -143,6 +186,10 @@ def main():
     parser.add_argument('--methods', default='composite,fixeda,unifp')
     parser.add_argument('--uncertainty', default='0,1', help='SIM_UNCERTAINTY values, each a set of columns')
     parser.add_argument('--rotors', default='0', help='the rotors that fail, comma separated (the paper: 0)')
+    parser.add_argument('--rows', default=None, help='the failure rows to fly, 1-based, comma separated (default all)')
+    parser.add_argument('--scheduler', default=None, help='a Dask scheduler address (default: a local cluster)')
+    parser.add_argument('--serial', action='store_true', help='one flight after the other, without Dask')
+    parser.add_argument('--fresh', action='store_true', help='fly everything again, whatever the CSV holds')
     parser.add_argument('--out', default=None)
     args = parser.parse_args()
     try:
@@ -159,6 +206,14 @@ def main():
     if not rotors or any(not 0 <= r <= 3 for r in rotors):
         parser.error(f'--rotors takes rotor numbers 0-3, comma separated (got {args.rotors})')
 
+    try:
+        row_numbers = sorted({int(r) for r in args.rows.split(',') if r}) if args.rows else list(range(1, len(ROWS) + 1))
+    except ValueError:
+        row_numbers = [0]
+    if any(not 1 <= r <= len(ROWS) for r in row_numbers):
+        parser.error(f'--rows takes row numbers 1-{len(ROWS)}, comma separated (got {args.rows})')
+    rows = [ROWS[r - 1] for r in row_numbers]
+
     methods = [m for m in args.methods.split(',') if m]
     unknown = [m for m in methods if m not in METHODS]
     if unknown or not methods or args.seeds < 1 or args.no_failure_runs < 0 or args.jobs < 1:
@@ -169,38 +224,34 @@ def main():
     out = args.out or os.path.join(args.build, 'bench', 'ftc')
     os.makedirs(out, exist_ok=True)
 
-    jobs = [failure_job(row, m, s, r) for row in ROWS for m in methods for s in range(1, args.seeds + 1) for r in rotors]
+    jobs = [failure_job(row, m, s, r) for row in rows for m in methods for s in range(1, args.seeds + 1) for r in rotors]
     jobs += [no_failure_job(m, s) for m in methods for s in range(1, args.no_failure_runs + 1)]
     yaw_runs = (args.no_failure_runs + 1) // 2
     jobs += [yaw_manoeuvre_job(m, s) for m in methods for s in range(1, yaw_runs + 1)]
     jobs = [job + (u,) for u in uncertainties for job in jobs]
     columns = [(m, u) for m in methods for u in uncertainties]
-    print(f'FTC benchmark: {len(jobs)} scenario runs on {args.jobs} cores', flush=True)
+    where = 'serially' if args.serial else (f'on the Dask cluster at {args.scheduler}' if args.scheduler
+                                              else f'on a local Dask cluster of {args.jobs} workers')
+    print(f'FTC benchmark: {len(jobs)} scenario runs {where}', flush=True)
     started = time.monotonic()
-    records = []
-    with concurrent.futures.ThreadPoolExecutor(max_workers=args.jobs) as pool:
-        futures = {pool.submit(run_scenario, rfa, job[4], job[3], job[5], job[2], job[6]): job for job in jobs}
-        for done, future in enumerate(concurrent.futures.as_completed(futures), 1):
-            kind, name, method, seed, scenario, env, uncertainty = futures[future]
-            record = evaluate(kind, future.result())
-            record.update({'row': name, 'method': method, 'uncertainty': uncertainty, 'seed': seed,
-                           'rotor': env.get('ROTOR', ''), 'failure_time_s': env.get('FAILURE_TIME_S', '')})
-            records.append(record)
-            if done % 10 == 0 or done == len(jobs):
-                elapsed = time.monotonic() - started
-                print(f'  {done}/{len(jobs)} runs, {elapsed:.0f} s, about {elapsed / done * (len(jobs) - done):.0f} s left',
-                      flush=True)
-
+    runs_csv = os.path.join(out, 'ftc_runs.csv')
+    build_file = os.path.join(out, 'ftc_runs.build')
+    build = build_id(rfa)
+    previous = open(build_file).read().strip() if os.path.exists(build_file) else None
+    if os.path.exists(runs_csv) and (args.fresh or previous != build):
+        print('  starting again: ' + ('--fresh' if args.fresh else 'the runs in the CSV are of another build'), flush=True)
+        os.remove(runs_csv)
+    with open(build_file, 'w') as f:
+        f.write(build + '\n')
+    rows_read = run_campaign([(job_key(job), (rfa, job)) for job in jobs], fly, runs_csv, list(FIELDS),
+                             scheduler=args.scheduler, workers=args.jobs, serial=args.serial)
+    records = [{k: FIELDS[k](row[k]) for k in FIELDS} for row in rows_read]
     records.sort(key=lambda r: (r['row'], r['method'], r['uncertainty'], r['seed'], str(r['rotor'])))
-    with open(os.path.join(out, 'ftc_runs.csv'), 'w', newline='') as f:
-        writer = csv.DictWriter(f, fieldnames=list(records[0].keys()))
-        writer.writeheader()
-        writer.writerows(records)
 
-    row_names = [row[0] for row in ROWS]
+    row_names = [row[0] for row in rows]
     if args.no_failure_runs:
         row_names += [no_failure_job(methods[0], 1)[1], yaw_manoeuvre_job(methods[0], 1)[1]]
-    goals = {row[0]: row[5] for row in ROWS}
+    goals = {row[0]: row[5] for row in rows}
     summary = {(name, column): summarise([r for r in records if r['row'] == name and (r['method'], r['uncertainty']) == column],
                                          column[0] in PASSIVE)
                for name in row_names for column in columns}

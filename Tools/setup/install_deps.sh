@@ -12,7 +12,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   libasan8 libubsan1 libtsan2
   clang libclang-rt-14-dev
-  python3 python3-yaml python3-numpy python3-matplotlib
+  python3 python3-yaml python3-numpy python3-matplotlib python3-distributed python3-tqdm
 )
 
 check=0
