@@ -22,7 +22,7 @@ namespace
 {
 
 constexpr uint32_t kInterval_us = 5000;          // 200 Hz collection
-constexpr size_t kBufferBytes = 8 * 1024 * 1024;  // ~40 s of the default profile
+constexpr size_t kBufferBytes = 8 * 1024 * 1024;  // ~20 s of the default profile and its PX4 topics (360 kB/s)
 
 }  // namespace
 
