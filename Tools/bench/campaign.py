@@ -13,9 +13,32 @@ that is stopped and started again skips the keys already in the CSV and flies on
 `serial=True` flies them one after the other in this process (the reference the Dask rows must equal).
 """
 import csv
+import hashlib
 import math
 import os
 import sys
+
+
+def build_id(rfa):
+    """The binary's SHA-256: rows flown by another build are not this build's."""
+    digest = hashlib.sha256()
+    with open(rfa, 'rb') as f:
+        for chunk in iter(lambda: f.read(1 << 20), b''):
+            digest.update(chunk)
+    return digest.hexdigest()
+
+
+def keep_rows_of_this_build(path, rfa, fresh=False):
+    """Removes the campaign CSV at `path` when `fresh` or when its rows were flown by another `rfa`
+    binary (recorded beside it in PATH.build), and records this one."""
+    build_file = os.path.splitext(path)[0] + '.build'
+    build = build_id(rfa)
+    previous = open(build_file).read().strip() if os.path.exists(build_file) else None
+    if os.path.exists(path) and (fresh or previous != build):
+        print('starting again: ' + ('--fresh' if fresh else 'the runs in the CSV are of another build'), flush=True)
+        os.remove(path)
+    with open(build_file, 'w') as f:
+        f.write(build + '\n')
 
 
 def read_rows(path, fields):

@@ -19,7 +19,6 @@ Usage: ftc_benchmark.py BUILD_DIR [--seeds N] [--no-failure-runs N] [--jobs N] [
 """
 import argparse
 import csv
-import hashlib
 import json
 import os
 import random
@@ -29,7 +28,7 @@ import sys
 import time
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from campaign import run_campaign  # noqa: E402
+from campaign import keep_rows_of_this_build, run_campaign  # noqa: E402
 
 SCENARIOS = os.path.join(os.path.dirname(os.path.abspath(__file__)), '..', '..', 'test', 'sitl', 'scenarios')
 
@@ -142,14 +141,6 @@ def job_key(job):
     return f"{kind}|{name}|{method}|{seed}|{env.get('ROTOR', '')}|{uncertainty:g}"
 
 
-def build_id(rfa):
-    digest = hashlib.sha256()
-    with open(rfa, 'rb') as f:
-        for chunk in iter(lambda: f.read(1 << 20), b''):
-            digest.update(chunk)
-    return digest.hexdigest()
-
-
 def summarise(records, passive=False):
     times = [r['fdd_time_s'] for r in records if r['fdd_time_s'] is not None]
     rmses = [r['rmse_after_m'] for r in records if r['success'] and r['rmse_after_m'] is not None]
@@ -235,14 +226,7 @@ def main():
     print(f'FTC benchmark: {len(jobs)} scenario runs {where}', flush=True)
     started = time.monotonic()
     runs_csv = os.path.join(out, 'ftc_runs.csv')
-    build_file = os.path.join(out, 'ftc_runs.build')
-    build = build_id(rfa)
-    previous = open(build_file).read().strip() if os.path.exists(build_file) else None
-    if os.path.exists(runs_csv) and (args.fresh or previous != build):
-        print('  starting again: ' + ('--fresh' if args.fresh else 'the runs in the CSV are of another build'), flush=True)
-        os.remove(runs_csv)
-    with open(build_file, 'w') as f:
-        f.write(build + '\n')
+    keep_rows_of_this_build(runs_csv, rfa, args.fresh)
     rows_read = run_campaign([(job_key(job), (rfa, job)) for job in jobs], fly, runs_csv, list(FIELDS),
                              scheduler=args.scheduler, workers=args.jobs, serial=args.serial)
     records = [{k: FIELDS[k](row[k]) for k in FIELDS} for row in rows_read]

@@ -23,7 +23,7 @@ import time
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import ftc_benchmark as ftc  # noqa: E402
-from campaign import clopper_pearson, run_campaign  # noqa: E402
+from campaign import clopper_pearson, keep_rows_of_this_build, run_campaign  # noqa: E402
 
 
 def jobs_of(no_failure_flights, failure_seeds, uncertainty):
@@ -66,14 +66,7 @@ def main():
     out = args.out or os.path.join(args.build, 'bench', 'campaign')
     os.makedirs(out, exist_ok=True)
     runs_csv = os.path.join(out, 'campaign_runs.csv')
-    build_file = os.path.join(out, 'campaign_runs.build')
-    build = ftc.build_id(rfa)
-    previous = open(build_file).read().strip() if os.path.exists(build_file) else None
-    if os.path.exists(runs_csv) and (args.fresh or previous != build):
-        print('starting again: ' + ('--fresh' if args.fresh else 'the runs in the CSV are of another build'), flush=True)
-        os.remove(runs_csv)
-    with open(build_file, 'w') as f:
-        f.write(build + '\n')
+    keep_rows_of_this_build(runs_csv, rfa, args.fresh)
 
     jobs = jobs_of(args.no_failure_flights, args.failure_seeds, args.uncertainty)
     started = time.monotonic()

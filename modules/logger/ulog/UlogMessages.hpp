@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <cstring>
 #include <string_view>
+#include <type_traits>
 
 namespace rfa::ulog
 {
@@ -94,23 +95,17 @@ inline Message info(std::string_view key, std::string_view value)
 	return m;
 }
 
-/// 'I' with a 32-bit value: key "uint32_t name" (PX4's ver_sw_release, a version code).
-inline Message info(std::string_view key, uint32_t value)
+/// 'I' with a 32-bit number, key "TYPE name": uint32_t (PX4's ver_sw_release, a version code) or
+/// int32_t (PX4's time_ref_utc, seconds from UTC).
+template<typename T>
+requires(std::is_same_v<T, uint32_t> || std::is_same_v<T, int32_t>)
+inline Message info(std::string_view key, T value)
 {
 	Message m('I');
 	char key_text[96];
-	const int n = std::snprintf(key_text, sizeof(key_text), "uint32_t %.*s", static_cast<int>(key.size()), key.data());
-	m.put<uint8_t>(static_cast<uint8_t>(n)).put_text(std::string_view(key_text, n)).put<uint32_t>(value);
-	return m;
-}
-
-/// 'I' with a signed 32-bit value: key "int32_t name" (PX4's time_ref_utc, seconds from UTC).
-inline Message info(std::string_view key, int32_t value)
-{
-	Message m('I');
-	char key_text[96];
-	const int n = std::snprintf(key_text, sizeof(key_text), "int32_t %.*s", static_cast<int>(key.size()), key.data());
-	m.put<uint8_t>(static_cast<uint8_t>(n)).put_text(std::string_view(key_text, n)).put<int32_t>(value);
+	const int n = std::snprintf(key_text, sizeof(key_text), "%s %.*s", std::is_same_v<T, uint32_t> ? "uint32_t" : "int32_t",
+				    static_cast<int>(key.size()), key.data());
+	m.put<uint8_t>(static_cast<uint8_t>(n)).put_text(std::string_view(key_text, n)).put<T>(value);
 	return m;
 }
 
