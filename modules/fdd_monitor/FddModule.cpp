@@ -80,6 +80,7 @@ DetectorSettings FddModule::detector_settings_from_params(const VehicleModel &ve
 	settings.degraded_threshold = param_get<ParamId::FDD_DEGR_GAMMA>();
 	settings.degraded_confirm_s = param_get<ParamId::FDD_DEGR_CONF>();
 	settings.observer_cutoff_hz = param_get<ParamId::FDD_OBS_CUTOFF>();
+	settings.bias_time_constant_s = param_get<ParamId::FDD_BIAS_TAU>();
 	settings.takeoff_angular_threshold_rad_s2 = param_get<ParamId::FDD_TKO_ALPHA>();
 	settings.takeoff_relative_threshold = param_get<ParamId::FDD_TKO_REL>();
 	settings.takeoff_acceleration_threshold_m_s2 = param_get<ParamId::FDD_TKO_ACC>();
@@ -153,9 +154,10 @@ void FddModule::apply_parameter_changes(uint64_t now_us)
 {
 	std::string reason;
 
-	// FDD_OBS_CUTOFF needs a restart (its reboot flag): the running filters stay.
+	// FDD_OBS_CUTOFF and FDD_BIAS_TAU need a restart (their reboot flag): the running filters stay.
 	DetectorSettings settings = detector_settings_from_params(_vehicle);
 	settings.observer_cutoff_hz = _composite.settings().observer_cutoff_hz;
+	settings.bias_time_constant_s = _composite.settings().bias_time_constant_s;
 
 	if (_composite.set_thresholds(settings, &reason)) {
 		return;

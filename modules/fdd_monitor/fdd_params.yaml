@@ -94,6 +94,14 @@ parameters:
     unit: Hz
     description: Low-pass cutoff of the thrust and torque residuals of the propeller observer.
     reboot_required: true
+  FDD_BIAS_TAU:
+    type: float
+    default: 3.0
+    min: 0.0
+    max: 60.0
+    unit: s
+    description: "Time constant over which the propeller observer learns the airframe's constant residual in steady flight (CoG, mass and coefficient errors read as a few tenths of a rotor's thrust), taken off every rotor's loss estimate; a rise above FDD_DEGR_GAMMA rolls it back 1 s and freezes it (0: not learnt)."
+    reboot_required: true
   FDD_TKO_ALPHA:
     type: float
     default: 9.0

@@ -128,6 +128,10 @@ bool DetectorSettings::valid(std::string *reason) const
 		return fail("the observer cutoff must be positive");
 	}
 
+	if (!(std::isfinite(bias_time_constant_s) && bias_time_constant_s >= 0.0)) {
+		return fail("the observer's bias time constant must be finite and not negative");
+	}
+
 	return true;
 }
 
@@ -137,9 +141,10 @@ bool FailureDetector::set_thresholds(const DetectorSettings &settings, std::stri
 		return false;
 	}
 
-	if (settings.observer_cutoff_hz != _settings.observer_cutoff_hz) {
+	if (settings.observer_cutoff_hz != _settings.observer_cutoff_hz
+	    || settings.bias_time_constant_s != _settings.bias_time_constant_s) {
 		if (reason != nullptr) {
-			*reason = "the observer cutoff changes only at configure (start)";
+			*reason = "the observer cutoff and bias time constant change only at configure (start)";
 		}
 
 		return false;
@@ -151,7 +156,11 @@ bool FailureDetector::set_thresholds(const DetectorSettings &settings, std::stri
 
 bool FailureDetector::configure(const DetectorSettings &settings, const ObserverModel &model, double sample_hz)
 {
-	if (!settings.valid() || !(sample_hz > 0.0) || !_observer.configure(model, sample_hz, settings.observer_cutoff_hz)) {
+	BiasSettings bias;
+	bias.time_constant_s = settings.bias_time_constant_s;
+	bias.suspicion = settings.degraded_threshold;  // a partial loss beginning is never learnt
+
+	if (!settings.valid() || !(sample_hz > 0.0) || !_observer.configure(model, sample_hz, settings.observer_cutoff_hz, bias)) {
 		return false;
 	}
 
@@ -266,7 +275,8 @@ void FailureDetector::update_observer(const DetectorInput &in, const Eigen::Matr
 		sample.angular_acceleration_rad_s2 = in.angular_acceleration_rad_s2;
 		sample.angular_velocity_rad_s = in.angular_velocity_rad_s;
 		sample.body_velocity_m_s = R.transpose() * in.velocity_m_s;
-		_observer.update(sample);
+		// The airframe's residual is learnt in flight while every rotor is fine.
+		_observer.update(sample, airborne && _failed_rotor < 0);
 
 		for (int i = 0; i < 4; i++) {
 			_rotors[i].propeller_index = airborne ? _observer.propeller_index()[i] : 0.0;

@@ -37,6 +37,9 @@ struct DetectorSettings {
 	/// propeller goes is commanded up at once, and judged then.
 	double propeller_min_thrust_n{1.4};
 	double observer_cutoff_hz{15.0};
+	/// The propeller observer learns the airframe's constant residual over this in steady flight
+	/// (ThrustLossObserver's BiasSettings; 0: not learnt); changes only at configure.
+	double bias_time_constant_s{3.0};
 	double takeoff_angular_threshold_rad_s2{9.0};  ///< gamma_Q for alpha_x, alpha_y (at least)
 	/// gamma_Q is also at least this fraction of the angular acceleration a rotor lost at the
 	/// rotors' mean thrust would cause: a CoG offset tips the airframe with the thrust too (5 mm

@@ -20,8 +20,12 @@ constexpr std::array<double, 4> kSpin{1.0, 1.0, -1.0, -1.0};  ///< rotor spin ab
 
 }  // namespace
 
-bool ThrustLossObserver::configure(const ObserverModel &model, double sample_hz, double cutoff_hz)
+bool ThrustLossObserver::configure(const ObserverModel &model, double sample_hz, double cutoff_hz, const BiasSettings &bias)
 {
+	if (!(bias.time_constant_s >= 0.0) || !std::isfinite(bias.time_constant_s) || !(bias.suspicion > 0.0) || !(bias.rollback_s > 0.0)) {
+		return false;
+	}
+
 	if (!(model.mass_kg > 0.0) || !(model.inertia_kg_m2.minCoeff() > 0.0) || !(model.thrust_coefficient_n_rpm2 > 0.0)
 	    || !filters::LowPassFilter2p::valid(sample_hz, cutoff_hz)
 	    || !filters::LowPassFilter2p::valid(sample_hz, model.angular_acceleration_cutoff_hz)
@@ -39,8 +43,52 @@ bool ThrustLossObserver::configure(const ObserverModel &model, double sample_hz,
 	_expected_alpha_filter.configure(sample_hz, model.angular_acceleration_cutoff_hz);
 	_expected_torque_filter.configure(sample_hz, model.angular_acceleration_cutoff_hz);
 	_expected_force_filter.configure(sample_hz, model.specific_force_cutoff_hz);
+	_bias_settings = bias;
 	reset();
+	reset_bias();
 	return true;
+}
+
+void ThrustLossObserver::reset_bias()
+{
+	_bias_n.setZero();
+	_bias_history.fill(Eigen::Vector4d::Zero());
+	_history_timer_s = 0.0;
+	_frozen_s = 0.0;
+}
+
+void ThrustLossObserver::learn(const Eigen::Vector4d &raw_loss_n, double dt_s)
+{
+	const BiasSettings &b = _bias_settings;
+	const bool suspicious = (_index.array() > b.suspicion).any();
+
+	if (suspicious) {
+		if (_frozen_s <= 0.0) {
+			_bias_n = _bias_history.front();  // from before the loss began
+			_bias_history.fill(_bias_n);
+		}
+
+		_frozen_s = b.rollback_s;
+		return;
+	}
+
+	if (_frozen_s > 0.0) {
+		_frozen_s -= dt_s;
+		return;
+	}
+
+	_bias_n += (raw_loss_n - _bias_n) * std::min(1.0, dt_s / b.time_constant_s);
+	_history_timer_s += dt_s;
+
+	if (_history_timer_s >= b.rollback_s / kHistory) {
+		_history_timer_s = 0.0;
+
+		for (int k = 0; k + 1 < kHistory; k++) {
+			_bias_history[k] = _bias_history[k + 1];
+		}
+
+		_bias_history[kHistory - 1] = _bias_n;
+	}
 }
 
 void ThrustLossObserver::reset()
@@ -54,7 +102,7 @@ void ThrustLossObserver::reset()
 	_expected_n.setZero();
 }
 
-bool ThrustLossObserver::update(const ObserverSample &s)
+bool ThrustLossObserver::update(const ObserverSample &s, bool learn_bias)
 {
 	if (!(s.dt_s > 0.0) || !s.rotor_rpm.allFinite() || !s.specific_force_m_s2.allFinite()
 	    || !s.angular_acceleration_rad_s2.allFinite() || !s.angular_velocity_rad_s.allFinite()
@@ -121,12 +169,17 @@ bool ThrustLossObserver::update(const ObserverSample &s)
 	const double force_filtered = _force_filter.apply(Eigen::Vector3d(force_loss, 0.0, 0.0)).x();
 	const Eigen::Vector3d torque_filtered = _torque_filter.apply(torque_loss);
 	const Eigen::Vector4d residual(force_filtered, torque_filtered.x(), torque_filtered.y(), torque_filtered.z());
-	_loss_n = _effectiveness_inverse * residual;
+	const Eigen::Vector4d raw_loss_n = _effectiveness_inverse * residual;
+	_loss_n = raw_loss_n - _bias_n;
 
 	_expected_n = thrust;
 
 	for (int i = 0; i < 4; i++) {
 		_index[i] = thrust[i] > kMinExpectedThrust_n ? _loss_n[i] / thrust[i] : 0.0;
+	}
+
+	if (learn_bias && _bias_settings.time_constant_s > 0.0) {
+		learn(raw_loss_n, s.dt_s);
 	}
 
 	return true;

@@ -21,6 +21,19 @@ struct ObserverModel : RigidBodyParams {
 	double specific_force_cutoff_hz{60.0};
 };
 
+/// The airframe's own residual, learnt in steady flight: a real vehicle's CoG offset, mass, thrust
+/// and yaw-torque coefficients are not the model's, and the four loss estimates carry that error
+/// as a constant (a 2 mm CoG offset alone reads as 10 % of a rotor's hover thrust). Learnt by a
+/// first-order filter of time constant `time_constant_s` (0: not learnt) while the detector allows
+/// it; when any rotor's index rises above `suspicion` (a partial loss starting) the bias goes back to
+/// what it was `rollback_s` earlier and stays until the indices have been quiet that long, so that a
+/// loss is never learnt as part of the airframe.
+struct BiasSettings {
+	double time_constant_s{3.0};
+	double suspicion{0.25};
+	double rollback_s{1.0};
+};
+
 /// One sample of what the observer compares: measured rotor speeds, the filtered IMU (specific force
 /// and angular acceleration in the body frame) and the odometry (attitude, velocity, body rates).
 struct ObserverSample {
@@ -45,13 +58,19 @@ struct ObserverSample {
 class ThrustLossObserver
 {
 public:
-	bool configure(const ObserverModel &model, double sample_hz, double cutoff_hz);
+	bool configure(const ObserverModel &model, double sample_hz, double cutoff_hz, const BiasSettings &bias = {});
+	/// A new start of the filters; the learnt bias (the airframe's) stays.
 	void reset();
+	/// Forgets the learnt bias too (another airframe, another model).
+	void reset_bias();
 
-	/// Adds a sample; returns false (and changes nothing) if any input is not finite.
-	bool update(const ObserverSample &sample);
+	/// Adds a sample; returns false (and changes nothing) if any input is not finite. With
+	/// `learn_bias` the airframe's residual is learnt from it (steady flight, nothing failed).
+	bool update(const ObserverSample &sample, bool learn_bias = false);
 
-	/// Estimated thrust lost per rotor [N] (filtered).
+	/// The learnt residual of the airframe per rotor [N], taken off thrust_loss_n().
+	const Eigen::Vector4d &bias_n() const { return _bias_n; }
+	/// Estimated thrust lost per rotor [N] (filtered, the airframe's bias taken off).
 	const Eigen::Vector4d &thrust_loss_n() const { return _loss_n; }
 	/// P_i = t*_i / (k_n w_i^2), 0 where the rotor is expected to make almost nothing.
 	const Eigen::Vector4d &propeller_index() const { return _index; }
@@ -72,6 +91,14 @@ private:
 	Eigen::Vector4d _loss_n{Eigen::Vector4d::Zero()};
 	Eigen::Vector4d _index{Eigen::Vector4d::Zero()};
 	Eigen::Vector4d _expected_n{Eigen::Vector4d::Zero()};
+
+	void learn(const Eigen::Vector4d &raw_loss_n, double dt_s);
+	static constexpr int kHistory = 4;  ///< bias snapshots over rollback_s
+	BiasSettings _bias_settings{};
+	Eigen::Vector4d _bias_n{Eigen::Vector4d::Zero()};
+	std::array<Eigen::Vector4d, kHistory> _bias_history{};
+	double _history_timer_s{0.0};
+	double _frozen_s{0.0};  ///< time left before learning resumes after a suspicion
 };
 
 }  // namespace rfa::fdd

@@ -248,7 +248,7 @@ TEST(FailureDetector, InvalidThresholdsAreRefusedWithTheReasonAndTheOldOnesKept)
 	DetectorSettings cutoff = before;
 	cutoff.observer_cutoff_hz = 20.0;
 	EXPECT_FALSE(detector.set_thresholds(cutoff, &reason));
-	EXPECT_EQ(reason, "the observer cutoff changes only at configure (start)");
+	EXPECT_EQ(reason, "the observer cutoff and bias time constant change only at configure (start)");
 
 	EXPECT_DOUBLE_EQ(detector.settings().degraded_threshold, before.degraded_threshold);
 	EXPECT_DOUBLE_EQ(detector.settings().motor_confirm_s, before.motor_confirm_s);
@@ -458,6 +458,91 @@ TEST(FailureDetector, TakeoffIndexTakesACentreOfGravityOffsetForNoFailure)
 	EXPECT_LT(feed->run_until_detection(0.25), 0.0);
 	const Eigen::Vector3d body_z = feed->plant().state().attitude * Eigen::Vector3d::UnitZ();
 	EXPECT_GT(body_z.z(), std::cos(0.1)) << "the climb is level";
+}
+
+namespace
+{
+
+// An airframe off its model where a thrust loss estimate reads it: the CoG 2 mm towards rotor 0,
+// thrust coefficients a few percent off. Commanded level (each rotor's share of the CoG's moment,
+// at its own coefficient), the four loss estimates carry a constant of up to a tenth of a rotor.
+struct OffModel {
+	rfa::sim::VehicleDeviation deviation;
+	std::array<double, 4> level_rpm{};
+
+	OffModel()
+	{
+		deviation.cog_offset_m = {0.0014, -0.0014, 0.0};
+		deviation.thrust_coefficient_scale = {0.94, 1.05, 1.0, 0.97};
+		const double arm_m = rfa::RigidBodyParams{}.rotor_distance_m * std::sqrt(0.5);
+
+		for (int i = 0; i < 4; i++) {
+			const auto &sign = rfa::RotorGeometry::kPositionSign[i];
+			const double share = 1.0 + (sign[0] * deviation.cog_offset_m.x() + sign[1] * deviation.cog_offset_m.y()) / arm_m;
+			level_rpm[i] = kHoverRpm * std::sqrt(share / deviation.thrust_coefficient_scale[i]);
+		}
+	}
+
+	std::unique_ptr<PlantFeed> feed(double bias_time_constant_s) const
+	{
+		DetectorSettings settings;
+		settings.bias_time_constant_s = bias_time_constant_s;
+		auto f = std::make_unique<PlantFeed>(FlightPhase::flying, true, deviation, settings);
+		f->command() = level_rpm;
+		return f;
+	}
+};
+
+double largest_index(const PlantFeed &feed)
+{
+	double largest = 0.0;
+
+	for (const RotorReport &r : feed.detector.rotors()) {
+		largest = std::max(largest, std::abs(r.propeller_index));
+	}
+
+	return largest;
+}
+
+}  // namespace
+
+TEST(FailureDetector, TheAirframesOwnResidualIsLearntAndALossStandsOutOfIt)
+{
+	const OffModel airframe;
+	auto unlearnt = airframe.feed(0.0);
+	auto learnt = airframe.feed(0.5);
+	EXPECT_LT(unlearnt->run_until_detection(2.5), 0.0);
+	EXPECT_LT(learnt->run_until_detection(2.5), 0.0);
+	EXPECT_GT(largest_index(*unlearnt), 0.08) << "the model error, read as losses";
+	EXPECT_LT(largest_index(*learnt), 0.02) << "learnt in 5 time constants";
+	EXPECT_LT(learnt->detector.rotors()[0].propeller_index, 0.02);
+
+	// Rotor 0 makes 6 % less than modelled and carries more of the CoG: its propeller lost reads
+	// short of 1 without the learnt residual, and is found later.
+	unlearnt->plant().motor(0).remove_propeller();
+	learnt->plant().motor(0).remove_propeller();
+	const double t_unlearnt = unlearnt->run_until_detection(0.3);
+	const double t_learnt = learnt->run_until_detection(0.3);
+	EXPECT_GT(t_learnt, 0.0);
+	EXPECT_LE(t_learnt, 0.08);
+	EXPECT_EQ(learnt->detector.failed_rotor(), 0);
+	EXPECT_TRUE(t_unlearnt < 0.0 || t_learnt <= t_unlearnt);
+}
+
+TEST(FailureDetector, APartialLossIsNeverLearntAsTheAirframes)
+{
+	const OffModel airframe;
+	auto feed = airframe.feed(0.5);
+	EXPECT_LT(feed->run_until_detection(2.5), 0.0);
+	feed->plant().motor(1).damage_propeller(0.4);
+
+	for (int k = 0; k < 100; k++) {  // 0.5 s, a time constant: learnt, it would have gone to 0.25
+		feed->tick();
+	}
+
+	EXPECT_EQ(feed->detector.rotors()[1].state, RotorState::degraded);
+	EXPECT_NEAR(feed->detector.rotors()[1].thrust_loss, 0.4, 0.08) << "the bias rolled back to before the loss";
+	EXPECT_NEAR(feed->detector.rotors()[1].propeller_index, 0.4, 0.08);
 }
 
 TEST(FailureDetector, NotFiniteInputIsIgnoredAndCounted)
