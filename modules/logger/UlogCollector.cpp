@@ -127,14 +127,6 @@ void UlogCollector::configure(const std::vector<ProfileEntry> &profile, ParamSto
 		}
 	}
 
-	const int kn = params.find("VEH_KN");
-	const int rpm_max = params.find("VEH_RPM_MAX");
-
-	if (kn >= 0 && rpm_max >= 0) {
-		const double top_rpm = params.get_float(rpm_max);
-		_view_context.rotor_thrust_max_n = params.get_float(kn) * top_rpm * top_rpm;
-	}
-
 	_trajectory = trajectory_s{};
 	_view_context.trajectory = &_trajectory;
 	_trajectory_sub = std::make_unique<uORB::Subscription<trajectory_s>>(topic::trajectory, 0, bus);
@@ -148,6 +140,15 @@ void UlogCollector::begin(LogWriter &writer, uint64_t now_us, const InfoFields &
 {
 	_encoder.begin(writer, now_us, info, _formats);
 	write_parameters(writer, now_us, false);
+
+	// Each file normalises actuator_motors.control by the airframe it starts with.
+	const int kn = _params->find("VEH_KN");
+	const int rpm_max = _params->find("VEH_RPM_MAX");
+
+	if (kn >= 0 && rpm_max >= 0) {
+		const double top_rpm = _params->get_float(rpm_max);
+		_view_context.rotor_thrust_max_n = _params->get_float(kn) * top_rpm * top_rpm;
+	}
 
 	for (size_t i = 0; i < _params->size(); i++) {
 		const ParamInfo &p = _params->info(i);
