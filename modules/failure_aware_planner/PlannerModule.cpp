@@ -268,12 +268,15 @@ void PlannerModule::predict_moving_obstacles(uint64_t now_us, const Eigen::Vecto
 
 		// From where it is to where it will be: a plan through its way is unsafe for the whole
 		// look-ahead, not only where the map last saw it. Down to the ground: the band cut its legs.
+		// Up to the highest flight altitude: a person is never flown over, because the LiDAR sees
+		// nothing below 7 degrees under its horizon, and a person 0.5 m below the vehicle is out
+		// of view within 4 m and walks on unseen.
 		PredictedObstacle &p = _predicted[count];
 		p.from_m = t.position_m;
 		p.to_m = t.position_m + t.velocity_m_s * _moving_horizon_s;
 		p.radius_m = t.radius_m + kMovingMargin_m;
 		p.z_min_m = std::max(0.0, t.z_min_m - _tracker.settings().band_below_m);
-		p.z_max_m = t.z_max_m + _grid.settings().resolution_m;
+		p.z_max_m = std::max(t.z_max_m + _grid.settings().resolution_m, _z_max_m + _planner.settings().cost.clearance_m);
 		MovingObstacle &m = _moving[count];
 		m.position_m = t.position_m;
 		m.velocity_m_s = t.velocity_m_s;
