@@ -871,9 +871,15 @@ size_t LocalOccupancyGrid::occupied_cell_centres(std::vector<Eigen::Vector3f> &c
 
 void LocalOccupancyGrid::clear_predicted()
 {
-	for (const uint32_t a : _predicted_addresses) {
+	for (const uint32_t marked : _predicted_addresses) {
+		const uint32_t a = marked & ~kInteriorBit;
 		_predicted[a >> 6] &= ~(uint64_t{1} << (a & 63));
-		inflate_around(cell_at(a), -1);
+
+		if ((marked & kInteriorBit) != 0) {
+			_inflation[a]--;
+		} else {
+			inflate_around(cell_at(a), -1);
+		}
 	}
 
 	_predicted_addresses.clear();
@@ -903,17 +909,42 @@ uint32_t LocalOccupancyGrid::set_predicted(std::span<const PredictedObstacle> ob
 		const Eigen::Vector2d along = to_m - o.from_m;
 		const double length2 = along.squaredNorm();
 		const double radius2 = o.radius_m * o.radius_m;
+		const auto inside_xy = [&](int x, int y) {
+			const Eigen::Vector2d centre = (Eigen::Vector2d(x, y) + Eigen::Vector2d::Constant(0.5)) * res;
+			const double s = length2 > 0.0 ? std::clamp((centre - o.from_m).dot(along) / length2, 0.0, 1.0) : 0.0;
+			return (o.from_m + s * along - centre).squaredNorm() <= radius2;
+		};
+		// A cell whose 26 neighbours all belong to the obstacle is within C_o only of what its
+		// surface cells' balls cover already: it counts itself, not a ball. A person's sweep or a
+		// disc where an unseen one may be is mostly inside.
+		const auto interior = [&](const Eigen::Vector3i &cell) {
+			if (cell.z() <= lo.z() || cell.z() + 1 >= hi.z() || !cell_in_window(cell - Eigen::Vector3i::Ones())
+			    || !cell_in_window(cell + Eigen::Vector3i::Ones())) {
+				return false;
+			}
+
+			for (int dy = -1; dy <= 1; dy++) {
+				for (int dx = -1; dx <= 1; dx++) {
+					if ((dx != 0 || dy != 0) && !inside_xy(cell.x() + dx, cell.y() + dy)) {
+						return false;
+					}
+				}
+			}
+
+			return true;
+		};
 
 		for_each_cell(lo, hi, [&](const Eigen::Vector3i &cell, size_t a) {
-			if (_predicted_addresses.size() >= kMaxPredictedCells || is_predicted(a)) {
+			if (_predicted_addresses.size() >= kMaxPredictedCells || is_predicted(a) || !inside_xy(cell.x(), cell.y())) {
 				return;
 			}
 
-			const Eigen::Vector2d centre = (cell.head<2>().cast<double>() + Eigen::Vector2d::Constant(0.5)) * res;
-			const double s = length2 > 0.0 ? std::clamp((centre - o.from_m).dot(along) / length2, 0.0, 1.0) : 0.0;
+			_predicted[a >> 6] |= uint64_t{1} << (a & 63);
 
-			if ((o.from_m + s * along - centre).squaredNorm() <= radius2) {
-				_predicted[a >> 6] |= uint64_t{1} << (a & 63);
+			if (interior(cell)) {
+				_predicted_addresses.push_back(static_cast<uint32_t>(a) | kInteriorBit);
+				_inflation[a]++;
+			} else {
 				_predicted_addresses.push_back(static_cast<uint32_t>(a));
 				inflate_around(cell, +1);
 			}

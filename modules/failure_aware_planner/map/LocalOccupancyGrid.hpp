@@ -153,7 +153,7 @@ public:
 	/// a sweep longer than a quarter of the window is cut to that length.
 	uint32_t set_predicted(std::span<const PredictedObstacle> obstacles);
 	uint32_t predicted_cell_count() const { return static_cast<uint32_t>(_predicted_addresses.size()); }
-	static constexpr size_t kMaxPredictedCells = 16384;
+	static constexpr size_t kMaxPredictedCells = 65536;
 
 	/// Centres of every observed occupied cell of the window (flight report, top view). Allocates.
 	size_t occupied_cell_centres(std::vector<Eigen::Vector3f> &centres_m) const;
@@ -260,7 +260,8 @@ private:
 	std::vector<uint64_t> _hit;
 	std::vector<uint64_t> _ray_cast;      ///< per ray block, this frame only: a ray was cast to it
 	std::vector<uint64_t> _predicted;     ///< per cell, as _seen: marked by set_predicted()
-	std::vector<uint32_t> _predicted_addresses;
+	std::vector<uint32_t> _predicted_addresses;   ///< by address(), kInteriorBit: counted without a ball
+	static constexpr uint32_t kInteriorBit = 1u << 31;   ///< above any address: a window has < 2^31 cells
 	std::vector<Eigen::Vector3d> _ray_from;   ///< the frame's queued rays (sort_rays), in cells
 	std::vector<Eigen::Vector3d> _ray_to;
 	std::vector<uint32_t> _ray_key;           ///< their region
