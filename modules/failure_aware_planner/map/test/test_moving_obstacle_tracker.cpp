@@ -134,6 +134,153 @@ TEST(MovingObstacleTracker, ATrackCoastsWhileItsObjectIsHiddenAndThenGoes)
 	EXPECT_TRUE(tracker.tracks().empty());
 }
 
+TEST(MovingObstacleTracker, APersonBelowTheSensorsViewIsUnseenNotGone)
+{
+	// A person walking at 0.5 m/s, then out of view under a sensor that climbed to 2.4 m right
+	// by it (the MID-360 sees nothing 7 degrees below its horizon), the vehicle above its reach.
+	MovingObstacleSettings settings;
+	MovingObstacleTracker tracker(settings);
+	const Eigen::Vector3d centre(0.0, 0.0, 1.2);
+	const Eigen::Vector3d low_sensor(0.0, 0.0, 1.3);
+	Eigen::Vector2d person(2.0, 0.0);
+	uint64_t time_us = 1'000'000;
+
+	for (int frame = 0; frame < 12; frame++, time_us += 100'000, person.x() += 0.05) {
+		std::vector<Eigen::Vector3f> points;
+		add_box(points, person, {0.5, 0.5}, 1.7);
+		tracker.update(time_us, points, centre, {}, low_sensor);
+	}
+
+	ASSERT_EQ(tracker.moving_count(), 1);
+	const TrackedObstacle seen = tracker.tracks()[0];
+	const double lost_s = static_cast<double>(time_us - 100'000) * 1e-6;
+	const Eigen::Vector3d high_sensor(seen.position_m.x() + 1.0, 0.0, 2.4);
+
+	for (int frame = 0; frame < 30; frame++, time_us += 100'000) {
+		tracker.update(time_us, {}, high_sensor - Eigen::Vector3d(0.0, 0.0, 0.1), {}, high_sensor);
+		ASSERT_EQ(tracker.tracks().size(), 1u) << "frame " << frame;
+		const TrackedObstacle &t = tracker.tracks()[0];
+		EXPECT_TRUE(t.unseen && t.moving);
+		EXPECT_EQ(t.id, seen.id);
+		EXPECT_LT((t.position_m - seen.position_m).norm(), 1e-9) << "held where it was last seen";
+		const double since_s = static_cast<double>(time_us) * 1e-6 - lost_s;
+		EXPECT_NEAR(t.reach_m, seen.radius_m + 0.5 * since_s, 0.05) << "where it may be grows at its speed";
+	}
+
+	// Seen again, 1.2 m on and within its reach: the same track, still moving.
+	person = seen.position_m + Eigen::Vector2d(0.0, 1.2);
+
+	for (int frame = 0; frame < 3; frame++, time_us += 100'000, person.y() += 0.05) {
+		std::vector<Eigen::Vector3f> points;
+		add_box(points, person, {0.5, 0.5}, 1.7);
+		tracker.update(time_us, points, centre, {}, low_sensor);
+		ASSERT_EQ(tracker.tracks().size(), 1u);
+		EXPECT_EQ(tracker.tracks()[0].id, seen.id);
+		EXPECT_FALSE(tracker.tracks()[0].unseen);
+		EXPECT_TRUE(tracker.tracks()[0].moving) << "frame " << frame;
+		EXPECT_LT((tracker.tracks()[0].position_m - person).norm(), 0.2);
+	}
+
+	// Unseen again until the time is up.
+	int frames = 0;
+
+	for (; frames < 100 && !tracker.tracks().empty(); frames++, time_us += 100'000) {
+		tracker.update(time_us, {}, Eigen::Vector3d(person.x(), person.y() - 1.0, 2.3), {}, Eigen::Vector3d(person.x(), person.y() - 1.0, 2.4));
+	}
+
+	EXPECT_NEAR(frames, settings.unseen_max_s * 10.0, 2.0);
+}
+
+TEST(MovingObstacleTracker, AnUnseenPersonIsGoneWhenAllOfWhereItMayBeIsInView)
+{
+	MovingObstacleSettings settings;
+	MovingObstacleTracker tracker(settings);
+	const Eigen::Vector3d centre(0.0, 0.0, 1.2);
+	Eigen::Vector2d person(2.0, 0.0);
+	uint64_t time_us = 1'000'000;
+
+	for (int frame = 0; frame < 12; frame++, time_us += 100'000, person.x() += 0.05) {
+		std::vector<Eigen::Vector3f> points;
+		add_box(points, person, {0.5, 0.5}, 1.7);
+		tracker.update(time_us, points, centre, {}, Eigen::Vector3d(0.0, 0.0, 1.3));
+	}
+
+	ASSERT_EQ(tracker.moving_count(), 1);
+	const Eigen::Vector2d last_seen = tracker.tracks()[0].position_m;
+	tracker.update(time_us, {}, Eigen::Vector3d(last_seen.x(), 0.0, 2.3), {}, Eigen::Vector3d(last_seen.x(), 0.0, 2.4));
+	time_us += 100'000;
+	ASSERT_TRUE(tracker.tracks()[0].unseen);
+	int frames = 0;
+
+	// Back at its height: nothing where it may be.
+	for (; frames < 20 && !tracker.tracks().empty(); frames++, time_us += 100'000) {
+		tracker.update(time_us, {}, centre, {}, Eigen::Vector3d(0.0, 0.0, 1.3));
+	}
+
+	EXPECT_EQ(frames, settings.max_missed_frames + 1);
+}
+
+TEST(MovingObstacleTracker, APersonOutOfViewNearTheVehiclesHeightCoastsAsOneHidden)
+{
+	// The vehicle at 1.85 m by a 1.7 m person: its head is out of view within 3 m, but the
+	// vehicle cannot be kept above where it may be; the track coasts and goes as before.
+	MovingObstacleSettings settings;
+	MovingObstacleTracker tracker(settings);
+	Eigen::Vector2d person(2.0, 0.0);
+	uint64_t time_us = 1'000'000;
+	const Eigen::Vector3d centre(0.0, 0.0, 1.85);
+	const Eigen::Vector3d sensor(0.0, 0.0, 1.95);
+
+	for (int frame = 0; frame < 12; frame++, time_us += 100'000, person.x() += 0.05) {
+		std::vector<Eigen::Vector3f> points;
+		add_box(points, person, {0.5, 0.5}, 1.7);
+		tracker.update(time_us, points, centre, {}, Eigen::Vector3d(0.0, 0.0, 1.3));
+	}
+
+	ASSERT_EQ(tracker.moving_count(), 1);
+	int frames = 0;
+
+	for (; frames < 100 && !tracker.tracks().empty(); frames++, time_us += 100'000) {
+		tracker.update(time_us, {}, centre, {}, sensor);
+		EXPECT_TRUE(tracker.tracks().empty() || !tracker.tracks()[0].unseen);
+	}
+
+	EXPECT_EQ(frames, settings.max_coast_frames + 1);
+}
+
+TEST(MovingObstacleTracker, ACoastingTrackDoesNotTakeAPillarFromItsOwnTrack)
+{
+	// A person walks towards a pillar and is hidden: its track coasts with a growing gate, which
+	// reaches the pillar's cluster; the pillar's own track, nearer to it, keeps it.
+	MovingObstacleTracker tracker;
+	const Eigen::Vector2d pillar(2.0, 0.6);
+	Eigen::Vector2d person(0.0, 0.0);
+	uint64_t time_us = 1'000'000;
+	uint32_t pillar_id = 0;
+
+	for (int frame = 0; frame < 40; frame++, time_us += 100'000) {
+		std::vector<Eigen::Vector3f> points;
+		add_box(points, pillar, {0.3, 0.3}, 2.5);
+
+		if (frame < 12) {
+			add_box(points, person, {0.5, 0.5}, 1.7);
+			person.x() += 0.05;
+		}
+
+		tracker.update(time_us, points, Eigen::Vector3d(-2.0, 0.0, 1.2));
+		const TrackedObstacle *p = nearest_track(tracker, pillar);
+		ASSERT_NE(p, nullptr);
+
+		if (frame == 0) {
+			pillar_id = p->id;
+		}
+
+		EXPECT_EQ(p->id, pillar_id) << "frame " << frame;
+		EXPECT_LT((p->position_m - pillar).norm(), 0.2) << "frame " << frame;
+		EXPECT_FALSE(p->moving) << "frame " << frame;
+	}
+}
+
 TEST(MovingObstacleTracker, TheWalkingPersonOfTheRoomThroughTheSimulatedLidar)
 {
 	const rfa::sim::World world = rfa::planner::test::load_world("room.world");
@@ -280,15 +427,54 @@ TEST(LocalOccupancyGridPredicted, PredictedCellsCountAsOccupiedAndLeaveNothingBe
 	EXPECT_FALSE(grid.occupied_inflated({0.52, -0.5, 1.0}));
 }
 
+TEST(LocalOccupancyGridPredicted, AWideDiscIsInflatedFromItsSurfaceAsIfEveryCellWere)
+{
+	// Where an unseen person may be: 1.5 m round where it was last seen, 1.8 m high. Its
+	// inner cells count themselves only; the inflated view must still be the disc grown by C_o.
+	LocalOccupancyGrid grid(small_grid());
+	PredictedObstacle disc;
+	disc.from_m = disc.to_m = {0.3, -0.2};
+	disc.radius_m = 1.5;
+	disc.z_min_m = -1.2;   // the window spans -1.6 to 1.6 m
+	disc.z_max_m = 0.6;
+	const uint32_t marked = grid.set_predicted({&disc, 1});
+	EXPECT_NEAR(marked, 19 * 707, 19 * 30);   // pi 1.5^2 m^2 of 0.01 m^2 cells, 19 layers
+	const double c_o = grid.settings().inflation_radius_m;
+
+	for (double angle = 0.0; angle < 6.28; angle += 0.3) {
+		const Eigen::Vector2d direction(std::cos(angle), std::sin(angle));
+
+		for (const double z : {-1.15, -0.3, 0.55}) {
+			for (const double r : {0.0, 0.7, 1.3, 1.5 + c_o - 0.12}) {
+				const Eigen::Vector2d at = disc.from_m + r * direction;
+				EXPECT_TRUE(grid.occupied_inflated({at.x(), at.y(), z})) << "r " << r << " z " << z;
+			}
+
+			const Eigen::Vector2d beyond = disc.from_m + (1.5 + c_o + 0.12) * direction;
+			EXPECT_FALSE(grid.occupied_inflated({beyond.x(), beyond.y(), -0.3}));
+		}
+	}
+
+	EXPECT_TRUE(grid.occupied_inflated({0.3, -0.2, 0.6 + c_o - 0.12}));
+	EXPECT_FALSE(grid.occupied_inflated({0.3, -0.2, 0.7 + c_o + 0.12}));
+	grid.set_predicted({});
+
+	for (double x = -1.5; x <= 2.1; x += 0.1) {
+		for (double y = -2.0; y <= 1.6; y += 0.1) {
+			ASSERT_FALSE(grid.occupied_inflated({x, y, -0.3})) << "nothing left at " << x << " " << y;
+		}
+	}
+}
+
 TEST(LocalOccupancyGridPredicted, TheMarkedCellsAreBounded)
 {
 	LocalOccupancyGrid grid(small_grid());
 	PredictedObstacle huge;
 	huge.from_m = {-0.5, -0.5};
 	huge.to_m = {0.5, 0.5};
-	huge.radius_m = 2.0;
-	huge.z_min_m = -1.0;
-	huge.z_max_m = 1.0;
+	huge.radius_m = 3.0;   // most of the 6.4 x 6.4 x 3.2 m window: 100 000 cells
+	huge.z_min_m = -1.6;
+	huge.z_max_m = 1.6;
 	EXPECT_EQ(grid.set_predicted({&huge, 1}), LocalOccupancyGrid::kMaxPredictedCells);
 	// Farther than a quarter of the window (1.6 m): cut there.
 	PredictedObstacle fast;
