@@ -111,7 +111,6 @@ int PlannerModule::start(const CommandArgs &args, Console &console)
 	_moving_horizon_s = param_get<ParamId::PLN_MOV_HORIZON>();
 	MovingObstacleSettings tracking;
 	tracking.min_speed_m_s = param_get<ParamId::PLN_MOV_MIN_SPD>();
-	tracking.unseen_above_m = settings.cost.clearance_m + grid.resolution_m;   // above its inflated reach
 
 	if (!_tracker.configure(tracking)) {
 		console.error("[planner] the moving-obstacle tracker cannot be configured for PLN_MOV_MIN_SPD %.2f m/s", tracking.min_speed_m_s);
@@ -259,7 +258,7 @@ void PlannerModule::predict_moving_obstacles(uint64_t now_us, const Eigen::Vecto
 
 		return false;
 	};
-	_tracker.update(now_us, _frame, position_m, occupied_column, _frame_origin_m);
+	_tracker.update(now_us, _frame, position_m, occupied_column);
 	size_t count = 0;
 
 	for (const TrackedObstacle &t : _tracker.tracks()) {
@@ -272,24 +271,15 @@ void PlannerModule::predict_moving_obstacles(uint64_t now_us, const Eigen::Vecto
 		// Up to the highest flight altitude: a person is never flown over, because the LiDAR sees
 		// nothing below 7 degrees under its horizon, and a person 0.5 m below the vehicle is out
 		// of view within 4 m and walks on unseen.
-		// One out of view (under the vehicle's horizon) may be anywhere within its reach, and
-		// walks on: nothing there is descended into, but it may be flown over, as it is below.
 		PredictedObstacle &p = _predicted[count];
 		p.from_m = t.position_m;
+		p.to_m = t.position_m + t.velocity_m_s * _moving_horizon_s;
+		p.radius_m = t.radius_m + kMovingMargin_m;
 		p.z_min_m = std::max(0.0, t.z_min_m - _tracker.settings().band_below_m);
-
-		if (t.unseen) {
-			p.to_m = t.position_m;
-			p.radius_m = t.reach_m + t.velocity_m_s.norm() * _moving_horizon_s + kMovingMargin_m;
-			p.z_max_m = t.z_max_m + _grid.settings().resolution_m;
-		} else {
-			p.to_m = t.position_m + t.velocity_m_s * _moving_horizon_s;
-			p.radius_m = t.radius_m + kMovingMargin_m;
-			p.z_max_m = std::max(t.z_max_m + _grid.settings().resolution_m, _z_max_m + _planner.settings().cost.clearance_m);
-		}
+		p.z_max_m = std::max(t.z_max_m + _grid.settings().resolution_m, _z_max_m + _planner.settings().cost.clearance_m);
 		MovingObstacle &m = _moving[count];
 		m.position_m = t.position_m;
-		m.velocity_m_s = t.unseen ? Eigen::Vector2d::Zero() : t.velocity_m_s;   // an unseen one's disc holds its walk
+		m.velocity_m_s = t.velocity_m_s;
 		m.radius_m = p.radius_m;
 		m.z_min_m = p.z_min_m;
 		m.z_max_m = p.z_max_m;

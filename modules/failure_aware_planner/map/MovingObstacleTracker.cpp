@@ -4,7 +4,6 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <numbers>
 
 namespace rfa::planner
 {
@@ -23,9 +22,7 @@ bool MovingObstacleSettings::valid() const
 	       && min_travel_m >= 0.0
 	       && min_frames >= 2 && min_frames <= MovingObstacleTracker::kHistory && max_missed_frames >= 0
 	       && max_coast_frames >= max_missed_frames && std::isfinite(coast_gate_growth_m) && coast_gate_growth_m >= 0.0 && positive(max_speed_m_s)
-	       && max_tracks >= 1 && max_tracks <= 1024 && std::isfinite(fov_min_elevation_deg) && fov_min_elevation_deg > -90.0
-	       && fov_min_elevation_deg < 90.0 && std::isfinite(visible_top_m) && visible_top_m >= 0.0 && std::isfinite(unseen_max_s)
-	       && unseen_max_s >= 0.0 && std::isfinite(max_reach_m) && max_reach_m >= 0.0 && std::isfinite(unseen_above_m);
+	       && max_tracks >= 1 && max_tracks <= 1024;
 }
 
 bool MovingObstacleTracker::configure(const MovingObstacleSettings &settings)
@@ -72,18 +69,13 @@ int MovingObstacleTracker::moving_count() const
 					      [](const TrackedObstacle &t) { return t.moving; }));
 }
 
-void MovingObstacleTracker::update(uint64_t time_us, std::span<const Eigen::Vector3f> points_m, const Eigen::Vector3d &centre_m, ColumnQuery map,
-				   const Eigen::Vector3d &sensor_origin_m)
+void MovingObstacleTracker::update(uint64_t time_us, std::span<const Eigen::Vector3f> points_m, const Eigen::Vector3d &centre_m, ColumnQuery map)
 {
 	if ((_last_time_us != 0 && time_us <= _last_time_us) || !centre_m.allFinite() || centre_m.cwiseAbs().maxCoeff() > 1e6) {
 		return;
 	}
 
 	_last_time_us = time_us;
-	_centre_z_m = centre_m.z();
-	_sensor_m = sensor_origin_m.allFinite() && sensor_origin_m.cwiseAbs().maxCoeff() <= 1e6
-			    ? sensor_origin_m
-			    : Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());
 	const int n = _settings.cells_per_side;
 	const double inverse_cell = 1.0 / _settings.cell_m;
 	_origin_cell = Eigen::Vector2i(static_cast<int>(std::floor(centre_m.x() * inverse_cell)) - n / 2,
@@ -325,9 +317,7 @@ void MovingObstacleTracker::associate(double time_s, ColumnQuery map)
 	const double cell = _settings.cell_m;
 	// A gap in the frames is bridged by at most kMaxStep_s of the velocity.
 	const double step_s = std::min(time_s - _previous_s, kMaxStep_s);
-	const auto predicted_of = [&](const TrackedObstacle &track) -> Eigen::Vector2d {
-		return track.unseen ? track.position_m : Eigen::Vector2d(track.position_m + track.velocity_m_s * step_s);
-	};
+	const auto predicted_of = [&](const TrackedObstacle &track) -> Eigen::Vector2d { return track.position_m + track.velocity_m_s * step_s; };
 
 	// Every track and compact cluster within the track's gate, nearest first: a coasting track's
 	// gate has grown, and taking clusters track by track let it take a pillar's from the pillar's
@@ -337,8 +327,7 @@ void MovingObstacleTracker::associate(double time_s, ColumnQuery map)
 	for (size_t i = 0; i < _track_count; i++) {
 		const TrackedObstacle &track = _tracks[i];
 		const Eigen::Vector2d predicted = predicted_of(track);
-		const double gate_m = _settings.gate_m + 0.5 * track.radius_m
-				      + (track.unseen ? track.reach_m : track.missed * _settings.coast_gate_growth_m);
+		const double gate_m = _settings.gate_m + 0.5 * track.radius_m + track.missed * _settings.coast_gate_growth_m;
 
 		for (size_t k = 0; k < _cluster_count; k++) {
 			const Cluster &c = _clusters[k];
@@ -384,22 +373,7 @@ void MovingObstacleTracker::associate(double time_s, ColumnQuery map)
 
 		if (_assigned[i] >= 0) {
 			measured = _clusters[static_cast<size_t>(_assigned[i])];
-		} else if (track.unseen) {
-			// Where it may be grows until the sensor could see all of it; then, not found, it goes.
-			track.reach_m = std::min(track.radius_m + std::max(track.velocity_m_s.norm(), _settings.min_speed_m_s) * (time_s - track.last_seen_s),
-						 std::max(_settings.max_reach_m, track.radius_m));
-			const bool expired = time_s - track.last_seen_s > _settings.unseen_max_s;
-			track.missed = expired ? std::numeric_limits<int>::max() / 2
-					       : (in_view(track, track.position_m, track.reach_m) ? track.missed + 1 : 0);
-			continue;
 		} else if (_assigned[i] == kStructure || !track.moving || !measure_near(predicted, track.radius_m, measured)) {
-			if (track.moving && below_view(track, predicted)) {
-				track.unseen = true;   // where it was last seen: position_m is not moved
-				track.reach_m = track.radius_m;
-				track.missed = 0;
-				continue;
-			}
-
 			track.missed++;
 			track.position_m = predicted;   // coasts: a person passing behind a pillar keeps going
 			continue;
@@ -408,16 +382,6 @@ void MovingObstacleTracker::associate(double time_s, ColumnQuery map)
 		const Cluster &c = measured;
 		History &h = _history[i];
 
-		if (track.unseen) {
-			// Seen again somewhere within its reach: a new history from here, still moving.
-			track.unseen = false;
-			track.reacquired = true;
-			track.velocity_m_s.setZero();
-			h = History{};
-		}
-
-		track.last_seen_s = time_s;
-		track.reach_m = 0.0;
 		track.position_m = c.sum_m / c.points;
 		const Eigen::Vector2i extent = c.hi - c.lo + Eigen::Vector2i::Ones();
 		track.radius_m = 0.5 * extent.maxCoeff() * cell;
@@ -436,9 +400,7 @@ void MovingObstacleTracker::associate(double time_s, ColumnQuery map)
 	size_t kept = 0;
 
 	for (size_t i = 0; i < _track_count; i++) {
-		const TrackedObstacle &t = _tracks[i];
-
-		if (t.missed > (t.moving && !t.unseen ? _settings.max_coast_frames : _settings.max_missed_frames)) {
+		if (_tracks[i].missed > (_tracks[i].moving ? _settings.max_coast_frames : _settings.max_missed_frames)) {
 			continue;
 		}
 
@@ -471,7 +433,6 @@ void MovingObstacleTracker::associate(double time_s, ColumnQuery map)
 		track.z_min_m = c.z_min_m;
 		track.z_max_m = c.z_max_m;
 		track.frames = 1;
-		track.last_seen_s = time_s;
 		h = History{};
 		h.time_s[0] = time_s;
 		h.position_m[0] = track.position_m;
@@ -523,28 +484,7 @@ void MovingObstacleTracker::fit(TrackedObstacle &track, const History &h) const
 	track.travelled = track.travelled || (track.position_m - track.first_seen_m).norm() >= _settings.min_travel_m;
 	const bool counts = h.count >= _settings.min_frames && track.travelled;
 
-	if (!counts && track.reacquired) {
-		return;   // moving, as before it was lost, until the new history counts
-	}
-
-	track.reacquired = false;
 	track.moving = counts && speed >= (track.moving ? 0.5 : 1.0) * _settings.min_speed_m_s;
-}
-
-bool MovingObstacleTracker::below_view(const TrackedObstacle &track, const Eigen::Vector2d &at_m) const
-{
-	return _sensor_m.allFinite() && _centre_z_m - track.z_max_m >= _settings.unseen_above_m && !in_view(track, at_m, track.radius_m);
-}
-
-bool MovingObstacleTracker::in_view(const TrackedObstacle &track, const Eigen::Vector2d &at_m, double radius_m) const
-{
-	if (!_sensor_m.allFinite()) {
-		return true;
-	}
-
-	const double distance_m = std::max(0.0, (at_m - _sensor_m.head<2>()).norm() - radius_m);
-	const double lowest_in_view_m = _sensor_m.z() + distance_m * std::tan(_settings.fov_min_elevation_deg * std::numbers::pi / 180.0);
-	return track.z_max_m - _settings.visible_top_m >= lowest_in_view_m;
 }
 
 }  // namespace rfa::planner

@@ -3,7 +3,6 @@
 
 #include <concepts>
 #include <cstdint>
-#include <limits>
 #include <memory>
 #include <span>
 #include <type_traits>
@@ -76,17 +75,6 @@ struct MovingObstacleSettings {
 	double coast_gate_growth_m{0.05};
 	double max_speed_m_s{3.0};   ///< a faster fit is two objects confused, not a motion
 	int max_tracks{64};
-	/// The sensor sees nothing below this elevation (the MID-360: 7 degrees under its horizon):
-	/// from 2.2 m a person's head is out of view within 4 m. A moving track lost there is not
-	/// gone but unseen: it stays where it was last seen, and where it may be now grows at its
-	/// speed (reach_m) until the sensor could see all of that, up to unseen_max_s.
-	double fov_min_elevation_deg{-7.0};
-	double visible_top_m{0.15};  ///< how much of an object's top must be in view to be seen
-	/// Only when the vehicle is this much above its top: what is unseen is kept out of from above.
-	/// Nearer its height, it is coasted as one hidden (the vehicle would be inside its reach).
-	double unseen_above_m{0.5};
-	double unseen_max_s{6.0};
-	double max_reach_m{3.0};
 
 	bool valid() const;
 };
@@ -104,12 +92,6 @@ struct TrackedObstacle {
 	Eigen::Vector2d first_seen_m{Eigen::Vector2d::Zero()};
 	bool travelled{false};           ///< has been min_travel_m from first_seen_m
 	bool moving{false};
-	/// Lost out of the sensor's view (see fov_min_elevation_deg): position_m is where it was last
-	/// seen, at last_seen_s, and it may be anywhere within reach_m of it.
-	bool unseen{false};
-	double reach_m{0.0};
-	double last_seen_s{0.0};
-	bool reacquired{false};          ///< seen again after unseen: moving until its fit counts again
 };
 
 /// Objects that move among the obstacles (a walking person), found in each LiDAR frame and
@@ -137,10 +119,8 @@ public:
 	/// on `centre_m` (the vehicle). Non-finite points are skipped; a time not after the last
 	/// frame's is ignored.
 	/// `map`, if given, tells structure from objects (see map_cell_m); the map should hold this
-	/// frame already, and nothing predicted. `sensor_origin_m`, if finite, is where the frame was
-	/// taken from: what lies below the sensor's view is then unseen, not gone.
-	void update(uint64_t time_us, std::span<const Eigen::Vector3f> points_m, const Eigen::Vector3d &centre_m, ColumnQuery map = {},
-		    const Eigen::Vector3d &sensor_origin_m = Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN()));
+	/// frame already, and nothing predicted.
+	void update(uint64_t time_us, std::span<const Eigen::Vector3f> points_m, const Eigen::Vector3d &centre_m, ColumnQuery map = {});
 
 	std::span<const TrackedObstacle> tracks() const { return {_tracks.data(), _track_count}; }
 	int moving_count() const;
@@ -176,11 +156,6 @@ private:
 	/// The frame's points within radius_m (and a cell) of a moving track's prediction, as one cluster.
 	bool measure_near(const Eigen::Vector2d &predicted_m, double radius_m, Cluster &measured) const;
 	void fit(TrackedObstacle &track, const History &history) const;
-	/// Lost under the sensor's view, with the vehicle above it (unseen_above_m).
-	bool below_view(const TrackedObstacle &track, const Eigen::Vector2d &at_m) const;
-	/// Whether the sensor could see the top of an object as tall as `track` anywhere within
-	/// `radius_m` of `at_m` (the nearest point is the lowest in view); true without a sensor.
-	bool in_view(const TrackedObstacle &track, const Eigen::Vector2d &at_m, double radius_m) const;
 
 	MovingObstacleSettings _settings;
 	std::vector<uint16_t> _cell_points;   ///< per footprint cell: points in it this frame
@@ -201,8 +176,6 @@ private:
 	size_t _track_count{0};
 	uint32_t _next_id{1};
 	uint64_t _last_time_us{0};
-	double _centre_z_m{0.0};   ///< this frame's vehicle height
-	Eigen::Vector3d _sensor_m{Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN())};   ///< this frame's
 	double _previous_s{0.0};   ///< the last frame's time
 };
 
