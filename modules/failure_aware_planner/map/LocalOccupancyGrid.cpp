@@ -915,8 +915,8 @@ uint32_t LocalOccupancyGrid::set_predicted(std::span<const PredictedObstacle> ob
 			return (o.from_m + s * along - centre).squaredNorm() <= radius2;
 		};
 		// A cell whose 26 neighbours all belong to the obstacle is within C_o only of what its
-		// surface cells' balls cover already: it counts itself, not a ball. A person's sweep or a
-		// disc where an unseen one may be is mostly inside.
+		// surface cells' balls cover already: it counts itself, not a ball. A person's column,
+		// up to the highest flight altitude, is mostly inside.
 		const auto interior = [&](const Eigen::Vector3i &cell) {
 			if (cell.z() <= lo.z() || cell.z() + 1 >= hi.z() || !cell_in_window(cell - Eigen::Vector3i::Ones())
 			    || !cell_in_window(cell + Eigen::Vector3i::Ones())) {

@@ -381,7 +381,6 @@ void MovingObstacleTracker::associate(double time_s, ColumnQuery map)
 
 		const Cluster &c = measured;
 		History &h = _history[i];
-
 		track.position_m = c.sum_m / c.points;
 		const Eigen::Vector2i extent = c.hi - c.lo + Eigen::Vector2i::Ones();
 		track.radius_m = 0.5 * extent.maxCoeff() * cell;
@@ -483,7 +482,6 @@ void MovingObstacleTracker::fit(TrackedObstacle &track, const History &h) const
 	track.velocity_m_s = velocity;
 	track.travelled = track.travelled || (track.position_m - track.first_seen_m).norm() >= _settings.min_travel_m;
 	const bool counts = h.count >= _settings.min_frames && track.travelled;
-
 	track.moving = counts && speed >= (track.moving ? 0.5 : 1.0) * _settings.min_speed_m_s;
 }
 

@@ -315,8 +315,8 @@ TEST(LocalOccupancyGridPredicted, PredictedCellsCountAsOccupiedAndLeaveNothingBe
 
 TEST(LocalOccupancyGridPredicted, AWideDiscIsInflatedFromItsSurfaceAsIfEveryCellWere)
 {
-	// Where an unseen person may be: 1.5 m round where it was last seen, 1.8 m high. Its
-	// inner cells count themselves only; the inflated view must still be the disc grown by C_o.
+	// A disc 1.5 m wide and 1.8 m high: its inner cells count themselves only; the inflated view
+	// must still be the disc grown by C_o.
 	LocalOccupancyGrid grid(small_grid());
 	PredictedObstacle disc;
 	disc.from_m = disc.to_m = {0.3, -0.2};
