@@ -59,7 +59,7 @@ test_tsan: deps
 	@mkdir -p build
 	$(call configure_and_build,build/rfa_sitl_tsan,rfa/sitl/default,-DRFA_SANITIZER=thread -DRFA_BENCHMARKS=OFF,test_uorb_stress test_work_queue_threaded rfa romfs)
 	@cd build/rfa_sitl_tsan && TSAN_OPTIONS="halt_on_error=1 second_deadlock_stack=1" \
-		ctest --output-on-failure -L "stress|shell" --timeout 600
+		ctest --output-on-failure -j $(JOBS) -L "stress|shell" --timeout 600
 
 # The parsers of outside input under libFuzzer (clang, ASan + UBSan), FUZZ_SECONDS each from a
 # copy of their seed corpus in test/fuzz/.
