@@ -241,6 +241,11 @@ bool LocalPlanner::check(const MincoJerk &t, const DynamicLimits &limits, const 
 	// to it), the way out may not come nearer still; beyond C_o of the start the check's own value.
 	const double own_radius = reach + grid.settings().resolution_m;
 	const double near_start_m = std::min(_settings.min_clearance_m, grid.nearest_occupied_distance(start, reach) - 0.02);
+	// A sample whose cell no occupied cell centre lies within the grid's inflation radius of is
+	// farther than that radius less a cell diagonal from every occupied cell (half a diagonal at
+	// each end): one lookup instead of a search where that already clears the check.
+	const double res = grid.settings().resolution_m;
+	const double clear_if_not_inflated_m = grid.settings().inflation_radius_m - std::sqrt(3.0) * res;
 	clearance_m = reach;
 	bool ok = true;
 
@@ -250,8 +255,9 @@ bool LocalPlanner::check(const MincoJerk &t, const DynamicLimits &limits, const 
 		for (int j = 0; j <= samples; j++) {
 			const double at = t.duration_s(i) * j / samples;
 			const Eigen::Vector3d p = t.derivative(i, at, 0);
-			const double clearance = grid.nearest_occupied_distance(p, reach);
 			const double required = (p - start).norm() <= own_radius ? near_start_m : _settings.min_clearance_m;
+			const bool searched = clear_if_not_inflated_m < required || grid.occupied_inflated(p) || !p.allFinite();
+			const double clearance = searched ? grid.nearest_occupied_distance(p, reach) : reach;
 			clearance_m = std::min(clearance_m, clearance);
 			ok = ok && clearance >= required && t.derivative(i, at, 1).norm() <= tolerance * limits.v_max_m_s
 			     && t.derivative(i, at, 2).norm() <= tolerance * limits.a_max_m_s2;

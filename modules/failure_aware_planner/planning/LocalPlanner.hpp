@@ -41,7 +41,10 @@ struct PlanOutcome {
 	FrontEnd front_end{FrontEnd::geometric};          ///< which search gave the guide path
 	MinimizeReport optimisation;
 	CostBreakdown cost;
-	double min_clearance_m{0.0};       ///< of the checked trajectory, up to C_o
+	/// Of the checked trajectory, up to C_o, over its samples near an obstacle (within the grid's
+	/// inflation radius of an occupied cell's centre); the others are at least that radius less a
+	/// cell diagonal clear and count as C_o.
+	double min_clearance_m{0.0};
 	double time_front_end_us{0.0};     ///< host time of the phases, from the injected clock
 	double time_back_end_us{0.0};
 	double time_check_us{0.0};

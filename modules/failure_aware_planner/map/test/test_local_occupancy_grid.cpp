@@ -25,6 +25,7 @@ using rfa::planner::CellState;
 using rfa::planner::FrameUpdate;
 using rfa::planner::LocalOccupancyGrid;
 using rfa::planner::LocalOccupancyGridSettings;
+using rfa::planner::PredictedObstacle;
 using rfa::planner::RayCasting;
 using rfa::planner::SegmentCheck;
 
@@ -598,6 +599,42 @@ TEST(LocalOccupancyGrid, NearestOccupiedDistanceAndCellListEqualABruteForce)
 			EXPECT_TRUE(std::isinf(found)) << expected;
 		}
 	}
+}
+
+// LocalPlanner::check() skips the search where a sample is not inflated: every occupied cell,
+// observed or predicted (a wide disc, interior cells included), is then farther than the inflation
+// radius less a cell diagonal.
+TEST(LocalOccupancyGrid, APointOutsideTheInflatedViewIsTheRadiusLessADiagonalClear)
+{
+	LocalOccupancyGridSettings settings = small_grid();
+	settings.inflation_radius_m = 0.4;
+	LocalOccupancyGrid grid(settings);
+	std::mt19937 rng(17);
+	const Eigen::Vector3d centre(0.0, 0.0, 0.8);
+	grid.move_to(centre);
+	grid.insert_frame(centre, random_points(rng, centre, 1.4, 120));
+	PredictedObstacle disc;
+	disc.from_m = {0.6, -0.4};
+	disc.to_m = {0.9, -0.1};
+	disc.radius_m = 0.35;
+	disc.z_min_m = 0.0;
+	disc.z_max_m = 1.6;
+	ASSERT_GT(grid.set_predicted(std::span<const PredictedObstacle>(&disc, 1)), 0u);
+
+	const double bound_m = settings.inflation_radius_m - std::sqrt(3.0) * settings.resolution_m;
+	std::uniform_real_distribution<double> u(-1.5, 1.5);
+	int outside = 0;
+
+	for (int q = 0; q < 3000; q++) {
+		const Eigen::Vector3d p = centre + Eigen::Vector3d(u(rng), u(rng), 0.5 * u(rng));
+
+		if (!grid.occupied_inflated(p)) {
+			outside++;
+			EXPECT_GT(grid.nearest_occupied_distance(p, 1.0), bound_m) << p.transpose();
+		}
+	}
+
+	EXPECT_GT(outside, 300);
 }
 
 TEST(LocalOccupancyGrid, AFrameOfTheSimulatedLidarInTheRoom)
