@@ -108,7 +108,8 @@ MinimizeReport NloptLbfgs::minimize(CostFunction &cost, std::span<double> x)
 	nlopt_set_min_objective(opt, &NloptLbfgs::objective, &run);
 	nlopt_set_vector_storage(opt, static_cast<unsigned>(_settings.memory));
 	nlopt_set_maxeval(opt, _settings.max_evaluations);
-	nlopt_set_ftol_rel(opt, _settings.relative_decrease);
+	// NLopt tests the decrease of one iteration; the settings mean the decrease over `past`.
+	nlopt_set_ftol_rel(opt, _settings.relative_decrease / _settings.past);
 	double final_cost = 0.0;
 	const nlopt_result status = nlopt_optimize(opt, x.data(), &final_cost);
 	nlopt_destroy(opt);

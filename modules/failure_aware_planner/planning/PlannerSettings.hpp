@@ -18,7 +18,7 @@ enum class FrontEnd : uint8_t { kinodynamic = 0, geometric = 1 };
 struct LocalPlannerSettings {
 	TrajectoryCostSettings cost;         ///< lambda, C_o, samples; its limits are replaced per request
 	LbfgsSettings lbfgs{.memory = 8, .max_iterations = 150, .max_evaluations = 600, .gradient_tolerance = 1e-5,
-			    .relative_decrease = 1e-5, .past = 3};
+			    .relative_decrease = 1e-3, .past = 3};
 	OptimiserBackend backend{OptimiserBackend::lewis_overton};
 	FrontEnd front_end{FrontEnd::kinodynamic};
 	KinodynamicAstarSettings kinodynamic{};

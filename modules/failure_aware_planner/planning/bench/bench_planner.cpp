@@ -168,8 +168,8 @@ int main()
 	std::printf("bench_planner: one replan on local grids from %d sweeps of %zu points, one core [us]; goal mean total <= 2000\n\n",
 		    kFramesPerPlace, kPointsPerFrame);
 	std::printf("| world | limits | front end | optimiser | plans | planned | front end | back end | check | total mean | total p99 | "
-		    "evaluations | kinodynamic guides | cost vs Lewis-Overton |\n");
-	std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+		    "evaluations | kinodynamic guides | cost vs Lewis-Overton: median | within 1 %% |\n");
+	std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
 
 	struct Limits {
 		const char *name;
@@ -193,12 +193,19 @@ int main()
 						}
 					}
 
-					std::printf("| %s | %s | %s | %s | %d | %.0f %% | %.0f | %.0f | %.0f | %.0f | %.0f | %.0f | %.0f %% | %.3f |\n", w.name,
+					// The median: a problem that one optimiser leaves to the second attempt (ten times
+					// the penalties) ends at a cost several times the other's and would sway a mean.
+					std::sort(ratio.begin(), ratio.end());
+					const double median = ratio.empty() ? std::nan("") : ratio[ratio.size() / 2];
+					const double within = ratio.empty() ? 0.0
+									     : 100.0 * static_cast<double>(std::count_if(ratio.begin(), ratio.end(),
+									     [](double r) { return std::abs(r - 1.0) <= 0.01; })) / static_cast<double>(ratio.size());
+					std::printf("| %s | %s | %s | %s | %d | %.0f %% | %.0f | %.0f | %.0f | %.0f | %.0f | %.0f | %.0f %% | %.3f | %.0f %% |\n", w.name,
 						    l.name, front == FrontEnd::kinodynamic ? "kinodynamic A*" : "geometric A*",
 						    row == &lo ? "Lewis-Overton" : "NLopt LD_LBFGS", row->plans,
 						    100.0 * row->planned / std::max(1, row->plans), mean(row->front_us), mean(row->back_us), mean(row->check_us),
 						    mean(row->total_us), p99(row->total_us), row->evaluations,
-						    100.0 * row->kinodynamic_guides / std::max(1, row->plans), mean(ratio));
+						    100.0 * row->kinodynamic_guides / std::max(1, row->plans), median, within);
 				}
 			}
 		}
