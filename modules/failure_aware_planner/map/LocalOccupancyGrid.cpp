@@ -50,7 +50,8 @@ bool LocalOccupancyGridSettings::valid() const
 	       && max_ray_range_m > 0.0 && std::isfinite(inflation_radius_m) && inflation_radius_m >= 0.0 && ball_cells <= 16.0
 	       && 2.0 * ball_cells < size_cells.minCoeff() && ray_block_cells >= 1 && ray_block_cells <= 8
 	       && std::has_single_bit(static_cast<unsigned>(ray_block_cells)) && std::isfinite(stop_near_sensor_m)
-	       && stop_near_sensor_m >= 0.0 && max_sorted_rays <= (1u << 22);
+	       && stop_near_sensor_m >= 0.0 && std::isfinite(wide_blocks_beyond_m) && wide_blocks_beyond_m >= 0.0
+	       && max_sorted_rays <= (1u << 22);
 }
 
 bool LocalOccupancyGrid::configure(const LocalOccupancyGridSettings &settings)
@@ -586,11 +587,15 @@ FrameUpdate LocalOccupancyGrid::insert_frame(const Eigen::Vector3d &sensor_origi
 
 	uint32_t queued = 0;
 	const bool one_per_block = mode == RayCasting::one_per_end_block;
-	const auto block_bit = [&](const Eigen::Vector3i &from_corner) {
-		// Counted from the window's corner, so that no two blocks of the window share a bit.
+	const double wide_squared = _settings.wide_blocks_beyond_m > 0.0 ? _settings.wide_blocks_beyond_m * _settings.wide_blocks_beyond_m
+									 : std::numeric_limits<double>::infinity();
+	const auto block_bit = [&](const Eigen::Vector3i &from_corner, bool wide) {
+		// Counted from the window's corner, so that no two blocks of the window share a bit; a
+		// wide block is 2^3 blocks, represented by the bit of its lowest.
 		const int shift = _block_shift;
-		return (static_cast<size_t>(from_corner.z() >> shift) << _block_shift_z)
-		       | (static_cast<size_t>(from_corner.y() >> shift) << _block_shift_y) | static_cast<size_t>(from_corner.x() >> shift);
+		const size_t keep = wide ? ~size_t{1} : ~size_t{0};
+		return ((static_cast<size_t>(from_corner.z() >> shift) & keep) << _block_shift_z)
+		       | ((static_cast<size_t>(from_corner.y() >> shift) & keep) << _block_shift_y) | (static_cast<size_t>(from_corner.x() >> shift) & keep);
 	};
 
 	for (const Eigen::Vector3f &p : points_m) {
@@ -601,6 +606,7 @@ FrameUpdate LocalOccupancyGrid::insert_frame(const Eigen::Vector3d &sensor_origi
 		const Eigen::Vector3d end_m = p.cast<double>();
 		Eigen::Vector3d ray_m = end_m - sensor_origin_m;
 		const double range_squared = ray_m.squaredNorm();
+		const bool wide = range_squared > wide_squared;
 		Eigen::Vector3d from;
 
 		if (range_squared > max_range_m * max_range_m) {
@@ -613,7 +619,7 @@ FrameUpdate LocalOccupancyGrid::insert_frame(const Eigen::Vector3d &sensor_origi
 				const Eigen::Vector3i cell = floor_cell(from);
 
 				if (cell_in_window(cell)) {
-					const size_t block = block_bit(cell - _min_cell);
+					const size_t block = block_bit(cell - _min_cell, wide);
 
 					if (_ray_cast[block >> 6] & (uint64_t{1} << (block & 63))) {
 						continue;
@@ -634,7 +640,7 @@ FrameUpdate LocalOccupancyGrid::insert_frame(const Eigen::Vector3d &sensor_origi
 
 		if (one_per_block) {
 			// The block of the ray's first cell in the window (its end cell if inside).
-			const size_t block = block_bit(in_window.cast<int>());
+			const size_t block = block_bit(in_window.cast<int>(), wide);
 			const uint64_t bit = uint64_t{1} << (block & 63);
 
 			if (_ray_cast[block >> 6] & bit) {

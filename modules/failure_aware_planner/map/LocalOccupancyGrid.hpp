@@ -49,6 +49,13 @@ struct LocalOccupancyGridSettings {
 	double inflation_radius_m{0.3};  ///< C_o: cells whose centres lie within this of an occupied one's
 	RayCasting ray_casting{RayCasting::one_per_end_block};
 	int ray_block_cells{2};            ///< a power of two, at most 8
+	/// one_per_end_block: points farther than this from the sensor share a ray per block of
+	/// 2 ray_block_cells per axis, where the rays are long and few points share a block. 0: off.
+	/// Measured at 4 m (bench_planner_map): 0.16-0.17 M cells walked instead of 0.36-0.40 M, 97 %
+	/// of the exact map in the room and 84 % in the forest (the far free space between the rays
+	/// left unknown), twice the phantoms (0.006 %); the planner's room missions then fell short of
+	/// their clearance 3 more times in 72 flights (the walking person met later). Hence off.
+	double wide_blocks_beyond_m{0.0};
 	/// Within this distance of the sensor a ray stops at the first cell another ray of the frame
 	/// already cleared (Fast-Planner's raycast cache, limited to where rays are dense). 0: off.
 	/// Measured: on the flights of bench_planner_map 2 m walks 40 % fewer cells for 99.96 % of

@@ -212,16 +212,18 @@ struct GridCase {
 	int block_cells;
 	double stop_near_sensor_m;
 	bool sort_rays;
+	double wide_blocks_beyond_m{0.0};
 };
 
 void run(const Flight &flight)
 {
-	const std::array<GridCase, 9> cases{{{"every_point", RayCasting::every_point, 1, 0.0, false},
+	const std::array<GridCase, 10> cases{{{"every_point", RayCasting::every_point, 1, 0.0, false},
 					     {"every_point, sorted", RayCasting::every_point, 1, 0.0, true},
 					     {"one per end cell, sorted", RayCasting::one_per_end_block, 1, 0.0, true},
 					     {"one per 2^3 end block", RayCasting::one_per_end_block, 2, 0.0, false},
 					     {"one per 2^3 end block, sorted (default)", RayCasting::one_per_end_block, 2, 0.0, true},
 					     {"one per 4^3 end block, sorted", RayCasting::one_per_end_block, 4, 0.0, true},
+					     {"one per 2^3 end block, 4^3 beyond 4 m, sorted", RayCasting::one_per_end_block, 2, 0.0, true, 4.0},
 					     {"every_point, sorted, stop near sensor 2 m", RayCasting::every_point, 1, 2.0, true},
 					     {"one per end cell, sorted, stop near sensor 2 m", RayCasting::one_per_end_block, 1, 2.0, true},
 					     {"one per 2^3 end block, sorted, stop near sensor 2 m", RayCasting::one_per_end_block, 2, 2.0, true}}};
@@ -234,6 +236,7 @@ void run(const Flight &flight)
 		s.ray_block_cells = c.block_cells;
 		s.stop_near_sensor_m = c.stop_near_sensor_m;
 		s.sort_rays = c.sort_rays;
+		s.wide_blocks_beyond_m = c.wide_blocks_beyond_m;
 		LocalOccupancyGrid grid(s);
 		const GridRun r = fly_grid(grid, flight.frames);
 

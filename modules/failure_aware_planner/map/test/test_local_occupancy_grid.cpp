@@ -131,6 +131,35 @@ TEST(LocalOccupancyGrid, CastingFewerRaysStillClearsMostOfTheSpaceBeforeAWall)
 	expect_wall_and_free_space(s, 0.5);
 }
 
+// Beyond wide_blocks_beyond_m the rays are cast per block of twice the edge: the wall 1.25 m away
+// gets the rays of 4^3 blocks when the range is 1 m, those of 2^3 blocks when it is 2 m.
+TEST(LocalOccupancyGrid, FarPointsShareARayPerWideBlock)
+{
+	const auto rays = [](int block_cells, double wide_beyond_m) {
+		LocalOccupancyGridSettings s = small_grid(RayCasting::one_per_end_block);
+		s.ray_block_cells = block_cells;
+		s.wide_blocks_beyond_m = wide_beyond_m;
+		LocalOccupancyGrid grid(s);
+		const Eigen::Vector3d origin(0.0, 0.0, 0.5);
+		grid.move_to(origin);
+		const FrameUpdate update = grid.insert_frame(origin, wall(1.25, -0.58, 0.58, 0.02, 0.98));
+		EXPECT_EQ(update.hit_cells, 120u);
+		EXPECT_EQ(grid.state({0.6, 0.0, 0.55}), CellState::free);
+		return update.rays_cast;
+	};
+
+	const uint32_t blocks_of_2 = rays(2, 0.0);
+	const uint32_t blocks_of_4 = rays(4, 0.0);
+	ASSERT_LT(blocks_of_4, blocks_of_2);
+	EXPECT_EQ(rays(2, 1.0), blocks_of_4);
+	EXPECT_EQ(rays(2, 2.0), blocks_of_2);
+	EXPECT_FALSE(LocalOccupancyGrid().configure([] {
+		LocalOccupancyGridSettings s;
+		s.wide_blocks_beyond_m = -1.0;
+		return s;
+	}()));
+}
+
 /// A frame of the scene as the MID-360 would give it: every frame its own points (the pattern
 /// never repeats), here the same surfaces with the points moved within 1 cm and shuffled.
 std::vector<Eigen::Vector3f> scanned(std::vector<Eigen::Vector3f> points, std::mt19937 &rng)
