@@ -17,6 +17,8 @@ enum class FrontEnd : uint8_t { kinodynamic = 0, geometric = 1 };
 /// Everything one local plan needs besides the map and the request.
 struct LocalPlannerSettings {
 	TrajectoryCostSettings cost;         ///< lambda, C_o, samples; its limits are replaced per request
+	/// Stops at a 0.1 % decrease over three iterations: 0.001 % took 2.2 times the evaluations in
+	/// the forest (bench_planner) for a 3 % lower median cost, and the missions flew no better.
 	LbfgsSettings lbfgs{.memory = 8, .max_iterations = 150, .max_evaluations = 600, .gradient_tolerance = 1e-5,
 			    .relative_decrease = 1e-3, .past = 3};
 	OptimiserBackend backend{OptimiserBackend::lewis_overton};
