@@ -6,8 +6,12 @@ set(RFA_SANITIZER "" CACHE STRING "address | thread | empty")
 # than full debug information.
 set(RFA_SANITIZER_DEBUG_INFO -g1)
 
+# The address tree leaves out UBSan's null and alignment checks: on every Eigen reference they make
+# the numerical code compile 1.6 times slower, a null dereference is a SEGV that ASan reports with its
+# stack, and the code that reads outside bytes (the parsers) is fuzzed below with all of UBSan.
 if(RFA_SANITIZER STREQUAL "address")
-	add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer ${RFA_SANITIZER_DEBUG_INFO})
+	add_compile_options(-fsanitize=address,undefined -fno-sanitize=null,alignment -fno-sanitize-recover=all
+		-fno-omit-frame-pointer ${RFA_SANITIZER_DEBUG_INFO})
 	add_link_options(-fsanitize=address,undefined)
 elseif(RFA_SANITIZER STREQUAL "thread")
 	add_compile_options(-fsanitize=thread -fno-omit-frame-pointer ${RFA_SANITIZER_DEBUG_INFO})
