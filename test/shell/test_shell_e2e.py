@@ -17,7 +17,8 @@ import time
 import unittest
 
 BIN = None
-INSTANCE = '5'
+# Two ctest entries run the test classes side by side, each on its own instance (test/shell/CMakeLists.txt).
+INSTANCE = os.environ.get('RFA_TEST_INSTANCE', '5')
 HANG_LIMIT_S = 120  # only catches a hang; nothing waits for a fixed time
 # How much slower than a plain build the daemon runs: the sanitizer trees set it (test/shell/CMakeLists.txt).
 TIME_FACTOR = float(os.environ.get('RFA_TEST_TIME_FACTOR', '1'))
