@@ -240,7 +240,12 @@ bool FlightStateMachine::arguments_valid(const FlightCommand &command, const Com
 
 		return false;
 	};
-	const auto within = [](double v, double lo, double hi) { return v >= lo && v <= hi; };  // NaN fails
+	// In float, as the parameters are and as the command message carries the value: 0.1 is within
+	// [0.1f, ...], and -360 deg stays within [-2 pi, 2 pi] through the message. NaN fails.
+	const auto within = [](double v, double lo, double hi) {
+		const float f = static_cast<float>(v);
+		return f >= static_cast<float>(lo) && f <= static_cast<float>(hi);
+	};
 	const CommanderSettings &s = settings;
 
 	switch (command.type) {
@@ -371,9 +376,9 @@ Refusal FlightStateMachine::fly(const FlightCommand &command, const VehicleInput
 	} else {
 		const double ax = command.ax_m, ay = command.ay_m, az = command.az_m, speed = command.speed_m_s;
 
-		// The curve about the reference must stay inside the geofence too.
+		// The curve about the reference must stay inside the geofence too, and above the lowest goto.
 		if (!arguments_valid(command, _settings) || from.z() + az > _settings.max_altitude_m
-		    || from.head<2>().norm() + std::max(ax, ay) > _settings.max_distance_m) {
+		    || from.z() - az < _settings.goto_altitude_min_m || from.head<2>().norm() + std::max(ax, ay) > _settings.max_distance_m) {
 			return Refusal::bad_argument;
 		}
 

@@ -444,7 +444,7 @@ TEST_F(FlightStateMachineTest, ModesAcceptedInEachAirbornePhaseEndThatPhase)
 	};
 	const Mode modes[] = {{FlightCommand::hold(), NavState::hold},
 		{FlightCommand::go_to(Eigen::Vector3d(2, 1, 1.5)), NavState::goto_position},
-		{FlightCommand::lemniscate(3, 1.5, 0.5, 1.0), NavState::trajectory}};
+		{FlightCommand::lemniscate(3, 1.5, 0.0, 1.0), NavState::trajectory}};   // flat: in takeoff the reference is low
 
 	for (const Mode &mode : modes) {
 		for (int phase = 0; phase < 3; phase++) {
@@ -463,6 +463,13 @@ TEST_F(FlightStateMachineTest, ModesAcceptedInEachAirbornePhaseEndThatPhase)
 			}
 
 			step(500000);
+
+			// In takeoff up to 0.3 m, above the lowest goto, which the figure-eight must keep.
+			while (phase == 0 && fsm.reference_position(vehicle, now_us).z() < 0.3 && fsm.status().phase == FlightPhase::takeoff) {
+				step(100000);
+			}
+
+			ASSERT_EQ(fsm.status().phase, phase == 0 ? FlightPhase::takeoff : phase == 1 ? FlightPhase::flying : FlightPhase::landing);
 			const Eigen::Vector3d reference = fsm.reference_position(vehicle, now_us);
 			const uint32_t generation = fsm.curve_generation();
 			ASSERT_EQ(send(mode.command), Refusal::none);
@@ -615,7 +622,11 @@ TEST_F(FlightStateMachineTest, LemniscateWithBadShapeRefused)
 	expect_state(ArmingState::armed, FlightPhase::flying, NavState::hold);
 	EXPECT_EQ(fsm.curve_generation(), generation);
 
-	// The limits themselves are accepted, and a flat figure-eight (az 0).
+	// The limits themselves are accepted (flown from 10.5 m, so that az 10 stays above the lowest
+	// goto), and a flat figure-eight (az 0).
+	vehicle.position_m.z() = 10.5;
+	ASSERT_EQ(send(FlightCommand::go_to(Eigen::Vector3d(0, 0, 10.5))), Refusal::none);
+	step(20'000'000);
 	EXPECT_EQ(send(FlightCommand::lemniscate(50, 50, 10, 5.0)), Refusal::none);
 	EXPECT_EQ(send(FlightCommand::lemniscate(3, 1.5, 0, 1.0)), Refusal::none);
 }
@@ -675,6 +686,29 @@ TEST_F(FlightStateMachineTest, LemniscateLeavingTheGeofenceRefused)
 	EXPECT_EQ(send(FlightCommand::lemniscate(3, 1.5, 2.0, 1.0)), Refusal::bad_argument) << "1.5 m + 2 m above the 2.5 m ceiling";
 	EXPECT_EQ(send(FlightCommand::lemniscate(4.0, 1.5, 0.5, 1.0)), Refusal::bad_argument) << "2.24 m + 4 m, beyond 6 m";
 	EXPECT_EQ(send(FlightCommand::lemniscate(3, 1.5, 0.5, 1.0)), Refusal::none);
+}
+
+TEST_F(FlightStateMachineTest, LemniscateDippingBelowTheLowestGotoRefused)
+{
+	fly(1.0);
+	const double lowest = fsm.settings().goto_altitude_min_m;
+	EXPECT_EQ(send(FlightCommand::lemniscate(3, 1.5, 2.0, 1.0)), Refusal::bad_argument) << "1 m - 2 m is below the ground";
+	EXPECT_EQ(send(FlightCommand::lemniscate(3, 1.5, 1.0 - lowest + 0.01, 1.0)), Refusal::bad_argument);
+	EXPECT_EQ(send(FlightCommand::lemniscate(3, 1.5, 1.0 - lowest - 0.01, 1.0)), Refusal::none);
+}
+
+TEST_F(FlightStateMachineTest, ArgumentsOnTheBoundsOfTheirRangesAccepted)
+{
+	// The bounds are float parameters and the values travel as floats: 0.1 m is the lowest goto of
+	// COM_GOTO_ALT_MIN 0.1, and +-360 deg the yaw's range.
+	CommanderSettings from_params = fsm.settings();
+	from_params.goto_altitude_min_m = 0.1f;
+	ASSERT_TRUE(fsm.set_settings(from_params));
+	fly();
+	EXPECT_EQ(send(FlightCommand::go_to(Eigen::Vector3d(0, 0, 0.1))), Refusal::none);
+	EXPECT_EQ(send(FlightCommand::go_to(Eigen::Vector3d(0, 0, 1.0), 2.0 * M_PI)), Refusal::none);
+	EXPECT_EQ(send(FlightCommand::go_to(Eigen::Vector3d(0, 0, 1.0), static_cast<float>(-2.0 * M_PI))), Refusal::none);
+	EXPECT_EQ(send(FlightCommand::go_to(Eigen::Vector3d(0, 0, 1.0), -2.0 * M_PI - 1e-3)), Refusal::bad_argument);
 }
 
 // --- odometry-lost failsafe --------------------------------------------------------------------
