@@ -14,7 +14,7 @@ target_link_libraries(px4_log_views PUBLIC uorb_msgs trajectory_message)
 # Module side: the profile, subscriptions and parameters handed to the encoder.
 add_library(ulog_collector STATIC UlogCollector.cpp)
 target_include_directories(ulog_collector PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(ulog_collector PUBLIC ulog_writer uorb_msgs rfa_param_store px4_log_views)
+target_link_libraries(ulog_collector PUBLIC ulog_writer uorb_msgs rfa_param_store px4_log_views rfa_file)
 
 rfa_add_params(logger_params.yaml)
 rfa_add_module(NAME logger COMMAND logger REGISTER rfa_register_logger

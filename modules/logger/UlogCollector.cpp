@@ -3,9 +3,9 @@
 
 #include <algorithm>
 #include <cstdio>
-#include <fstream>
 #include <sstream>
 
+#include <file/RegularFile.hpp>
 #include <uORB/topics/all_topics.hpp>
 
 namespace rfa::ulog
@@ -13,13 +13,16 @@ namespace rfa::ulog
 
 bool read_profile(const std::string &path, std::vector<ProfileEntry> &entries, std::string &error)
 {
-	std::ifstream in(path);
+	// A regular file of at most the shell's limit: a directory, FIFO, device or /proc file is
+	// refused at once instead of blocking the logger's commands or growing without bound.
+	std::string content;
 
-	if (!in) {
-		error = "cannot read profile " + path;
+	if (!read_regular_file(path, kMaxShellFileBytes, content, error)) {
+		error = "cannot read profile " + error;
 		return false;
 	}
 
+	std::istringstream in(content);
 	std::vector<ProfileEntry> read;
 	std::string line;
 	int number = 0;

@@ -217,7 +217,8 @@ TEST_F(ParamStoreTest, LoadTakesOnlySmallRegularFiles)
 	store.set("TST_GAIN", "1.5");
 	notifications = 0;
 
-	for (const std::string &path : {dir.string(), fifo, std::string("/dev/zero"), std::string("/proc/self/mem")}) {
+	// /proc/self/status: a regular file of size 0 whose text is made when read (it was parsed).
+	for (const std::string &path : {dir.string(), fifo, std::string("/dev/zero"), std::string("/proc/self/mem"), std::string("/proc/self/status")}) {
 		const rfa::ParamResult result = store.load(path);
 		EXPECT_FALSE(result.ok) << path;
 		EXPECT_NE(result.message.find(path), std::string::npos) << result.message;

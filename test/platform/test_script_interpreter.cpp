@@ -143,7 +143,8 @@ TEST_F(InterpreterTest, SourceTakesOnlyRegularFiles)
 	const std::string fifo = (dir / "fifo").string();
 	ASSERT_EQ(mkfifo(fifo.c_str(), 0600), 0);
 
-	for (const std::string &path : {dir.string(), fifo, std::string("/dev/zero")}) {
+	// /proc/self/status: regular, of size 0, its text made when read (it once ran as a script).
+	for (const std::string &path : {dir.string(), fifo, std::string("/dev/zero"), std::string("/proc/self/status")}) {
 		console.clear();
 		EXPECT_EQ(interpreter.run_line("source " + path, console), rfa::kCommandUsage) << path;
 		EXPECT_NE(console.text().find(path + ": not a regular file"), std::string::npos) << console.text();

@@ -1,8 +1,14 @@
 // SPDX-License-Identifier: MIT
 // The collector's account of samples the bus overwrote before it read them: counted per file, said
-// once per topic in the log, and nothing counted for what was published while no file was open.
+// once per topic in the log, and nothing counted for what was published while no file was open;
+// profiles read from regular files only.
 #include <gtest/gtest.h>
 
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <fstream>
 #include <mutex>
 #include <string>
 #include <vector>
@@ -113,6 +119,36 @@ TEST_F(CollectorTest, WhatCameWhileNoFileWasOpenIsNoLossOfTheNextFile)
 	EXPECT_EQ(collector.loss_episodes(), 0u);
 	writer.stop();
 	EXPECT_EQ(sink.count("lost"), 0u);
+}
+
+TEST(ReadProfile, OnlyARegularFileIsReadAndNothingBlocks)
+{
+	char dir_template[] = "/tmp/rfa_profile_XXXXXX";
+	const char *dir = mkdtemp(dir_template);
+	ASSERT_NE(dir, nullptr);
+	const std::string good = std::string(dir) + "/good.txt";
+	std::ofstream(good) << "# topics\norb_test 0\norb_test_queue 10  # ms\n";
+	const std::string fifo = std::string(dir) + "/fifo";
+	ASSERT_EQ(mkfifo(fifo.c_str(), 0600), 0);
+
+	std::vector<ulog::ProfileEntry> entries;
+	std::string error;
+	ASSERT_TRUE(ulog::read_profile(good, entries, error)) << error;
+	ASSERT_EQ(entries.size(), 2u);
+	EXPECT_EQ(entries[1].interval_us, 10000u);
+
+	// A FIFO without a writer, a directory, an endless device and a /proc file: refused at once,
+	// the entries unchanged.
+	for (const std::string &bad : {fifo, std::string(dir), std::string("/dev/zero"), std::string("/proc/self/status")}) {
+		EXPECT_FALSE(ulog::read_profile(bad, entries, error)) << bad;
+		EXPECT_NE(error.find("not a regular file"), std::string::npos) << bad << ": " << error;
+		EXPECT_EQ(entries.size(), 2u);
+	}
+
+	EXPECT_FALSE(ulog::read_profile(std::string(dir) + "/missing.txt", entries, error));
+	unlink(good.c_str());
+	unlink(fifo.c_str());
+	rmdir(dir);
 }
 
 }  // namespace

@@ -55,8 +55,10 @@ bool read_regular_file(const std::string &path, size_t max_bytes, std::string &c
 			break;
 		}
 
-		if (content.size() + static_cast<size_t>(got) > max_bytes) {  // grew while we read, or a /proc file
-			error = path + ": larger than " + std::to_string(max_bytes) + " bytes";
+		// More than the size fstat gave: a /proc or /sys file (size 0, content made when read), or a
+		// file that grew while it was read.
+		if (content.size() + static_cast<size_t>(got) > static_cast<size_t>(info.st_size)) {
+			error = path + (info.st_size == 0 ? ": not a regular file (no size up front, as in /proc)" : ": changed while it was read");
 			close(fd);
 			return false;
 		}
